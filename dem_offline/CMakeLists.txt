@@ -1,0 +1,1 @@
+# dem_offline: targets are added as the part grows

@@ -1,0 +1,73 @@
+#pragma once
+/// The estimator: Q and P of a screw conveyor from a table (a DEM sweep, a theory, or an
+/// extended model = a table plus fitted effects). SI in and out; no heap, no exceptions.
+#include <cstdint>
+
+#include "auger/estimator/effects.hpp"
+#include "auger/estimator/interpolate.hpp"
+#include "auger/estimator/table_view.hpp"
+
+namespace auger {
+
+struct Query {
+  double outer_diameter_m = 0.0;
+  double shaft_diameter_m = 0.0;
+  double pitch_m = 0.0;
+  double speed_rad_s = 0.0;
+  /// Values of the axes beyond D, d, s, n, in the table's units, in the order of extra_axis().
+  double extra[kMaxAxes] = {};
+  double hopper_level = 0.0;  ///< for effects
+  double hours = 0.0;         ///< for effects
+  double time_s = 0.0;        ///< for effects
+};
+
+struct Prediction {
+  double flow_kg_s = 0.0;   ///< with the model's effects
+  double power_W = 0.0;     ///< with the model's effects
+  double base_flow_kg_s = 0.0;
+  double base_power_W = 0.0;
+  double channels[kMaxChannels] = {};  ///< every channel as interpolated, in the table's units
+  std::uint32_t clamped_axes = 0;      ///< bit per table axis that was clamped
+};
+
+class Estimator {
+ public:
+  /// Resolves the axes (D, d, s, n by name prefix, any unit it knows) and the channels (Q, P),
+  /// and reads the effects from the metadata ("effect: name p=v ..."). The view must outlive
+  /// the estimator.
+  Status open(const TableView* table);
+
+  /// Predicts one operating point. kOutOfRange outside the grid unless mode is kClamp.
+  Status predict(const Query& query, OutOfRange mode, Prediction* out) const;
+
+  const TableView& table() const { return *table_; }
+  const EffectSet& effects() const { return effects_; }
+  /// Disables or replaces the effects (the base table stays).
+  void set_effects(const EffectSet& effects) { effects_ = effects; }
+
+  std::size_t extra_axis_count() const { return extra_count_; }
+  /// Table axis index of the i-th extra axis.
+  std::size_t extra_axis(std::size_t i) const { return extra_axes_[i]; }
+  int flow_channel() const { return flow_channel_; }
+  int power_channel() const { return power_channel_; }
+
+  /// Range of the speed axis in rad/s.
+  double min_speed_rad_s() const;
+  double max_speed_rad_s() const;
+
+ private:
+  const TableView* table_ = nullptr;
+  int geometry_axis_[4] = {-1, -1, -1, -1};  // D, d, s, n
+  double to_table_[kMaxAxes] = {};           // SI -> table unit factor per axis
+  std::size_t extra_axes_[kMaxAxes] = {};
+  std::size_t extra_count_ = 0;
+  int flow_channel_ = -1, power_channel_ = -1;
+  double flow_to_si_ = 1.0, power_to_si_ = 1.0;
+  EffectSet effects_;
+};
+
+/// Factor from a unit to SI ("mm" -> 1e-3, "rpm" -> 2 pi / 60, "tph" -> 1/3.6, "kW" -> 1e3,
+/// "" -> 1). False for a unit it does not know.
+bool unit_to_si_factor(const char* unit, double* factor);
+
+}  // namespace auger

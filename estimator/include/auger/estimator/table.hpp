@@ -1,0 +1,84 @@
+#pragma once
+/// Owning table for the workstation side: CSV and .augtab reading and writing.
+/// Errors are thrown as TableError with the file, the line and what is wrong; the embedded query
+/// path uses TableView instead and never comes here.
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "auger/estimator/table_view.hpp"
+
+namespace auger {
+
+class TableError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct TableAxis {
+  std::string name;            ///< column name with its unit, e.g. "D_mm"
+  std::string unit;            ///< the unit alone, e.g. "mm" ("" for dimensionless)
+  std::vector<double> values;  ///< strictly increasing
+};
+
+struct TableChannel {
+  std::string name;  ///< column name, e.g. "Q_tph"
+  std::string unit;  ///< e.g. "tph"
+};
+
+/// A full grid: values[flat_point * channels.size() + channel], row-major over the axes.
+struct Table {
+  std::vector<TableAxis> axes;
+  std::vector<TableChannel> channels;
+  std::vector<double> values;
+  std::vector<std::pair<std::string, std::string>> metadata;  ///< in file order
+
+  std::size_t point_count() const;
+  /// Flat point index of one grid index per axis.
+  std::size_t flat_index(const std::vector<std::size_t>& index) const;
+  double& at(std::size_t flat_point, std::size_t channel) {
+    return values[flat_point * channels.size() + channel];
+  }
+  double at(std::size_t flat_point, std::size_t channel) const {
+    return values[flat_point * channels.size() + channel];
+  }
+  int find_axis(std::string_view name) const;
+  int find_channel(std::string_view name) const;
+  /// First metadata value of `key`, or `fallback`.
+  std::string meta(std::string_view key, std::string_view fallback = {}) const;
+  /// Replaces the first value of `key` or appends it.
+  void set_meta(std::string_view key, std::string_view value);
+};
+
+/// Unit part of a column name: "D_mm" -> "mm", "Q_std_tph" -> "tph", "fill" -> "".
+std::string unit_of_column(std::string_view name);
+
+/// Parses the CSV interchange format (DESIGN.md). Axis columns are those named by a
+/// "# axes: a,b,..." metadata line, or else every column before Q_tph. Requires D_mm, d_mm,
+/// s_mm, n_rpm, Q_tph and P_kW. `source` names the file in error messages.
+Table parse_table_csv(std::string_view text, const std::string& source);
+/// Writes the CSV interchange format; numbers as the shortest text that reads back exactly.
+std::string format_table_csv(const Table& table);
+
+/// Encodes the .augtab binary (see table_view.hpp).
+std::vector<std::uint8_t> encode_augtab(const Table& table);
+/// Copies a validated view into an owning table.
+Table table_from_view(const TableView& view);
+
+/// Reads a CSV or .augtab file (told apart by its first bytes), validating it fully.
+Table load_table(const std::string& path);
+/// Writes CSV when the path ends in .csv, .augtab otherwise. Writes to a temporary file first,
+/// so an existing file is replaced only by a complete one.
+void save_table(const Table& table, const std::string& path);
+/// Reads a whole file into bytes; throws TableError naming the path.
+std::vector<std::uint8_t> read_file_bytes(const std::string& path);
+
+/// Checks a table: names, units, monotonic axes, full grid, finite values, limits.
+/// Throws TableError naming `source` and the problem.
+void validate_table(const Table& table, const std::string& source);
+
+}  // namespace auger

@@ -1,0 +1,87 @@
+#pragma once
+/// Read-only view of an .augtab blob, validated once and then read in place: no copy, no heap.
+///
+/// Layout (all integers and floats little-endian; see tables/schema.md):
+///   0   magic "AUGTAB" 0x1A 0x0A
+///   8   u32 format version (kAugtabVersion)
+///   12  u32 header bytes: offset of the first axis point
+///   16  u32 axis count      20  u32 channel count
+///   24  u32 metadata bytes (text, "key: value\n" lines, NUL-padded to 8)
+///   28  u32 total bytes of the blob
+///   32  u64 value count (points x channels)
+///   40  u32 CRC-32 (IEEE) of the whole blob with this field read as zero
+///   44  20 bytes reserved, zero
+///   64  axis descriptors, 48 bytes each: name[24], unit[16], u32 points, u32 reserved
+///   ..  channel descriptors, 40 bytes each: name[24], unit[16]
+///   ..  metadata text
+///   ..  axis points (f64), axis after axis
+///   ..  values (f64), row-major over the axes in order, channels innermost
+#include <cstddef>
+#include <cstdint>
+
+#include "auger/estimator/limits.hpp"
+#include "auger/status.hpp"
+
+namespace auger {
+
+constexpr std::uint32_t kAugtabVersion = 1;
+constexpr std::size_t kAugtabHeaderBytes = 64;
+constexpr std::size_t kAugtabAxisBytes = 48;
+constexpr std::size_t kAugtabChannelBytes = 40;
+constexpr std::uint8_t kAugtabMagic[8] = {'A', 'U', 'G', 'T', 'A', 'B', 0x1A, 0x0A};
+
+/// CRC-32 (IEEE 802.3, as zlib) of `size` bytes, continuing from `crc` (0 to start).
+std::uint32_t crc32_update(std::uint32_t crc, const std::uint8_t* data, std::size_t size);
+
+class TableView {
+ public:
+  /// Validates the blob (magic, version, sizes, CRC, monotonic axes, finite values) and keeps a
+  /// pointer to it. The blob must outlive the view. O(size).
+  Status open(const std::uint8_t* blob, std::size_t size);
+
+  bool is_open() const { return blob_ != nullptr; }
+  std::size_t axis_count() const { return axis_count_; }
+  std::size_t channel_count() const { return channel_count_; }
+  std::size_t point_count() const { return point_count_; }
+
+  const char* axis_name(std::size_t axis) const;
+  const char* axis_unit(std::size_t axis) const;
+  std::size_t axis_size(std::size_t axis) const { return axis_size_[axis]; }
+  double axis_value(std::size_t axis, std::size_t index) const;
+  const char* channel_name(std::size_t channel) const;
+  const char* channel_unit(std::size_t channel) const;
+
+  /// Index of the axis or channel with this exact name, or -1.
+  int find_axis(const char* name) const;
+  int find_channel(const char* name) const;
+
+  /// Value of a channel at a grid point given by its flat (row-major) index.
+  double value(std::size_t flat_point, std::size_t channel) const;
+
+  /// Metadata text ("key: value" lines) and the value of one key, without copying.
+  const char* metadata() const { return metadata_; }
+  std::size_t metadata_size() const { return metadata_size_; }
+  /// Finds the first line "key: value"; sets *value/*length to the value (trimmed).
+  bool metadata_value(const char* key, const char** value, std::size_t* length) const;
+
+  /// Row-major stride of an axis, in points.
+  std::size_t stride(std::size_t axis) const { return stride_[axis]; }
+
+  const std::uint8_t* blob() const { return blob_; }
+  std::size_t blob_size() const { return blob_size_; }
+
+ private:
+  const std::uint8_t* blob_ = nullptr;
+  std::size_t blob_size_ = 0;
+  std::size_t axis_count_ = 0;
+  std::size_t channel_count_ = 0;
+  std::size_t point_count_ = 0;
+  std::size_t axis_size_[kMaxAxes] = {};
+  std::size_t axis_offset_[kMaxAxes] = {};  // byte offset of each axis' points
+  std::size_t stride_[kMaxAxes] = {};
+  std::size_t values_offset_ = 0;
+  const char* metadata_ = nullptr;
+  std::size_t metadata_size_ = 0;
+};
+
+}  // namespace auger

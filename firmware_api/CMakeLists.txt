@@ -1,0 +1,1 @@
+# firmware_api: targets are added as the part grows

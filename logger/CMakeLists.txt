@@ -1,0 +1,1 @@
+# logger: targets are added as the part grows

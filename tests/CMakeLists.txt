@@ -1,0 +1,29 @@
+# doctest suites, one folder per part; each folder's CMakeLists uses auger_add_test().
+find_package(doctest REQUIRED)
+
+add_library(auger_doctest_main OBJECT doctest_main.cpp)
+target_link_libraries(auger_doctest_main PUBLIC doctest::doctest)
+
+# auger_add_test(<name> SOURCES <files> [LIBS <targets>] [LABELS <labels>] [TIMEOUT <s>])
+function(auger_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:auger_doctest_main>)
+  target_link_libraries(${name} PRIVATE doctest::doctest ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    AUGER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AUGER_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  auger_set_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+endfunction()
+
+foreach(part unit/estimator unit/theory firmware unit/dem validation unit/logger fuzz unit/diagnosis regression)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
