@@ -1,1 +1,1 @@
-# dem_offline: targets are added as the part grows
+# The DEM engine target auger::dem is being built.

@@ -1,1 +1,1 @@
-# firmware_api: targets are added as the part grows
+# The firmware API target auger::fw is being built.

@@ -1,0 +1,2 @@
+// auger-dem: placeholder until the DEM engine lands.
+int main() { return 1; }
