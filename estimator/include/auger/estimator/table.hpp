@@ -77,6 +77,13 @@ void save_table(const Table& table, const std::string& path);
 /// Reads a whole file into bytes; throws TableError naming the path.
 std::vector<std::uint8_t> read_file_bytes(const std::string& path);
 
+/// Human-readable summary: axes with ranges, channels with ranges, metadata and effects.
+std::string describe_table(const Table& table);
+/// A C99 header holding the .augtab bytes as a const array named `symbol` (and `symbol`_len),
+/// for firmware that links the table into flash.
+std::string format_c_header(const std::vector<std::uint8_t>& blob, const std::string& symbol,
+                            const std::string& source_name);
+
 /// Checks a table: names, units, monotonic axes, full grid, finite values, limits.
 /// Throws TableError naming `source` and the problem.
 void validate_table(const Table& table, const std::string& source);

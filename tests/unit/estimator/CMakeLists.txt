@@ -1,0 +1,7 @@
+find_package(ZLIB REQUIRED)
+auger_add_test(test_table_view SOURCES test_table_view.cpp LIBS auger::estimator ZLIB::ZLIB)
+auger_add_test(test_table_csv SOURCES test_table_csv.cpp LIBS auger::estimator)
+auger_add_test(test_interpolate SOURCES test_interpolate.cpp LIBS auger::estimator)
+auger_add_test(test_effects SOURCES test_effects.cpp LIBS auger::estimator)
+auger_add_test(test_estimator SOURCES test_estimator.cpp LIBS auger::estimator)
+auger_add_test(test_no_allocation SOURCES test_no_allocation.cpp LIBS auger::estimator)

@@ -1,0 +1,126 @@
+// The estimator: SI queries against tables in other units, channels found by name, effects
+// from the metadata applied.
+#include <cstring>
+#include <doctest/doctest.h>
+
+#include "auger/estimator/estimator.hpp"
+#include "auger/units.hpp"
+#include "table_fixtures.hpp"
+
+using namespace auger;
+
+namespace {
+
+struct Model {
+  std::vector<std::uint8_t> blob;
+  TableView view;
+  Estimator est;
+  Status status;
+  explicit Model(const Table& t) : blob(encode_augtab(t)) {
+    REQUIRE(view.open(blob.data(), blob.size()) == Status::kOk);
+    status = est.open(&view);
+  }
+};
+
+Query paper_query(double n_rpm) {
+  Query q;
+  q.outer_diameter_m = 0.160;
+  q.shaft_diameter_m = 0.070;
+  q.pitch_m = 0.075;
+  q.speed_rad_s = rpm_to_rad_s(n_rpm);
+  return q;
+}
+
+Table speed_table() {
+  return test::make_table({160}, {70}, {75}, {20, 70}, [](double, double, double, double n, double* Q, double* P) {
+    *Q = 0.1 * n;
+    *P = 0.005 * n;
+  });
+}
+
+}  // namespace
+
+TEST_CASE("SI in, SI out, against a table in mm, rpm, t/h and kW") {
+  Model m(speed_table());
+  REQUIRE(m.status == Status::kOk);
+  Prediction p;
+  REQUIRE(m.est.predict(paper_query(50), OutOfRange::kRefuse, &p) == Status::kOk);
+  CHECK(p.flow_kg_s == doctest::Approx(tph_to_kg_s(5.0)));
+  CHECK(p.power_W == doctest::Approx(250.0));
+  CHECK(p.channels[0] == doctest::Approx(5.0));
+  CHECK(m.est.min_speed_rad_s() == doctest::Approx(rpm_to_rad_s(20)));
+  CHECK(m.est.predict(paper_query(75), OutOfRange::kRefuse, &p) == Status::kOutOfRange);
+}
+
+TEST_CASE("a table in SI units (D_m, n_rad_s, Q_kg_s, P_W) predicts the same") {
+  Table t;
+  t.axes = {{"D_m", "m", {0.16}}, {"d_m", "m", {0.07}}, {"s_m", "m", {0.075}},
+            {"n_rad_s", "rad_s", {rpm_to_rad_s(20), rpm_to_rad_s(70)}}};
+  t.channels = {{"Q_kg_s", "kg_s"}, {"P_W", "W"}, {"Q_tph", "tph"}, {"P_kW", "kW"}};
+  t.values = {tph_to_kg_s(2), 100, 0, 0, tph_to_kg_s(7), 350, 0, 0};
+  // encode_augtab insists on the interchange columns; the view and estimator do not, so the
+  // SI table is written under those names and renamed in the blob.
+  static const char* const kRequired[4] = {"D_mm", "d_mm", "s_mm", "n_rpm"};
+  TableView v;
+  std::vector<std::uint8_t> blob;
+  {
+    Table u = t;
+    for (std::size_t a = 0; a < 4; ++a) u.axes[a].name = std::string(kRequired[a]);
+    u.channels = {{"Q_tph", "tph"}, {"P_kW", "kW"}, {"Q_x", "tph"}, {"P_x", "kW"}};
+    blob = encode_augtab(u);
+    // Rename in place: same sizes, new names and units, then a fresh CRC.
+    auto rename = [&](std::size_t at, const char* name, const char* unit) {
+      std::memset(&blob[at], 0, kNameBytes + kUnitBytes);
+      std::memcpy(&blob[at], name, std::strlen(name));
+      std::memcpy(&blob[at + kNameBytes], unit, std::strlen(unit));
+    };
+    rename(64, "D_m", "m");
+    rename(64 + 48, "d_m", "m");
+    rename(64 + 96, "s_m", "m");
+    rename(64 + 144, "n_rad_s", "rad_s");
+    rename(64 + 4 * 48, "Q_kg_s", "kg_s");
+    rename(64 + 4 * 48 + 40, "P_W", "W");
+    std::memset(&blob[40], 0, 4);
+    const std::uint32_t crc = crc32_update(0, blob.data(), blob.size());
+    std::memcpy(&blob[40], &crc, 4);
+  }
+  REQUIRE(v.open(blob.data(), blob.size()) == Status::kOk);
+  Estimator e;
+  REQUIRE(e.open(&v) == Status::kOk);
+  CHECK(e.flow_channel() == 0);
+  Prediction p;
+  REQUIRE(e.predict(paper_query(45), OutOfRange::kRefuse, &p) == Status::kOk);
+  CHECK(p.flow_kg_s == doctest::Approx(tph_to_kg_s(4.5)));
+  CHECK(p.power_W == doctest::Approx(225.0));
+}
+
+TEST_CASE("Q_std_tph is not taken for Q_tph, whatever the column order") {
+  Table t = speed_table();
+  t.channels = {{"Q_std_tph", "tph"}, {"P_kW", "kW"}, {"Q_tph", "tph"}};
+  t.values = {0.01, 0.1, 2.0, 0.02, 0.35, 7.0};
+  Model m(t);
+  REQUIRE(m.status == Status::kOk);
+  CHECK(m.est.flow_channel() == 2);
+}
+
+TEST_CASE("an extended model: effects in the metadata change the prediction") {
+  Table t = speed_table();
+  t.metadata.push_back({"effect", "inlet_limit n_c_rpm=40 beta=0.5"});
+  t.metadata.push_back({"effect", "drive_losses eta=0.5 P0_kW=0.1 k_kW_per_rpm=0"});
+  Model m(t);
+  REQUIRE(m.status == Status::kOk);
+  CHECK(m.est.effects().count == 2);
+  Prediction p;
+  REQUIRE(m.est.predict(paper_query(60), OutOfRange::kRefuse, &p) == Status::kOk);
+  // Q = Q_m(40) + 0.5 (Q_m(60) - Q_m(40)) = 4 + 1 = 5 t/h; P = 0.3 * 5/6 / 0.5 + 0.1 = 0.6 kW.
+  CHECK(kg_s_to_tph(p.flow_kg_s) == doctest::Approx(5.0));
+  CHECK(W_to_kW(p.power_W) == doctest::Approx(0.6));
+  CHECK(kg_s_to_tph(p.base_flow_kg_s) == doctest::Approx(6.0));
+}
+
+TEST_CASE("a model that cannot be read is refused at open") {
+  Table t = speed_table();
+  t.metadata.push_back({"effect", "fill_level q=2"});
+  Model m(t);
+  CHECK(m.status == Status::kBadEffect);
+}

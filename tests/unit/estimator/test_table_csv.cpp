@@ -1,0 +1,160 @@
+// The CSV interchange format: parsing, exact round trips, and error messages that say where.
+#include <doctest/doctest.h>
+
+#include "table_fixtures.hpp"
+
+using namespace auger;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_table_csv(text, "t.csv");
+  } catch (const TableError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kGood =
+    "# L_m: 4.0\n"
+    "# material: cement\n"
+    "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n"
+    "160,70,75,20,1.71,0.102\n"
+    "160,70,75,50,4.28,0.256\n"
+    "160,70,75,70,5.99,0.359\n";
+
+}  // namespace
+
+TEST_CASE("a one-screw table over speed parses into four axes, two channels and metadata") {
+  const Table t = parse_table_csv(kGood, "t.csv");
+  REQUIRE(t.axes.size() == 4);
+  CHECK(t.axes[0].values == std::vector<double>{160});
+  CHECK(t.axes[3].values == std::vector<double>{20, 50, 70});
+  CHECK(t.axes[3].unit == "rpm");
+  REQUIRE(t.channels.size() == 2);
+  CHECK(t.channels[0].unit == "tph");
+  CHECK(t.at(1, 0) == 4.28);
+  CHECK(t.meta("L_m") == "4.0");
+  CHECK(t.meta("material") == "cement");
+}
+
+TEST_CASE("rows in any order land on their grid point") {
+  const Table t = parse_table_csv(
+      "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n"
+      "200,60,100,80,4,0.4\n150,60,100,80,2,0.2\n200,60,100,20,3,0.3\n150,60,100,20,1,0.1\n",
+      "t.csv");
+  CHECK(t.at(t.flat_index({0, 0, 0, 0}), 0) == 1);
+  CHECK(t.at(t.flat_index({0, 0, 0, 1}), 0) == 2);
+  CHECK(t.at(t.flat_index({1, 0, 0, 0}), 0) == 3);
+  CHECK(t.at(t.flat_index({1, 0, 0, 1}), 0) == 4);
+}
+
+TEST_CASE("CSV -> .augtab -> CSV keeps every value and the metadata exactly") {
+  Table t = test::make_table({150, 200}, {60}, {100, 150, 200}, {20, 50, 80},
+                             [](double D, double, double s, double n, double* Q, double* P) {
+                               *Q = D * s * n / 7.0e5 + 1.0 / 3.0;
+                               *P = 0.1 + n * 1e-3 / 3.0;
+                             });
+  t.set_meta("source", "theory basic psi=0.9 c0=5.5");
+  const std::string csv = format_table_csv(t);
+  const Table from_csv = parse_table_csv(csv, "a.csv");
+  CHECK(from_csv.values == t.values);
+  const auto blob = encode_augtab(from_csv);
+  TableView v;
+  REQUIRE(v.open(blob.data(), blob.size()) == Status::kOk);
+  const Table back = table_from_view(v);
+  CHECK(format_table_csv(back) == csv);
+}
+
+TEST_CASE("an extra axis such as fill: before Q_tph, or named by '# axes:'") {
+  const Table a = parse_table_csv(
+      "D_mm,d_mm,s_mm,n_rpm,fill,Q_tph,P_kW\n"
+      "160,70,75,20,0.5,1,0.1\n160,70,75,20,1.0,2,0.2\n", "t.csv");
+  CHECK(a.axes.size() == 5);
+  CHECK(a.axes[4].name == "fill");
+  CHECK(a.axes[4].unit == "");
+  const Table b = parse_table_csv(
+      "# axes: D_mm,d_mm,s_mm,n_rpm,fill\n"
+      "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW,fill\n"
+      "160,70,75,20,1,0.1,0.5\n160,70,75,20,2,0.2,1.0\n", "t.csv");
+  CHECK(b.axes.size() == 5);
+  CHECK(b.channels.size() == 2);
+  // A table whose axes are not the columns before Q_tph writes '# axes:' so it reads back.
+  CHECK(parse_table_csv(format_table_csv(b), "b.csv").axes.size() == 5);
+}
+
+TEST_CASE("fill after Q_tph is a channel, as in a sweep's output") {
+  const Table t = parse_table_csv(
+      "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW,fill,Q_std_tph\n160,70,75,20,1,0.1,0.9,0.01\n", "t.csv");
+  CHECK(t.axes.size() == 4);
+  REQUIRE(t.channels.size() == 4);
+  CHECK(t.channels[3].unit == "tph");
+}
+
+TEST_CASE("bad CSV gets an error naming the file, the line and the problem") {
+  SUBCASE("missing column, with the header's line") {
+    const std::string e = error_of("# c: x\nD_mm,d_mm,s_mm,n_rpm,Q_tph\n160,70,75,20,1\n");
+    CHECK(e.find("t.csv:2") != std::string::npos);
+    CHECK(e.find("missing column P_kW") != std::string::npos);
+  }
+  SUBCASE("not a full grid names the missing point") {
+    const std::string e = error_of(
+        "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n150,60,100,20,1,1\n150,60,100,50,1,1\n200,60,100,20,1,1\n");
+    CHECK(e.find("not a full grid") != std::string::npos);
+    CHECK(e.find("D_mm=200, d_mm=60, s_mm=100, n_rpm=50") != std::string::npos);
+  }
+  SUBCASE("duplicate rows name both lines") {
+    const std::string e = error_of("D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n150,60,100,20,1,1\n150,60,100,20,2,2\n");
+    CHECK(e.find("t.csv:3") != std::string::npos);
+    CHECK(e.find("duplicate") != std::string::npos);
+    CHECK(e.find("line 2") != std::string::npos);
+  }
+  SUBCASE("NaN names the line and the column") {
+    const std::string e = error_of("D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n150,60,100,20,1,1\n150,60,100,50,nan,1\n");
+    CHECK(e.find("t.csv:3") != std::string::npos);
+    CHECK(e.find("Q_tph") != std::string::npos);
+    CHECK(e.find("NaN") != std::string::npos);
+  }
+  SUBCASE("text where a number belongs") {
+    const std::string e = error_of("D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n150,60,100,twenty,1,1\n");
+    CHECK(e.find("t.csv:2") != std::string::npos);
+    CHECK(e.find("n_rpm") != std::string::npos);
+  }
+  SUBCASE("a short row") {
+    const std::string e = error_of("D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n150,60,100,20,1\n");
+    CHECK(e.find("t.csv:2") != std::string::npos);
+    CHECK(e.find("5 fields") != std::string::npos);
+  }
+  SUBCASE("no data") { CHECK(error_of("D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n").find("no data rows") != std::string::npos); }
+}
+
+TEST_CASE("load_table tells a binary table from CSV and names a foreign file") {
+  const std::string dir = AUGER_BINARY_DIR;
+  const std::string csv_path = dir + "/load_test.csv";
+  const std::string bin_path = dir + "/load_test.augtab";
+  const Table t = parse_table_csv(kGood, "t.csv");
+  save_table(t, csv_path);
+  save_table(t, bin_path);
+  CHECK(load_table(csv_path).values == t.values);
+  CHECK(load_table(bin_path).values == t.values);
+  // A CSV written under the binary name: the loader says the magic is wrong.
+  save_table(t, csv_path);
+  std::rename(csv_path.c_str(), bin_path.c_str());
+  try {
+    load_table(bin_path);
+    FAIL("expected an error");
+  } catch (const TableError& e) {
+    CHECK(std::string(e.what()).find("wrong magic") != std::string::npos);
+  }
+  std::remove(bin_path.c_str());
+  CHECK_THROWS_AS(load_table(dir + "/does_not_exist.csv"), TableError);
+}
+
+TEST_CASE("unit_of_column reads the unit suffix") {
+  CHECK(unit_of_column("D_mm") == "mm");
+  CHECK(unit_of_column("Q_std_tph") == "tph");
+  CHECK(unit_of_column("speed_rad_s") == "rad_s");
+  CHECK(unit_of_column("fill") == "");
+  CHECK(unit_of_column("specific_energy_kWh_per_t") == "kWh_per_t");
+}
