@@ -7,6 +7,9 @@ add_library(auger_estimator_core
   src/interpolate.cpp
   src/effects.cpp
   src/estimator.cpp
+  src/theory.cpp
+  src/cema_tables.cpp
+  src/suggest.cpp
 )
 add_library(auger::estimator_core ALIAS auger_estimator_core)
 target_include_directories(auger_estimator_core PUBLIC
@@ -16,6 +19,10 @@ auger_set_warnings(auger_estimator_core)
 
 add_library(auger_estimator
   src/table.cpp
+  src/theory_table.cpp
+  src/pareto.cpp
+  src/plot.cpp
+  src/predict_bench.cpp
 )
 add_library(auger::estimator ALIAS auger_estimator)
 target_link_libraries(auger_estimator PUBLIC auger_estimator_core)

@@ -179,7 +179,13 @@ bool read_number(const char* s, std::size_t n, double* out) {
     exponent += esign * e;
   }
   if (i != n) return false;
-  *out = sign * mantissa * std::pow(10.0, exponent);
+  // Powers of ten by multiplication (exact up to 1e22, so a division gives the correctly
+  // rounded value for the usual short decimals): std::pow would pull about 4 KB of libm into a
+  // controller image. Past 1e308 the scale is infinite: an overflow is refused below, an
+  // underflow gives 0.
+  double scale = 1.0;
+  for (int k = exponent < 0 ? -exponent : exponent; k > 0 && std::isfinite(scale); --k) scale *= 10.0;
+  *out = sign * (exponent < 0 ? mantissa / scale : mantissa * scale);
   return std::isfinite(*out);
 }
 

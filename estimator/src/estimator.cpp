@@ -118,7 +118,7 @@ Status Estimator::predict(const Query& query, OutOfRange mode, Prediction* out) 
     point[a] = si[g] * to_table_[a];
   }
   for (std::size_t i = 0; i < extra_count_; ++i) point[extra_axes_[i]] = query.extra[i];
-  Prediction p;
+  Prediction& p = *out;  // filled in place: no temporary to clear and copy
   const Status status = interpolate(*table_, point, mode, p.channels, &p.clamped_axes);
   if (status != Status::kOk) return status;
   p.base_flow_kg_s = p.channels[flow_channel_] * flow_to_si_;
@@ -140,7 +140,6 @@ Status Estimator::predict(const Query& query, OutOfRange mode, Prediction* out) 
     p.flow_kg_s = tph_to_kg_s(Q_tph);
     p.power_W = kW_to_W(P_kW);
   }
-  *out = p;
   return Status::kOk;
 }
 

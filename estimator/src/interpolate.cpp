@@ -3,14 +3,6 @@
 #include <cmath>
 
 namespace auger {
-namespace {
-
-// Coordinates within 1e-9 of an edge (relative to the axis span) count as on the grid, so
-// that values read back from text land inside.
-constexpr double kEdgeTolerance = 1e-9;
-
-}  // namespace
-
 Status interpolate(const TableView& table, const double* point, OutOfRange mode, double* out,
                    std::uint32_t* clamped_axes) {
   if (!table.is_open() || point == nullptr || out == nullptr) return Status::kBadArgument;
@@ -25,9 +17,9 @@ Status interpolate(const TableView& table, const double* point, OutOfRange mode,
     const double x = point[a];
     if (std::isnan(x)) return Status::kBadArgument;
     const std::size_t n = table.axis_size(a);
-    const double lo = table.axis_value(a, 0);
-    const double hi = table.axis_value(a, n - 1);
-    const double tol = kEdgeTolerance * (n > 1 ? hi - lo : (std::fabs(lo) > 1.0 ? std::fabs(lo) : 1.0));
+    const double lo = table.axis_low(a);
+    const double hi = table.axis_high(a);
+    const double tol = table.axis_tolerance(a);
     double xc = x;
     if (x < lo - tol || x > hi + tol) {
       if (mode == OutOfRange::kRefuse) return Status::kOutOfRange;
@@ -51,22 +43,32 @@ Status interpolate(const TableView& table, const double* point, OutOfRange mode,
     ++live;
   }
 
-  const std::size_t channels = table.channel_count();
-  for (std::size_t c = 0; c < channels; ++c) out[c] = 0.0;
-  const std::size_t corners = std::size_t{1} << live;
-  for (std::size_t corner = 0; corner < corners; ++corner) {
-    double weight = 1.0;
-    std::size_t offset = base;
-    for (std::size_t k = 0; k < live; ++k) {
-      if (corner & (std::size_t{1} << k)) {
-        weight *= fraction[k];
-        offset += table.stride(live_axis[k]);
-      } else {
-        weight *= 1.0 - fraction[k];
-      }
+  // Corner weights and offsets, built one live axis at a time: after axis k the first 2^(k+1)
+  // entries hold the corners of the first k+1 axes. 2^axes multiplications in all.
+  double weight[std::size_t{1} << kMaxAxes];
+  std::size_t offset[std::size_t{1} << kMaxAxes];
+  weight[0] = 1.0;
+  offset[0] = base;
+  std::size_t corners = 1;
+  for (std::size_t k = 0; k < live; ++k) {
+    const double f = fraction[k];
+    const std::size_t step = table.stride(live_axis[k]);
+    for (std::size_t j = 0; j < corners; ++j) {
+      weight[j + corners] = weight[j] * f;
+      offset[j + corners] = offset[j] + step;
+      weight[j] *= 1.0 - f;
     }
-    if (weight == 0.0) continue;
-    for (std::size_t c = 0; c < channels; ++c) out[c] += weight * table.value(offset, c);
+    corners *= 2;
+  }
+  // Channel by channel, summing over the corners in a register: `out` might alias the table,
+  // so accumulating through it would force a reload per corner.
+  const std::uint8_t* row[std::size_t{1} << kMaxAxes];
+  for (std::size_t j = 0; j < corners; ++j) row[j] = table.value_row(offset[j]);
+  const std::size_t channels = table.channel_count();
+  for (std::size_t c = 0; c < channels; ++c) {
+    double sum = 0.0;
+    for (std::size_t j = 0; j < corners; ++j) sum += weight[j] * TableView::read_value(row[j] + 8 * c);
+    out[c] = sum;
   }
   if (clamped_axes != nullptr) *clamped_axes = clamped;
   return Status::kOk;

@@ -457,6 +457,67 @@ void save_table(const Table& table, const std::string& path) {
   }
 }
 
+Table merge_tables(const std::vector<Table>& shards, const std::vector<std::string>& names) {
+  if (shards.empty()) throw TableError("merge: no tables given");
+  const Table& first = shards.front();
+  Table out;
+  out.metadata = first.metadata;
+  out.channels = first.channels;
+  for (const TableAxis& a : first.axes) out.axes.push_back({a.name, a.unit, {}});
+  for (std::size_t k = 0; k < shards.size(); ++k) {
+    const Table& t = shards[k];
+    const std::string& who = k < names.size() ? names[k] : "table " + std::to_string(k + 1);
+    bool same = t.axes.size() == first.axes.size() && t.channels.size() == first.channels.size();
+    for (std::size_t a = 0; same && a < t.axes.size(); ++a) same = t.axes[a].name == first.axes[a].name;
+    for (std::size_t c = 0; same && c < t.channels.size(); ++c) same = t.channels[c].name == first.channels[c].name;
+    if (!same) throw TableError(who + ": its axes or channels differ from " + (names.empty() ? "the first" : names[0]) + "'s");
+    for (std::size_t a = 0; a < t.axes.size(); ++a)
+      out.axes[a].values.insert(out.axes[a].values.end(), t.axes[a].values.begin(), t.axes[a].values.end());
+  }
+  for (TableAxis& a : out.axes) {
+    std::sort(a.values.begin(), a.values.end());
+    a.values.erase(std::unique(a.values.begin(), a.values.end()), a.values.end());
+  }
+  const std::size_t channels = out.channels.size();
+  out.values.assign(out.point_count() * channels, 0.0);
+  std::vector<int> owner(out.point_count(), -1);
+  for (std::size_t k = 0; k < shards.size(); ++k) {
+    const Table& t = shards[k];
+    std::vector<std::size_t> index(t.axes.size());
+    for (std::size_t p = 0; p < t.point_count(); ++p) {
+      std::size_t flat = p;
+      for (std::size_t a = t.axes.size(); a-- > 0;) {
+        const std::size_t i = flat % t.axes[a].values.size();
+        flat /= t.axes[a].values.size();
+        const auto& v = out.axes[a].values;
+        index[a] = static_cast<std::size_t>(std::lower_bound(v.begin(), v.end(), t.axes[a].values[i]) - v.begin());
+      }
+      const std::size_t target = out.flat_index(index);
+      if (owner[target] >= 0) {
+        for (std::size_t c = 0; c < channels; ++c)
+          if (out.at(target, c) != t.at(p, c))
+            throw TableError((k < names.size() ? names[k] : "a table") + ": " + describe_point(out, index) +
+                             " is also in " + names[static_cast<std::size_t>(owner[target])] + " with other values");
+      }
+      owner[target] = static_cast<int>(k);
+      for (std::size_t c = 0; c < channels; ++c) out.at(target, c) = t.at(p, c);
+    }
+  }
+  const auto hole = std::find(owner.begin(), owner.end(), -1);
+  if (hole != owner.end()) {
+    std::size_t flat = static_cast<std::size_t>(hole - owner.begin());
+    std::vector<std::size_t> index(out.axes.size());
+    for (std::size_t a = out.axes.size(); a-- > 0;) {
+      index[a] = flat % out.axes[a].values.size();
+      flat /= out.axes[a].values.size();
+    }
+    throw TableError("merge: the shards do not cover the grid; " + describe_point(out, index) + " is missing");
+  }
+  out.set_meta("merged_from", std::to_string(shards.size()) + " tables");
+  validate_table(out, "merged table");
+  return out;
+}
+
 std::string describe_table(const Table& t) {
   std::ostringstream out;
   out << "grid: " << t.point_count() << " points x " << t.channels.size() << " channels\n";

@@ -21,12 +21,6 @@ std::uint64_t read_u64(const std::uint8_t* p) {
   return v;
 }
 
-double read_f64(const std::uint8_t* p) {
-  double v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
 bool has_nul(const std::uint8_t* p, std::size_t n) { return std::memchr(p, 0, n) != nullptr; }
 
 }  // namespace
@@ -76,7 +70,7 @@ Status TableView::open(const std::uint8_t* blob, std::size_t size) {
     const std::size_t n = read_u32(d + kNameBytes + kUnitBytes);
     if (n == 0 || n > (total - offset) / 8) return Status::kBadLayout;
     axis_size_[a] = n;
-    axis_offset_[a] = offset;
+    axis_data_[a] = blob + offset;
     offset += n * 8;
     points *= n;
     if (points > total) return Status::kBadLayout;
@@ -94,7 +88,7 @@ Status TableView::open(const std::uint8_t* blob, std::size_t size) {
   axis_count_ = axes;
   channel_count_ = channels;
   point_count_ = points;
-  values_offset_ = offset;
+  values_ = blob + offset;
   metadata_ = reinterpret_cast<const char*>(blob + descriptors);
   metadata_size_ = meta_bytes;
   while (metadata_size_ > 0 && metadata_[metadata_size_ - 1] == '\0') --metadata_size_;
@@ -113,7 +107,16 @@ Status TableView::open(const std::uint8_t* blob, std::size_t size) {
     }
   }
   for (std::size_t i = 0; i < value_count && status == Status::kOk; ++i) {
-    if (!std::isfinite(read_f64(blob + values_offset_ + i * 8))) status = Status::kNonFinite;
+    double v;
+    std::memcpy(&v, values_ + i * 8, sizeof v);
+    if (!std::isfinite(v)) status = Status::kNonFinite;
+  }
+  for (std::size_t a = 0; a < axes; ++a) {
+    axis_low_[a] = axis_value(a, 0);
+    axis_high_[a] = axis_value(a, axis_size_[a] - 1);
+    const double span = axis_high_[a] - axis_low_[a];
+    const double scale = axis_size_[a] > 1 ? span : (std::fabs(axis_low_[a]) > 1.0 ? std::fabs(axis_low_[a]) : 1.0);
+    axis_tolerance_[a] = 1e-9 * scale;
   }
   if (status != Status::kOk) *this = TableView();
   return status;
@@ -125,10 +128,6 @@ const char* TableView::axis_name(std::size_t axis) const {
 
 const char* TableView::axis_unit(std::size_t axis) const {
   return axis_name(axis) + kNameBytes;
-}
-
-double TableView::axis_value(std::size_t axis, std::size_t index) const {
-  return read_f64(blob_ + axis_offset_[axis] + index * 8);
 }
 
 const char* TableView::channel_name(std::size_t channel) const {
@@ -151,10 +150,6 @@ int TableView::find_channel(const char* name) const {
   for (std::size_t c = 0; c < channel_count_; ++c)
     if (std::strcmp(channel_name(c), name) == 0) return static_cast<int>(c);
   return -1;
-}
-
-double TableView::value(std::size_t flat_point, std::size_t channel) const {
-  return read_f64(blob_ + values_offset_ + (flat_point * channel_count_ + channel) * 8);
 }
 
 bool TableView::metadata_value(const char* key, const char** value, std::size_t* length) const {

@@ -158,3 +158,24 @@ TEST_CASE("unit_of_column reads the unit suffix") {
   CHECK(unit_of_column("fill") == "");
   CHECK(unit_of_column("specific_energy_kWh_per_t") == "kWh_per_t");
 }
+
+TEST_CASE("merge joins the shards of a sweep and names gaps and conflicts") {
+  auto part = [](std::vector<double> n, double offset) {
+    return test::make_table({160}, {70}, {75, 100}, n, [offset](double, double, double s, double r, double* Q, double* P) {
+      *Q = s * r * 1e-3 + offset;
+      *P = r * 1e-3;
+    });
+  };
+  const Table a = part({20, 30}, 0), b = part({40}, 0);
+  const Table m = merge_tables({a, b}, {"a.csv", "b.csv"});
+  CHECK(m.axes[3].values == std::vector<double>{20, 30, 40});
+  const Table whole = part({20, 30, 40}, 0);
+  CHECK(m.values == whole.values);
+  CHECK(m.meta("merged_from") == "2 tables");
+  // The same point twice with the same values is fine; with other values it is an error.
+  CHECK_NOTHROW(merge_tables({a, b, part({40}, 0)}, {"a", "b", "c"}));
+  CHECK_THROWS_WITH_AS(merge_tables({a, part({30}, 1)}, {"a", "c"}), doctest::Contains("also in a"), TableError);
+  const Table narrow = test::make_table({160}, {70}, {75}, {50}, test::linear_model);
+  CHECK_THROWS_WITH_AS(merge_tables({a, narrow}, {"a", "narrow"}),
+                       doctest::Contains("s_mm=100, n_rpm=50 is missing"), TableError);
+}

@@ -77,6 +77,12 @@ void save_table(const Table& table, const std::string& path);
 /// Reads a whole file into bytes; throws TableError naming the path.
 std::vector<std::uint8_t> read_file_bytes(const std::string& path);
 
+/// Joins tables that each hold part of one grid (the shards of a sweep) into the full grid.
+/// Axes and channels must match by name; every grid point must come from some shard, and a point
+/// given twice must carry the same values. Metadata is the first shard's. Throws TableError
+/// naming the shard and the point.
+Table merge_tables(const std::vector<Table>& shards, const std::vector<std::string>& names);
+
 /// Human-readable summary: axes with ranges, channels with ranges, metadata and effects.
 std::string describe_table(const Table& table);
 /// A C99 header holding the .augtab bytes as a const array named `symbol` (and `symbol`_len),

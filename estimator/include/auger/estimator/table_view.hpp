@@ -18,6 +18,7 @@
 ///   ..  values (f64), row-major over the axes in order, channels innermost
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "auger/estimator/limits.hpp"
 #include "auger/status.hpp"
@@ -47,7 +48,9 @@ class TableView {
   const char* axis_name(std::size_t axis) const;
   const char* axis_unit(std::size_t axis) const;
   std::size_t axis_size(std::size_t axis) const { return axis_size_[axis]; }
-  double axis_value(std::size_t axis, std::size_t index) const;
+  double axis_value(std::size_t axis, std::size_t index) const {
+    return read_f64(axis_data_[axis] + index * 8);
+  }
   const char* channel_name(std::size_t channel) const;
   const char* channel_unit(std::size_t channel) const;
 
@@ -55,14 +58,28 @@ class TableView {
   int find_axis(const char* name) const;
   int find_channel(const char* name) const;
 
-  /// Value of a channel at a grid point given by its flat (row-major) index.
-  double value(std::size_t flat_point, std::size_t channel) const;
+  /// Value of a channel at a grid point given by its flat (row-major) index. Inline: the
+  /// interpolation reads 2^axes of these per query.
+  double value(std::size_t flat_point, std::size_t channel) const {
+    return read_f64(values_ + (flat_point * channel_count_ + channel) * 8);
+  }
 
   /// Metadata text ("key: value" lines) and the value of one key, without copying.
   const char* metadata() const { return metadata_; }
   std::size_t metadata_size() const { return metadata_size_; }
   /// Finds the first line "key: value"; sets *value/*length to the value (trimmed).
   bool metadata_value(const char* key, const char** value, std::size_t* length) const;
+
+  /// The channel values of one grid point, channel after channel (f64, maybe unaligned).
+  const std::uint8_t* value_row(std::size_t flat_point) const {
+    return values_ + flat_point * channel_count_ * 8;
+  }
+  /// Lowest and highest value of an axis, and how far outside them a coordinate still counts as
+  /// on the grid (1e-9 of the span, so that values read back from text land inside).
+  double axis_low(std::size_t axis) const { return axis_low_[axis]; }
+  double axis_high(std::size_t axis) const { return axis_high_[axis]; }
+  double axis_tolerance(std::size_t axis) const { return axis_tolerance_[axis]; }
+  static double read_value(const std::uint8_t* p) { return read_f64(p); }
 
   /// Row-major stride of an axis, in points.
   std::size_t stride(std::size_t axis) const { return stride_[axis]; }
@@ -71,15 +88,26 @@ class TableView {
   std::size_t blob_size() const { return blob_size_; }
 
  private:
+  // The blob need not be 8-byte aligned: memcpy is the portable unaligned load, and compiles
+  // to a plain load where the target allows it.
+  static double read_f64(const std::uint8_t* p) {
+    double v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+
   const std::uint8_t* blob_ = nullptr;
+  const std::uint8_t* axis_data_[kMaxAxes] = {};
+  const std::uint8_t* values_ = nullptr;
   std::size_t blob_size_ = 0;
   std::size_t axis_count_ = 0;
   std::size_t channel_count_ = 0;
   std::size_t point_count_ = 0;
   std::size_t axis_size_[kMaxAxes] = {};
-  std::size_t axis_offset_[kMaxAxes] = {};  // byte offset of each axis' points
   std::size_t stride_[kMaxAxes] = {};
-  std::size_t values_offset_ = 0;
+  double axis_low_[kMaxAxes] = {};
+  double axis_high_[kMaxAxes] = {};
+  double axis_tolerance_[kMaxAxes] = {};
   const char* metadata_ = nullptr;
   std::size_t metadata_size_ = 0;
 };
