@@ -1,4 +1,5 @@
-# The two thin mains. `auger` needs the logger and diagnosis targets; `auger-dem` the DEM engine.
+# The two thin mains. `auger` gains the logger and diagnosis commands when those targets are
+# built (AUGER_BUILD_LOGGER); `auger-dem` needs the DEM engine.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
@@ -8,16 +9,20 @@ add_executable(auger
   cmd_predict.cpp
   cmd_theory.cpp
   cmd_suggest.cpp
-  cmd_logger.cpp
-  cmd_diagnose.cpp
+  cli_util.cpp
   cmd_demo.cpp
 )
 target_link_libraries(auger PRIVATE auger::estimator CLI11::CLI11 nlohmann_json::nlohmann_json)
-foreach(lib auger_logger auger_diagnosis)
-  if(TARGET ${lib})
-    target_link_libraries(auger PRIVATE ${lib})
-  endif()
-endforeach()
+if(TARGET auger_logger)
+  target_sources(auger PRIVATE cmd_logger.cpp)
+  target_link_libraries(auger PRIVATE auger_logger)
+  target_compile_definitions(auger PRIVATE AUGER_HAVE_LOGGER)
+endif()
+if(TARGET auger_diagnosis)
+  target_sources(auger PRIVATE cmd_diagnose.cpp)
+  target_link_libraries(auger PRIVATE auger_diagnosis)
+  target_compile_definitions(auger PRIVATE AUGER_HAVE_DIAGNOSIS)
+endif()
 auger_set_warnings(auger)
 install(TARGETS auger RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

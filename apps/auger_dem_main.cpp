@@ -1,2 +1,102 @@
-// auger-dem: placeholder until the DEM engine lands.
-int main() { return 1; }
+// auger-dem: the workstation DEM simulator. Parses, calls auger::dem, prints.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "auger/dem/ref160.hpp"
+#include "auger/dem/scenario.hpp"
+#include "auger/units.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"auger-dem: DEM simulation of screw conveyors"};
+  app.require_subcommand(1);
+
+  auto* bench = app.add_subcommand("bench", "REF-160 speed: particle-steps per second on 1 and 2 threads");
+  std::string bench_case;
+  std::uint64_t bench_steps = 2000;
+  std::uint64_t bench_warmup = 300;
+  std::vector<int> bench_threads{1, 2};
+  int bench_repeats = 3;
+  bool bench_json = false;
+  bench->add_option("--case-dir", bench_case, "REF-160 folder (default: <source root>/../shared/cases/REF-160)");
+  bench->add_option("--steps", bench_steps, "timed steps per run")->check(CLI::PositiveNumber);
+  bench->add_option("--warmup", bench_warmup, "steps before timing");
+  bench->add_option("--threads", bench_threads, "thread counts, e.g. 1,2")->delimiter(',');
+  bench->add_option("--repeats", bench_repeats, "runs per thread count (median reported)")->check(CLI::PositiveNumber);
+  bench->add_flag("--json", bench_json, "print JSON");
+
+  auto* run = app.add_subcommand("run", "run a TOML scenario");
+  std::string scenario_path, csv_override, run_case;
+  double measure_override = -1.0, warmup_override = -1.0, rpm_override = -1.0;
+  int run_threads = -1;
+  run->add_option("scenario", scenario_path, "scenario .toml")->required();
+  run->add_option("--csv", csv_override, "time-series CSV (overrides [output] csv)");
+  run->add_option("--case-dir", run_case, "REF-160 folder (overrides [case] case_dir)");
+  run->add_option("--measure-s", measure_override, "measurement time, s");
+  run->add_option("--warmup-s", warmup_override, "warm-up time, s");
+  run->add_option("--speed-rpm", rpm_override, "screw speed, rpm");
+  run->add_option("--threads", run_threads, "OpenMP threads");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*bench) {
+      auger::dem::BenchOptions o;
+      o.case_dir = bench_case;
+      o.steps = bench_steps;
+      o.warmup_steps = bench_warmup;
+      o.threads = bench_threads;
+      o.repeats = bench_repeats;
+      std::ostringstream quiet;
+      const auto results = auger::dem::run_bench(o, bench_json ? static_cast<std::ostream&>(quiet) : std::cerr);
+      if (bench_json) {
+        std::cout << "[";
+        for (std::size_t i = 0; i < results.size(); ++i) {
+          const auto& r = results[i];
+          std::cout << (i ? ",\n " : "") << "{\"particles\": " << r.particles << ", \"steps\": " << r.steps
+                    << ", \"threads\": " << r.threads << ", \"particle_steps_per_s\": " << r.particle_steps_per_s
+                    << ", \"bytes_per_particle\": " << r.bytes_per_particle << "}";
+        }
+        std::cout << "]\n";
+      } else {
+        for (const auto& r : results)
+          std::printf("threads %d: %.3f M particle-steps/s (median of %zu), %zu particles, %llu steps, %.0f bytes/particle\n",
+                      r.threads, r.particle_steps_per_s / 1e6, r.runs.size(), r.particles,
+                      static_cast<unsigned long long>(r.steps), r.bytes_per_particle);
+        if (results.size() >= 2)
+          std::printf("speed-up %d -> %d threads: %.2fx\n", results[0].threads, results[1].threads,
+                      results[1].particle_steps_per_s / results[0].particle_steps_per_s);
+      }
+    } else if (*run) {
+      auger::dem::Scenario sc = auger::dem::load_scenario(scenario_path);
+      if (!csv_override.empty()) sc.csv = csv_override;
+      if (!run_case.empty()) sc.case_dir = run_case;
+      if (measure_override > 0) sc.measure_s = measure_override;
+      if (warmup_override >= 0) sc.warmup_s = warmup_override;
+      if (rpm_override >= 0) sc.speed_rpm = rpm_override;
+      if (run_threads >= 0) sc.threads = run_threads;
+      const auto s = auger::dem::run_scenario(sc, std::cerr);
+      std::printf("particles %zu, steps %llu, simulated %.3f s, wall %.1f s, %.3f M particle-steps/s\n", s.particles,
+                  static_cast<unsigned long long>(s.steps), s.simulated_s, s.wall_s, s.particle_steps_per_s / 1e6);
+      std::printf("Q = %.4f +- %.4f t/h (mean +- standard error, %zu batch means)\n",
+                  auger::kg_s_to_tph(s.flow_kg_s.mean), auger::kg_s_to_tph(s.flow_kg_s.stderr_), s.flow_kg_s.batches);
+      std::printf("torque = %.4f N m (sd %.4f, se %.4f; rolling resistance part %.4f N m, counted)\n",
+                  s.torque_N_m.mean, s.torque_N_m.stddev, s.torque_N_m.stderr_, s.rolling_torque_N_m);
+      std::printf("power = %.3f W for the section (se %.3f), %.4f kW scaled to L = 4.0 m\n", s.power_W.mean,
+                  s.power_W.stderr_, auger::W_to_kW(s.power_scaled_W));
+      if (!sc.csv.empty()) std::printf("time series: %s\n", sc.csv.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "auger-dem: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

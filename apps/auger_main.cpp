@@ -13,8 +13,12 @@ int main(int argc, char** argv) {
   auger::cli::register_predict_commands(app);
   auger::cli::register_theory_commands(app);
   auger::cli::register_suggest_commands(app);
+#ifdef AUGER_HAVE_LOGGER
   auger::cli::register_logger_commands(app);
+#endif
+#ifdef AUGER_HAVE_DIAGNOSIS
   auger::cli::register_diagnose_commands(app);
+#endif
   auger::cli::register_demo_commands(app);
   try {
     app.parse(argc, argv);

@@ -1,6 +1,243 @@
-// Placeholder registration: this command group is being built.
+// auger diagnose: what the model gets wrong, the named cause, the extended model and its gain.
+// auger make-measured: hidden-effect records for tests and demonstrations.
+// auger diagnose-bench: a day of plant data at 10 Hz, generated and diagnosed, timed.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "auger/diagnosis/diagnose.hpp"
+#include "auger/diagnosis/generator.hpp"
+#include "auger/diagnosis/report.hpp"
+#include "auger/estimator/theory.hpp"
+#include "auger/estimator/theory_table.hpp"
 #include "commands.hpp"
 
 namespace auger::cli {
-void register_diagnose_commands(CLI::App&) {}
+namespace {
+
+void parse_geometry(const std::string& text, double* D, double* d, double* s) {
+  if (text.empty()) return;
+  double v[3];
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail) != 3 || !(v[0] > 0.0) ||
+      !(v[1] >= 0.0) || !(v[2] > 0.0))
+    throw std::invalid_argument("--geometry: '" + text + "' is not D,d,s in mm (e.g. 160,60,160)");
+  *D = v[0];
+  *d = v[1];
+  *s = v[2];
+}
+
+struct TheoryOptions {
+  std::string method;
+  double psi = 0.25, c0 = 4.0, k_n = 1.0, lambda = 4.0, K = 0.3, Fm = 1.4;
+  double L_m = 4.0, rho_kg_m3 = 1050.0;
+};
+
+TheoryParams theory_params(const TheoryOptions& o) {
+  TheoryParams p;
+  if (!theory_method_from_name(o.method.c_str(), &p.method))
+    throw std::invalid_argument("--theory: '" + o.method + "' is not basic, iso7119 or cema");
+  p.psi = p.psi_iso = o.psi;
+  p.c0 = o.c0;
+  p.k_n = o.k_n;
+  p.lambda = o.lambda;
+  p.K = o.K;
+  p.Fm = o.Fm;
+  p.length_m = o.L_m;
+  p.bulk_density_kg_m3 = o.rho_kg_m3;
+  return p;
+}
+
+std::string default_extended(const std::string& json) {
+  const std::size_t dot = json.rfind('.');
+  const std::size_t slash = json.rfind('/');
+  const std::string stem = dot != std::string::npos && (slash == std::string::npos || dot > slash) ? json.substr(0, dot) : json;
+  return stem + ".extended.augtab";
+}
+
+void print_diagnosis(const diagnosis::Diagnosis& dg) {
+  std::printf("cause: %s\n%s\n", dg.cause.c_str(), dg.evidence.c_str());
+  for (const auto& e : dg.effects) {
+    std::printf("  %s:", e.name.c_str());
+    for (const auto& p : e.params) std::printf(" %s=%.4g [%.4g, %.4g]", p.name.c_str(), p.value, p.lo, p.hi);
+    std::printf("\n");
+  }
+  std::printf("fit      Q rmse %.4g -> %.4g t/h, P rmse %.4g -> %.4g kW\n", dg.fit.Q_before_tph, dg.fit.Q_after_tph,
+              dg.fit.P_before_kW, dg.fit.P_after_kW);
+  std::printf("hold-out Q rmse %.4g -> %.4g t/h, P rmse %.4g -> %.4g kW (last %.0f %% in time, never fitted)\n",
+              dg.holdout.Q_before_tph, dg.holdout.Q_after_tph, dg.holdout.P_before_kW, dg.holdout.P_after_kW,
+              100.0 * dg.holdout_fraction);
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error(path + ": cannot write");
+  out << text;
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+struct DiagnoseCli {
+  std::string table, measured, geometry, json, report, extended;
+  TheoryOptions theory;
+  diagnosis::DiagnoseOptions options;
+};
+
+void run_diagnose(const DiagnoseCli& c) {
+  if (c.table.empty() == c.theory.method.empty())
+    throw std::invalid_argument("give the model as one of --table FILE or --theory METHOD");
+  diagnosis::DiagnoseOptions o = c.options;
+  parse_geometry(c.geometry, &o.D_mm, &o.d_mm, &o.s_mm);
+  const diagnosis::MeasuredRecord rec = diagnosis::load_measured(c.measured);
+  Table model;
+  std::string model_name = c.table;
+  if (!c.table.empty()) {
+    model = load_table(c.table);
+  } else {
+    double D = 0.0, d = 0.0, s = 0.0;
+    diagnosis::resolve_geometry(rec, o, &D, &d, &s);
+    double n_max = 0.0;
+    for (double n : rec.n_rpm) n_max = std::max(n_max, n);
+    const TheoryParams p = theory_params(c.theory);
+    model = diagnosis::make_theory_model(p, D, d, s, std::ceil(n_max * 1.05 + 1.0));
+    model_name = theory_source(p);
+  }
+  diagnosis::Diagnosis dg = diagnosis::diagnose(model, rec, o);
+  dg.extended_model = c.extended.empty() ? default_extended(c.json) : c.extended;
+  save_table(diagnosis::extended_model(model, dg), dg.extended_model);
+  write_file(c.json, diagnosis::diagnosis_json(dg));
+  print_diagnosis(dg);
+  std::printf("extended model: %s\njson: %s\n", dg.extended_model.c_str(), c.json.c_str());
+  if (!c.report.empty()) {
+    diagnosis::ReportInfo info;
+    info.model_name = model_name;
+    info.measured_name = c.measured;
+    const bool plots = diagnosis::write_report(c.report, model, rec, o, dg, info);
+    std::printf("report: %s/report.md%s\n", c.report.c_str(), plots ? "" : " (gnuplot failed: no plots)");
+  }
+}
+
+struct MakeCli {
+  std::string table, out, geometry;
+  std::vector<std::string> effects, shapes;
+  diagnosis::GeneratorConfig config;
+};
+
+diagnosis::MeasuredRecord run_generator(const MakeCli& c, Table* model_out) {
+  const Table model = load_table(c.table);
+  diagnosis::GeneratorConfig g = c.config;
+  parse_geometry(c.geometry, &g.D_mm, &g.d_mm, &g.s_mm);
+  if (g.D_mm <= 0.0) {  // a table of one screw: take its geometry
+    const int a[3] = {model.find_axis("D_mm"), model.find_axis("d_mm"), model.find_axis("s_mm")};
+    double* dst[3] = {&g.D_mm, &g.d_mm, &g.s_mm};
+    for (int k = 0; k < 3; ++k) {
+      if (a[k] < 0 || model.axes[static_cast<std::size_t>(a[k])].values.size() != 1)
+        throw std::invalid_argument("--geometry D,d,s is needed: the table holds more than one screw");
+      *dst[k] = model.axes[static_cast<std::size_t>(a[k])].values[0];
+    }
+  }
+  for (const std::string& e : c.effects) {
+    Effect effect;
+    if (parse_effect(e.data(), e.size(), &effect) != Status::kOk || g.effects.add(effect) != Status::kOk)
+      throw std::invalid_argument("--effect '" + e + "': not 'name p=v ...' with every parameter of a catalogue effect");
+  }
+  for (const std::string& s : c.shapes) g.shapes.push_back(diagnosis::parse_shape(s));
+  const diagnosis::SpeedCurve curve = diagnosis::SpeedCurve::from_table(model, g.D_mm, g.d_mm, g.s_mm);
+  if (model_out != nullptr) *model_out = model;
+  return diagnosis::generate_measured(curve, g);
+}
+
+void add_generator_options(CLI::App* cmd, MakeCli& c) {
+  cmd->add_option("--table", c.table, "model table (.csv or .augtab) that the plant follows")->required();
+  cmd->add_option("--geometry", c.geometry, "D,d,s in mm (needed when the table holds several screws)");
+  cmd->add_option("--effect", c.effects, "hidden effect in the catalogue's form, e.g. \"inlet_limit n_c_rpm=52 beta=0.3\"");
+  cmd->add_option("--shape", c.shapes,
+                  "hidden effect of another shape: \"smooth_knee n_c_rpm= beta= width_rpm=\", "
+                  "\"curved_wear w_per_kh= exponent=\", \"ramp_change t0_s= m= ramp_s=\"");
+  cmd->add_option("--seed", c.config.seed, "random seed")->capture_default_str();
+  cmd->add_option("--sessions", c.config.sessions, "runs over the conveyor's life")->capture_default_str();
+  cmd->add_option("--session-s", c.config.session_s, "length of one run, s")->capture_default_str();
+  cmd->add_option("--gap-s", c.config.gap_s, "time between runs, s")->capture_default_str();
+  cmd->add_option("--rate-hz", c.config.rate_hz, "sampling rate")->capture_default_str();
+  cmd->add_option("--hours-start", c.config.hours_start, "operating hours at the start")->capture_default_str();
+  cmd->add_option("--hours-span", c.config.hours_span, "operating hours from the first run to the last")->capture_default_str();
+  cmd->add_option("--n-min-rpm", c.config.n_min_rpm, "lowest speed step (0: a quarter of the top speed)");
+  cmd->add_option("--n-max-rpm", c.config.n_max_rpm, "highest speed step (0: the table's top speed)");
+  cmd->add_option("--noise-q", c.config.noise_Q, "weigher noise, relative")->capture_default_str();
+  cmd->add_option("--noise-p", c.config.noise_P, "power meter noise, relative")->capture_default_str();
+  cmd->add_option("--drift", c.config.drift, "bulk-density drift, relative")->capture_default_str();
+  cmd->add_option("--drift-time-s", c.config.drift_time_s, "drift correlation time, s")->capture_default_str();
+}
+
+void add_selection_options(CLI::App* cmd, diagnosis::DiagnoseOptions& o) {
+  cmd->add_option("--holdout", o.holdout_fraction, "last fraction of the record in time kept out of the fit")->capture_default_str();
+  cmd->add_option("--max-effects", o.selection.max_effects, "effects named at most")->capture_default_str();
+  cmd->add_option("--min-effect", o.selection.min_effect, "smallest RMS relative change worth naming")->capture_default_str();
+  cmd->add_option("--penalty", o.selection.penalty_per_param, "held-out score penalty per parameter")->capture_default_str();
+  cmd->add_option("--folds", o.selection.folds, "held-out blocks of the fit part")->capture_default_str();
+  cmd->add_option("--max-fit-samples", o.max_fit_samples, "longer fit parts are thinned")->capture_default_str();
+}
+
+}  // namespace
+
+void register_diagnose_commands(CLI::App& app) {
+  static DiagnoseCli dc;
+  CLI::App* diag = app.add_subcommand("diagnose", "Name what the model gets wrong, fit it, write the extended model");
+  diag->add_option("--table", dc.table, "the model: a table (.csv or .augtab) of any origin");
+  diag->add_option("--theory", dc.theory.method, "the model: a theoretical method (basic, iso7119, cema)");
+  diag->add_option("--psi", dc.theory.psi, "theory: filling rate")->capture_default_str();
+  diag->add_option("--c0", dc.theory.c0, "theory (basic): progress resistance")->capture_default_str();
+  diag->add_option("--kn", dc.theory.k_n, "theory: inclination coefficient")->capture_default_str();
+  diag->add_option("--lambda", dc.theory.lambda, "theory (ISO 7119): progress resistance")->capture_default_str();
+  diag->add_option("--K", dc.theory.K, "theory (CEMA): trough loading")->capture_default_str();
+  diag->add_option("--Fm", dc.theory.Fm, "theory (CEMA): material factor")->capture_default_str();
+  diag->add_option("--L", dc.theory.L_m, "theory: conveyor length, m")->capture_default_str();
+  diag->add_option("--rho", dc.theory.rho_kg_m3, "theory: bulk density, kg/m3")->capture_default_str();
+  diag->add_option("--measured", dc.measured, "measured record: CSV (DESIGN.md) or the logger's SQLite database")->required();
+  diag->add_option("--geometry", dc.geometry, "D,d,s in mm when the record has no geometry");
+  diag->add_option("--json", dc.json, "result (DESIGN.md JSON)")->required();
+  diag->add_option("--report", dc.report, "folder for the Markdown report with plots");
+  diag->add_option("--extended", dc.extended, "extended model to write (.augtab, or .csv); default next to the JSON");
+  add_selection_options(diag, dc.options);
+  diag->callback([] { run_diagnose(dc); });
+
+  static MakeCli mc;
+  CLI::App* make = app.add_subcommand("make-measured", "Make a measured record from a table plus hidden effects");
+  add_generator_options(make, mc);
+  make->add_option("--out", mc.out, "measured-data CSV to write")->required();
+  make->callback([] {
+    const diagnosis::MeasuredRecord r = run_generator(mc, nullptr);
+    diagnosis::save_measured_csv(r, mc.out);
+    std::printf("%s: %zu samples over %.1f h (%.0f operating hours)\n", mc.out.c_str(), r.size(),
+                (r.t_s.back() - r.t_s.front()) / 3600.0, r.hours.back() - r.hours.front());
+  });
+
+  static MakeCli bc;
+  static diagnosis::DiagnoseOptions bo;
+  bc.config.sessions = 1;
+  bc.config.session_s = 86400.0;
+  bc.config.rate_hz = 10.0;
+  bc.config.hours_span = 0.0;
+  CLI::App* bench = app.add_subcommand("diagnose-bench",
+                                       "Benchmark: generate a record (default a day at 10 Hz) and time its diagnosis");
+  add_generator_options(bench, bc);
+  add_selection_options(bench, bo);
+  bench->callback([] {
+    Table model;
+    const auto t0 = std::chrono::steady_clock::now();
+    const diagnosis::MeasuredRecord r = run_generator(bc, &model);
+    const auto t1 = std::chrono::steady_clock::now();
+    const diagnosis::Diagnosis dg = diagnosis::diagnose(model, r, bo);
+    const auto t2 = std::chrono::steady_clock::now();
+    print_diagnosis(dg);
+    std::printf("samples: %zu (fit part thinned to every %zu.)\ngenerate: %.2f s\ndiagnose: %.2f s\n", r.size(),
+                dg.stride, std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count());
+  });
+}
+
 }  // namespace auger::cli

@@ -53,6 +53,20 @@ void register_table_commands(CLI::App& app) {
               << " channels)\n";
   });
 
+  auto* merge = table->add_subcommand("merge", "Join the shards of a sweep into one table");
+  static std::vector<std::string> shard_paths;
+  static std::string merged_path;
+  merge->add_option("SHARDS", shard_paths, "tables that each hold part of the grid")->required();
+  merge->add_option("-o,--output", merged_path, "merged table (.augtab or .csv)")->required();
+  merge->callback([] {
+    std::vector<Table> shards;
+    for (const std::string& p : shard_paths) shards.push_back(load_table(p));
+    const Table merged = merge_tables(shards, shard_paths);
+    save_table(merged, merged_path);
+    std::cout << "wrote " << merged_path << ": " << merged.point_count() << " points from "
+              << shards.size() << " tables\n";
+  });
+
   auto* header = table->add_subcommand("header", "Write a table as a C header (const array) for firmware");
   static std::string header_in, header_out, symbol;
   header->add_option("FILE", header_in, "input table")->required();

@@ -40,6 +40,14 @@ std::string terminal(const std::string& png_path, int width, int height) {
          "set output " + quoted(png_path) + "\n";
 }
 
+// Fails early, with the path, when the PNG cannot be written at all.
+void check_writable(const std::string& path, const std::string& what) {
+  std::ofstream probe(path, std::ios::binary | std::ios::trunc);
+  if (!probe) throw std::runtime_error(what + ": cannot write " + path);
+  probe.close();
+  std::remove(path.c_str());  // so that a PNG left from before cannot pass the check after
+}
+
 void check_png(const std::string& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
   char sig[8] = {};
@@ -54,7 +62,9 @@ bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&
 void run_gnuplot(const std::string& script, const std::string& what) {
   if (!gnuplot_available())
     throw std::runtime_error(what + ": gnuplot is not installed (Debian package gnuplot-nox)");
-  std::FILE* pipe = popen("gnuplot", "w");
+  // gnuplot writes the PNG to its standard output when it cannot open the file: keep that off
+  // the user's terminal; its messages on standard error stay.
+  std::FILE* pipe = popen("gnuplot >/dev/null", "w");
   if (pipe == nullptr) throw std::runtime_error(what + ": cannot start gnuplot");
   const std::size_t written = std::fwrite(script.data(), 1, script.size(), pipe);
   const int status = pclose(pipe);
@@ -89,7 +99,7 @@ void plot_speed_curves(const std::vector<SpeedCurve>& curves, const std::string&
     gp << "\n";
   }
   gp << "unset multiplot\nset output\n";
-  std::remove(png_path.c_str());  // so that a PNG left from before cannot pass the check
+  check_writable(png_path, "plot " + png_path);
   run_gnuplot(gp.str(), "plot " + png_path);
   check_png(png_path, "plot " + png_path);
 }
@@ -165,7 +175,7 @@ void plot_pareto(const ParetoResult& result, const std::string& png_path, const 
      << "$LEAST using 1:2 with points pt 5 ps 1.8 lc rgb '#2ca02c' title "
      << quoted("least kWh/t: " + label(least)) << "\n"
      << "set output\n";
-  std::remove(png_path.c_str());  // so that a PNG left from before cannot pass the check
+  check_writable(png_path, "plot " + png_path);
   run_gnuplot(gp.str(), "plot " + png_path);
   check_png(png_path, "plot " + png_path);
 }

@@ -1,0 +1,99 @@
+#include "cli_util.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+namespace auger::cli {
+namespace {
+
+constexpr std::size_t kMaxValues = 100000;
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+double number(const std::string& field, const std::string& text) {
+  const std::string f = trim(field);
+  double v = 0.0;
+  const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
+  if (f.empty() || r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(v))
+    throw std::invalid_argument("'" + text + "': '" + f + "' is not a number");
+  return v;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= s.size(); ++i) {
+    if (i == s.size() || s[i] == sep) {
+      out.push_back(s.substr(start, i - start));
+      start = i + 1;
+    }
+  }
+  return out;
+}
+
+void append_item(const std::string& item, const std::string& text, std::vector<double>& out) {
+  const std::vector<std::string> parts = split(item, ':');
+  if (parts.size() == 1) {
+    out.push_back(number(parts[0], text));
+  } else if (parts.size() == 2) {
+    out.push_back(number(parts[0], text));
+    out.push_back(number(parts[1], text));
+  } else if (parts.size() == 3) {
+    const double start = number(parts[0], text);
+    const double stop = number(parts[1], text);
+    const double step = number(parts[2], text);
+    if (step == 0.0) throw std::invalid_argument("'" + text + "': the step is zero");
+    if ((stop - start) * step < 0.0)
+      throw std::invalid_argument("'" + text + "': the step walks away from the stop value");
+    const double count = std::floor((stop - start) / step + 1e-9);
+    if (count + 1.0 + static_cast<double>(out.size()) > static_cast<double>(kMaxValues))
+      throw std::invalid_argument("'" + text + "': more than " + std::to_string(kMaxValues) + " values");
+    const auto n = static_cast<std::size_t>(count);
+    for (std::size_t i = 0; i <= n; ++i) {
+      double v = start + step * static_cast<double>(i);
+      if (i == n && std::fabs(v - stop) <= 1e-9 * std::fabs(step)) v = stop;  // exact end
+      out.push_back(v);
+    }
+  } else {
+    throw std::invalid_argument("'" + text + "': expected a value, start:stop or start:stop:step");
+  }
+}
+
+}  // namespace
+
+std::vector<double> parse_range(const std::string& text) {
+  if (trim(text).empty()) throw std::invalid_argument("empty value list");
+  std::vector<double> out;
+  for (const std::string& item : split(text, ',')) append_item(item, text, out);
+  return out;
+}
+
+std::vector<double> parse_range(const std::string& text, const std::string& option) {
+  try {
+    return parse_range(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(option + ": " + e.what());
+  }
+}
+
+double parse_number(const std::string& text, const std::string& what) {
+  try {
+    return number(text, text);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument(what + ": '" + trim(text) + "' is not a number");
+  }
+}
+
+std::string format_value(double value) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace auger::cli

@@ -1,0 +1,27 @@
+#pragma once
+// Small helpers shared by the `auger` commands.
+#include <string>
+#include <vector>
+
+namespace auger::cli {
+
+/// Parses a value list for options such as --n:
+///   "40"           -> {40}
+///   "20:70:10"     -> {20, 30, 40, 50, 60, 70}   start:stop:step, stop included when the
+///                     steps land on it (within 1e-9 of a step); a negative step counts down
+///   "150:200"      -> {150, 200}                 the two ends of a range (for --D-range)
+///   "150,200,250"  -> {150, 200, 250}            a list; each item may itself be a range
+/// Throws std::invalid_argument naming the text and what is wrong (not a number, a zero step,
+/// a step that walks away from stop, more than 100000 values).
+std::vector<double> parse_range(const std::string& text);
+
+/// parse_range() with the option's name in front of the error message ("--n: '20:x': ...").
+std::vector<double> parse_range(const std::string& text, const std::string& option);
+
+/// One finite number; throws std::invalid_argument "<what>: '<text>' is not a number".
+double parse_number(const std::string& text, const std::string& what);
+
+/// The shortest text that reads back as exactly `value` ("160", "0.359", "1e-05").
+std::string format_value(double value);
+
+}  // namespace auger::cli
