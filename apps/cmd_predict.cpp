@@ -62,7 +62,7 @@ void run_predict(const PredictOptions& o) {
     }
   }
 
-  nlohmann::json rows = nlohmann::json::array();
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   if (!o.json) {
     std::cout << std::setw(8) << "D_mm" << std::setw(8) << "d_mm" << std::setw(8) << "s_mm" << std::setw(9)
               << "n_rpm" << std::setw(11) << "Q_tph" << std::setw(11) << "P_kW";
@@ -80,7 +80,7 @@ void run_predict(const PredictOptions& o) {
                                format_value(o.s_mm) + " mm, n=" + format_value(n) + " rpm is outside the grid of " +
                                o.table + " (use --clamp to clamp to its edge; see `auger table info`)");
     if (ps != Status::kOk) throw std::runtime_error(status_message(ps));
-    nlohmann::json row = {{"D_mm", o.D_mm}, {"d_mm", o.d_mm}, {"s_mm", o.s_mm}, {"n_rpm", n},
+    nlohmann::ordered_json row = {{"D_mm", o.D_mm}, {"d_mm", o.d_mm}, {"s_mm", o.s_mm}, {"n_rpm", n},
                           {"Q_tph", kg_s_to_tph(p.flow_kg_s)}, {"P_kW", W_to_kW(p.power_W)}};
     for (std::size_t c = 0; c < view.channel_count(); ++c)
       if (static_cast<int>(c) != est.flow_channel() && static_cast<int>(c) != est.power_channel())

@@ -22,7 +22,10 @@ function(auger_add_test name)
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
 endfunction()
 
-foreach(part unit/estimator unit/theory firmware unit/dem validation unit/logger fuzz unit/diagnosis regression)
+# Cross builds (scripts/firmware-check.sh) take only the folders they can build: -DAUGER_TEST_PARTS=firmware.
+set(AUGER_TEST_PARTS "unit/estimator;cli;unit/theory;firmware;unit/dem;validation;unit/logger;fuzz;unit/diagnosis;regression"
+    CACHE STRING "test folders to add, when they have a CMakeLists.txt")
+foreach(part IN LISTS AUGER_TEST_PARTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

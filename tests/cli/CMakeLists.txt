@@ -1,0 +1,46 @@
+# The `auger` commands end to end: each runs the real program on a small table written by the
+# test itself and checks what it prints (or that it fails, and why).
+if(NOT TARGET auger)
+  return()
+endif()
+
+set(cli_dir ${CMAKE_CURRENT_BINARY_DIR})
+file(WRITE ${cli_dir}/speed.csv
+  "# L_m: 4\n"
+  "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n"
+  "160,70,75,20,2,0.1\n"
+  "160,70,75,70,7,0.35\n")
+file(WRITE ${cli_dir}/gap.csv
+  "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n"
+  "150,60,100,20,1,0.1\n150,60,100,50,2,0.2\n200,60,100,20,3,0.3\n")
+
+function(auger_cli_test name)
+  cmake_parse_arguments(T "WILL_FAIL" "PASS;FAIL" "ARGS" ${ARGN})
+  add_test(NAME cli_${name} COMMAND auger ${T_ARGS} WORKING_DIRECTORY ${cli_dir})
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli)
+  if(T_PASS)
+    set_tests_properties(cli_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${T_PASS}")
+  endif()
+  if(T_FAIL)
+    set_tests_properties(cli_${name} PROPERTIES FAIL_REGULAR_EXPRESSION "${T_FAIL}")
+  endif()
+  if(T_WILL_FAIL)
+    set_tests_properties(cli_${name} PROPERTIES WILL_FAIL TRUE)
+  endif()
+endfunction()
+
+# 45 rpm lies halfway: Q = 4.5 t/h, P = 0.225 kW.
+auger_cli_test(predict_json ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 45 --json
+               PASS "\"Q_tph\": 4\\.5,[^}]*\"P_kW\": 0\\.22(5|49999)")
+auger_cli_test(predict_range ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 20:70:25
+               PASS "70.0 +7.0000 +0.3500")
+auger_cli_test(predict_outside ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 80 WILL_FAIL)
+auger_cli_test(predict_outside_says_why ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 80
+               PASS "outside the grid.*--clamp")
+auger_cli_test(predict_clamp ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 80 --clamp
+               PASS "7.0000 +0.3500 +\\(clamped\\)")
+auger_cli_test(table_gap ARGS table info gap.csv PASS "missing D_mm=200, d_mm=60, s_mm=100, n_rpm=50")
+add_test(NAME cli_table_roundtrip
+         COMMAND ${CMAKE_COMMAND} -DAUGER=$<TARGET_FILE:auger> -DDIR=${cli_dir}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/table_roundtrip.cmake)
+set_tests_properties(cli_table_roundtrip PROPERTIES LABELS cli)
