@@ -59,12 +59,10 @@ void register_table_commands(CLI::App& app) {
   merge->add_option("SHARDS", shard_paths, "tables that each hold part of the grid")->required();
   merge->add_option("-o,--output", merged_path, "merged table (.augtab or .csv)")->required();
   merge->callback([] {
-    std::vector<Table> shards;
-    for (const std::string& p : shard_paths) shards.push_back(load_table(p));
-    const Table merged = merge_tables(shards, shard_paths);
+    const Table merged = merge_table_files(shard_paths);
     save_table(merged, merged_path);
     std::cout << "wrote " << merged_path << ": " << merged.point_count() << " points from "
-              << shards.size() << " tables\n";
+              << shard_paths.size() << " tables\n";
   });
 
   auto* header = table->add_subcommand("header", "Write a table as a C header (const array) for firmware");

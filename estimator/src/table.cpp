@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 namespace auger {
@@ -171,16 +170,31 @@ void validate_table(const Table& t, const std::string& source) {
   }
 }
 
-Table parse_table_csv(std::string_view text, const std::string& source) {
-  Table t;
-  std::vector<std::string> header;
+namespace {
+
+// The rows of one CSV file before they are placed on a grid.
+struct CsvRows {
+  std::string source;
+  std::vector<std::pair<std::string, std::string>> metadata;
+  std::vector<std::string> axis_names, channel_names;
   std::size_t header_line = 0;
-  std::string axes_meta;
   struct Row {
+    std::size_t line;
+    std::vector<double> axes, channels;
+  };
+  std::vector<Row> rows;
+};
+
+CsvRows parse_csv_rows(std::string_view text, const std::string& source) {
+  CsvRows out;
+  out.source = source;
+  std::vector<std::string> header;
+  std::string axes_meta;
+  struct Raw {
     std::size_t line;
     std::vector<double> cells;
   };
-  std::vector<Row> rows;
+  std::vector<Raw> raw;
 
   std::size_t line_no = 0;
   for (std::size_t pos = 0; pos <= text.size();) {
@@ -197,19 +211,19 @@ Table parse_table_csv(std::string_view text, const std::string& source) {
       const std::string key(trim(body.substr(0, colon)));
       const std::string value(trim(body.substr(colon + 1)));
       if (key == "axes") axes_meta = value;
-      else t.metadata.emplace_back(key, value);
+      else out.metadata.emplace_back(key, value);
       continue;
     }
     const auto fields = split(line, ',');
     if (header.empty()) {
-      header_line = line_no;
+      out.header_line = line_no;
       for (auto f : fields) header.emplace_back(f);
       continue;
     }
     if (fields.size() != header.size())
       fail(source, line_no, "row has " + std::to_string(fields.size()) + " fields, the header (line " +
-                                std::to_string(header_line) + ") has " + std::to_string(header.size()));
-    Row row{line_no, std::vector<double>(fields.size())};
+                                std::to_string(out.header_line) + ") has " + std::to_string(header.size()));
+    Raw row{line_no, std::vector<double>(fields.size())};
     for (std::size_t c = 0; c < fields.size(); ++c) {
       const std::string_view f = fields[c];
       double v = 0.0;
@@ -220,10 +234,11 @@ Table parse_table_csv(std::string_view text, const std::string& source) {
         fail(source, line_no, "column " + header[c] + ": " + std::string(f) + " (NaN or infinite)");
       row.cells[c] = v;
     }
-    rows.push_back(std::move(row));
+    raw.push_back(std::move(row));
     if (pos > text.size()) break;
   }
   if (header.empty()) fail(source, 0, "no header line (expected D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW,...)");
+  const std::size_t header_line = out.header_line;
 
   auto column = [&](const std::string& name) -> int {
     for (std::size_t c = 0; c < header.size(); ++c)
@@ -257,47 +272,135 @@ Table parse_table_csv(std::string_view text, const std::string& source) {
   if (std::find(channel_cols.begin(), channel_cols.end(), column("Q_tph")) == channel_cols.end() ||
       std::find(channel_cols.begin(), channel_cols.end(), column("P_kW")) == channel_cols.end())
     fail(source, header_line, "Q_tph and P_kW must be channels, not axes");
-  if (rows.empty()) fail(source, header_line, "no data rows");
+  if (raw.empty()) fail(source, header_line, "no data rows");
+  if (axis_cols.size() > kMaxAxes) fail(source, header_line, "more than " + std::to_string(kMaxAxes) + " axis columns");
+  if (channel_cols.size() > kMaxChannels)
+    fail(source, header_line, "more than " + std::to_string(kMaxChannels) + " channel columns");
 
-  for (int c : axis_cols) {
-    TableAxis axis{header[c], unit_of_column(header[c]), {}};
-    for (const Row& r : rows) axis.values.push_back(r.cells[c]);
+  for (int c : axis_cols) out.axis_names.push_back(header[c]);
+  for (int c : channel_cols) out.channel_names.push_back(header[c]);
+  for (const Raw& r : raw) {
+    CsvRows::Row row{r.line, {}, {}};
+    for (int c : axis_cols) row.axes.push_back(r.cells[c]);
+    for (int c : channel_cols) row.channels.push_back(r.cells[c]);
+    out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+CsvRows rows_of_table(const Table& t, const std::string& source) {
+  CsvRows out;
+  out.source = source;
+  out.metadata = t.metadata;
+  for (const TableAxis& a : t.axes) out.axis_names.push_back(a.name);
+  for (const TableChannel& c : t.channels) out.channel_names.push_back(c.name);
+  std::vector<std::size_t> index(t.axes.size());
+  for (std::size_t p = 0; p < t.point_count(); ++p) {
+    std::size_t flat = p;
+    CsvRows::Row row{0, std::vector<double>(t.axes.size()), {}};
+    for (std::size_t a = t.axes.size(); a-- > 0;) {
+      row.axes[a] = t.axes[a].values[flat % t.axes[a].values.size()];
+      flat /= t.axes[a].values.size();
+    }
+    for (std::size_t c = 0; c < t.channels.size(); ++c) row.channels.push_back(t.at(p, c));
+    out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+std::string where(const CsvRows& r, std::size_t line) {
+  return line > 0 ? r.source + ":" + std::to_string(line) : r.source;
+}
+
+// Places the rows of one or more files on the grid of their distinct axis values. A point given
+// twice is an error, unless `allow_equal_repeats` and the values agree (shards that overlap).
+Table grid_from_rows(const std::vector<CsvRows>& parts, bool allow_equal_repeats) {
+  const CsvRows& first = parts.front();
+  Table t;
+  t.metadata = first.metadata;
+  for (const CsvRows& p : parts) {
+    if (p.axis_names != first.axis_names || p.channel_names != first.channel_names)
+      fail(p.source, p.header_line, "its columns differ from those of " + first.source);
+  }
+  for (std::size_t a = 0; a < first.axis_names.size(); ++a) {
+    TableAxis axis{first.axis_names[a], unit_of_column(first.axis_names[a]), {}};
+    for (const CsvRows& p : parts)
+      for (const auto& r : p.rows) axis.values.push_back(r.axes[a]);
     std::sort(axis.values.begin(), axis.values.end());
     axis.values.erase(std::unique(axis.values.begin(), axis.values.end()), axis.values.end());
     t.axes.push_back(std::move(axis));
   }
-  for (int c : channel_cols) t.channels.push_back({header[c], unit_of_column(header[c])});
-  if (t.axes.size() > kMaxAxes) fail(source, header_line, "more than " + std::to_string(kMaxAxes) + " axis columns");
-  if (t.channels.size() > kMaxChannels)
-    fail(source, header_line, "more than " + std::to_string(kMaxChannels) + " channel columns");
-
+  for (const std::string& c : first.channel_names) t.channels.push_back({c, unit_of_column(c)});
   const std::size_t points = t.point_count();
   t.values.assign(points * t.channels.size(), 0.0);
-  std::vector<std::size_t> line_of(points, 0);
+  struct Origin {
+    const CsvRows* part = nullptr;
+    std::size_t line = 0;
+  };
+  std::vector<Origin> origin(points);
   std::vector<std::size_t> index(t.axes.size());
-  for (const Row& r : rows) {
-    for (std::size_t a = 0; a < t.axes.size(); ++a) {
-      const auto& v = t.axes[a].values;
-      index[a] = static_cast<std::size_t>(std::lower_bound(v.begin(), v.end(), r.cells[axis_cols[a]]) - v.begin());
+  for (const CsvRows& p : parts) {
+    for (const auto& r : p.rows) {
+      for (std::size_t a = 0; a < t.axes.size(); ++a) {
+        const auto& v = t.axes[a].values;
+        index[a] = static_cast<std::size_t>(std::lower_bound(v.begin(), v.end(), r.axes[a]) - v.begin());
+      }
+      const std::size_t flat = t.flat_index(index);
+      if (origin[flat].part != nullptr) {
+        bool same = allow_equal_repeats;
+        for (std::size_t c = 0; same && c < r.channels.size(); ++c) same = t.at(flat, c) == r.channels[c];
+        if (!same)
+          fail(p.source, r.line, (allow_equal_repeats ? "conflicting row: " : "duplicate row: ") +
+                                     describe_point(t, index) + " is also on " +
+                                     (origin[flat].part == &p ? "line " + std::to_string(origin[flat].line)
+                                                              : where(*origin[flat].part, origin[flat].line)) +
+                                     (allow_equal_repeats ? " with other values" : ""));
+      }
+      origin[flat] = {&p, r.line};
+      for (std::size_t c = 0; c < r.channels.size(); ++c) t.at(flat, c) = r.channels[c];
     }
-    const std::size_t flat = t.flat_index(index);
-    if (line_of[flat] != 0)
-      fail(source, r.line, "duplicate row: " + describe_point(t, index) + " is also on line " +
-                               std::to_string(line_of[flat]));
-    line_of[flat] = r.line;
-    for (std::size_t c = 0; c < channel_cols.size(); ++c) t.at(flat, c) = r.cells[channel_cols[c]];
   }
-  if (rows.size() != points) {
-    const std::size_t missing = static_cast<std::size_t>(std::find(line_of.begin(), line_of.end(), 0) - line_of.begin());
-    std::size_t flat = missing;
+  const auto hole = std::find_if(origin.begin(), origin.end(), [](const Origin& o) { return o.part == nullptr; });
+  if (hole != origin.end()) {
+    std::size_t flat = static_cast<std::size_t>(hole - origin.begin());
     for (std::size_t a = t.axes.size(); a-- > 0;) {
       index[a] = flat % t.axes[a].values.size();
       flat /= t.axes[a].values.size();
     }
-    fail(source, 0, "not a full grid: " + std::to_string(rows.size()) + " rows for " +
-                        std::to_string(points) + " grid points; missing " + describe_point(t, index));
+    std::size_t rows = 0;
+    for (const CsvRows& p : parts) rows += p.rows.size();
+    const bool partial = !first.metadata.empty() &&
+                         std::any_of(first.metadata.begin(), first.metadata.end(), [](const auto& kv) { return kv.first == "partial"; });
+    fail(parts.size() == 1 ? first.source : std::string("merge"), 0,
+         "not a full grid: " + std::to_string(rows) + " rows for " + std::to_string(points) + " grid points; missing " +
+             describe_point(t, index) +
+             (partial ? " (a partial table, e.g. a shard of a sweep: join the parts with `auger table merge`)" : ""));
   }
+  return t;
+}
+
+}  // namespace
+
+Table parse_table_csv(std::string_view text, const std::string& source) {
+  Table t = grid_from_rows({parse_csv_rows(text, source)}, false);
   validate_table(t, source);
+  return t;
+}
+
+Table merge_table_files(const std::vector<std::string>& paths) {
+  if (paths.empty()) throw TableError("merge: no tables given");
+  std::vector<CsvRows> parts;
+  for (const std::string& path : paths) {
+    const std::vector<std::uint8_t> bytes = read_file_bytes(path);
+    const bool binary = bytes.size() >= 6 && std::memcmp(bytes.data(), kAugtabMagic, 6) == 0;
+    if (binary) parts.push_back(rows_of_table(load_table(path), path));
+    else parts.push_back(parse_csv_rows(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path));
+  }
+  Table t = grid_from_rows(parts, true);
+  t.metadata.erase(std::remove_if(t.metadata.begin(), t.metadata.end(), [](const auto& kv) { return kv.first == "partial"; }),
+                   t.metadata.end());
+  t.set_meta("merged_from", std::to_string(paths.size()) + " tables");
+  validate_table(t, "merged table");
   return t;
 }
 
@@ -455,67 +558,6 @@ void save_table(const Table& table, const std::string& path) {
     std::remove(tmp.c_str());
     throw TableError(path + ": cannot replace: " + err);
   }
-}
-
-Table merge_tables(const std::vector<Table>& shards, const std::vector<std::string>& names) {
-  if (shards.empty()) throw TableError("merge: no tables given");
-  const Table& first = shards.front();
-  Table out;
-  out.metadata = first.metadata;
-  out.channels = first.channels;
-  for (const TableAxis& a : first.axes) out.axes.push_back({a.name, a.unit, {}});
-  for (std::size_t k = 0; k < shards.size(); ++k) {
-    const Table& t = shards[k];
-    const std::string& who = k < names.size() ? names[k] : "table " + std::to_string(k + 1);
-    bool same = t.axes.size() == first.axes.size() && t.channels.size() == first.channels.size();
-    for (std::size_t a = 0; same && a < t.axes.size(); ++a) same = t.axes[a].name == first.axes[a].name;
-    for (std::size_t c = 0; same && c < t.channels.size(); ++c) same = t.channels[c].name == first.channels[c].name;
-    if (!same) throw TableError(who + ": its axes or channels differ from " + (names.empty() ? "the first" : names[0]) + "'s");
-    for (std::size_t a = 0; a < t.axes.size(); ++a)
-      out.axes[a].values.insert(out.axes[a].values.end(), t.axes[a].values.begin(), t.axes[a].values.end());
-  }
-  for (TableAxis& a : out.axes) {
-    std::sort(a.values.begin(), a.values.end());
-    a.values.erase(std::unique(a.values.begin(), a.values.end()), a.values.end());
-  }
-  const std::size_t channels = out.channels.size();
-  out.values.assign(out.point_count() * channels, 0.0);
-  std::vector<int> owner(out.point_count(), -1);
-  for (std::size_t k = 0; k < shards.size(); ++k) {
-    const Table& t = shards[k];
-    std::vector<std::size_t> index(t.axes.size());
-    for (std::size_t p = 0; p < t.point_count(); ++p) {
-      std::size_t flat = p;
-      for (std::size_t a = t.axes.size(); a-- > 0;) {
-        const std::size_t i = flat % t.axes[a].values.size();
-        flat /= t.axes[a].values.size();
-        const auto& v = out.axes[a].values;
-        index[a] = static_cast<std::size_t>(std::lower_bound(v.begin(), v.end(), t.axes[a].values[i]) - v.begin());
-      }
-      const std::size_t target = out.flat_index(index);
-      if (owner[target] >= 0) {
-        for (std::size_t c = 0; c < channels; ++c)
-          if (out.at(target, c) != t.at(p, c))
-            throw TableError((k < names.size() ? names[k] : "a table") + ": " + describe_point(out, index) +
-                             " is also in " + names[static_cast<std::size_t>(owner[target])] + " with other values");
-      }
-      owner[target] = static_cast<int>(k);
-      for (std::size_t c = 0; c < channels; ++c) out.at(target, c) = t.at(p, c);
-    }
-  }
-  const auto hole = std::find(owner.begin(), owner.end(), -1);
-  if (hole != owner.end()) {
-    std::size_t flat = static_cast<std::size_t>(hole - owner.begin());
-    std::vector<std::size_t> index(out.axes.size());
-    for (std::size_t a = out.axes.size(); a-- > 0;) {
-      index[a] = flat % out.axes[a].values.size();
-      flat /= out.axes[a].values.size();
-    }
-    throw TableError("merge: the shards do not cover the grid; " + describe_point(out, index) + " is missing");
-  }
-  out.set_meta("merged_from", std::to_string(shards.size()) + " tables");
-  validate_table(out, "merged table");
-  return out;
 }
 
 std::string describe_table(const Table& t) {

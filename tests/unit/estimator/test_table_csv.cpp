@@ -1,5 +1,6 @@
 // The CSV interchange format: parsing, exact round trips, and error messages that say where.
 #include <doctest/doctest.h>
+#include <fstream>
 
 #include "table_fixtures.hpp"
 
@@ -159,23 +160,30 @@ TEST_CASE("unit_of_column reads the unit suffix") {
   CHECK(unit_of_column("specific_energy_kWh_per_t") == "kWh_per_t");
 }
 
-TEST_CASE("merge joins the shards of a sweep and names gaps and conflicts") {
-  auto part = [](std::vector<double> n, double offset) {
-    return test::make_table({160}, {70}, {75, 100}, n, [offset](double, double, double s, double r, double* Q, double* P) {
-      *Q = s * r * 1e-3 + offset;
-      *P = r * 1e-3;
-    });
+TEST_CASE("merge joins the partial tables of a sweep's shards and names gaps and conflicts") {
+  const std::string dir = AUGER_BINARY_DIR;
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
   };
-  const Table a = part({20, 30}, 0), b = part({40}, 0);
-  const Table m = merge_tables({a, b}, {"a.csv", "b.csv"});
-  CHECK(m.axes[3].values == std::vector<double>{20, 30, 40});
-  const Table whole = part({20, 30, 40}, 0);
-  CHECK(m.values == whole.values);
+  const std::string head = "# partial: shard\nD_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n";
+  // The cases of a 2 x 2 grid dealt out in turn: neither shard is a grid of its own.
+  const std::string a = write("shard0.csv", head + "160,70,75,20,1,0.1\n160,70,100,30,4,0.4\n");
+  const std::string b = write("shard1.csv", head + "160,70,75,30,2,0.2\n160,70,100,20,3,0.3\n");
+  CHECK_THROWS_WITH_AS(load_table(a), doctest::Contains("auger table merge"), TableError);
+  const Table m = merge_table_files({a, b});
+  CHECK(m.axes[2].values == std::vector<double>{75, 100});
+  CHECK(m.at(m.flat_index({0, 0, 1, 0}), 0) == 3);
   CHECK(m.meta("merged_from") == "2 tables");
-  // The same point twice with the same values is fine; with other values it is an error.
-  CHECK_NOTHROW(merge_tables({a, b, part({40}, 0)}, {"a", "b", "c"}));
-  CHECK_THROWS_WITH_AS(merge_tables({a, part({30}, 1)}, {"a", "c"}), doctest::Contains("also in a"), TableError);
-  const Table narrow = test::make_table({160}, {70}, {75}, {50}, test::linear_model);
-  CHECK_THROWS_WITH_AS(merge_tables({a, narrow}, {"a", "narrow"}),
-                       doctest::Contains("s_mm=100, n_rpm=50 is missing"), TableError);
+  CHECK(m.meta("partial").empty());
+  // Overlap with equal values is fine; with other values it names both places.
+  const std::string same = write("same.csv", head + "160,70,75,30,2,0.2\n");
+  CHECK_NOTHROW(merge_table_files({a, b, same}));
+  const std::string other = write("other.csv", head + "160,70,75,30,2.5,0.2\n");
+  CHECK_THROWS_WITH_AS(merge_table_files({a, b, other}), doctest::Contains("shard1.csv:3"), TableError);
+  CHECK_THROWS_WITH_AS(merge_table_files({a}), doctest::Contains("missing D_mm=160, d_mm=70, s_mm=75, n_rpm=30"),
+                       TableError);
+  // A full .augtab table takes part like any shard.
+  save_table(m, dir + "/merged.augtab");
+  CHECK(merge_table_files({dir + "/merged.augtab", a}).values == m.values);
 }

@@ -77,11 +77,11 @@ void save_table(const Table& table, const std::string& path);
 /// Reads a whole file into bytes; throws TableError naming the path.
 std::vector<std::uint8_t> read_file_bytes(const std::string& path);
 
-/// Joins tables that each hold part of one grid (the shards of a sweep) into the full grid.
-/// Axes and channels must match by name; every grid point must come from some shard, and a point
-/// given twice must carry the same values. Metadata is the first shard's. Throws TableError
-/// naming the shard and the point.
-Table merge_tables(const std::vector<Table>& shards, const std::vector<std::string>& names);
+/// Joins tables that each hold part of one grid (the shards of a sweep, written as partial CSV
+/// with a "# partial: ..." line, or full tables in either format) into the full grid. Columns must
+/// match; every grid point must come from some file; a point given twice must carry the same
+/// values. Metadata is the first file's. Throws TableError naming the file, line and point.
+Table merge_table_files(const std::vector<std::string>& paths);
 
 /// Human-readable summary: axes with ranges, channels with ranges, metadata and effects.
 std::string describe_table(const Table& table);
