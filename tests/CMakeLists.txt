@@ -23,7 +23,7 @@ function(auger_add_test name)
 endfunction()
 
 # Cross builds (scripts/firmware-check.sh) take only the folders they can build: -DAUGER_TEST_PARTS=firmware.
-set(AUGER_TEST_PARTS "unit/estimator;cli;unit/theory;firmware;unit/dem;validation;unit/logger;fuzz;unit/diagnosis;regression"
+set(AUGER_TEST_PARTS "unit/estimator;cli;unit/sweep;unit/theory;firmware;unit/dem;validation;unit/logger;fuzz;unit/diagnosis;regression"
     CACHE STRING "test folders to add, when they have a CMakeLists.txt")
 foreach(part IN LISTS AUGER_TEST_PARTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

@@ -29,12 +29,6 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
   return out;
 }
 
-std::string format_number(double v) {
-  char buf[40];
-  const auto result = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, result.ptr);
-}
-
 [[noreturn]] void fail(const std::string& source, std::size_t line, const std::string& what) {
   std::ostringstream msg;
   msg << source;
@@ -66,6 +60,12 @@ std::string describe_point(const Table& t, const std::vector<std::size_t>& index
 }
 
 }  // namespace
+
+std::string format_number(double v) {
+  char buf[40];
+  const auto result = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, result.ptr);
+}
 
 std::size_t Table::point_count() const {
   std::size_t n = axes.empty() ? 0 : 1;
@@ -172,20 +172,11 @@ void validate_table(const Table& t, const std::string& source) {
 
 namespace {
 
-// The rows of one CSV file before they are placed on a grid.
-struct CsvRows {
-  std::string source;
-  std::vector<std::pair<std::string, std::string>> metadata;
-  std::vector<std::string> axis_names, channel_names;
-  std::size_t header_line = 0;
-  struct Row {
-    std::size_t line;
-    std::vector<double> axes, channels;
-  };
-  std::vector<Row> rows;
-};
+using CsvRows = TableRows;
 
-CsvRows parse_csv_rows(std::string_view text, const std::string& source) {
+}  // namespace
+
+TableRows parse_table_rows(std::string_view text, const std::string& source) {
   CsvRows out;
   out.source = source;
   std::vector<std::string> header;
@@ -288,6 +279,8 @@ CsvRows parse_csv_rows(std::string_view text, const std::string& source) {
   return out;
 }
 
+namespace {
+
 CsvRows rows_of_table(const Table& t, const std::string& source) {
   CsvRows out;
   out.source = source;
@@ -382,7 +375,7 @@ Table grid_from_rows(const std::vector<CsvRows>& parts, bool allow_equal_repeats
 }  // namespace
 
 Table parse_table_csv(std::string_view text, const std::string& source) {
-  Table t = grid_from_rows({parse_csv_rows(text, source)}, false);
+  Table t = grid_from_rows({parse_table_rows(text, source)}, false);
   validate_table(t, source);
   return t;
 }
@@ -394,7 +387,7 @@ Table merge_table_files(const std::vector<std::string>& paths) {
     const std::vector<std::uint8_t> bytes = read_file_bytes(path);
     const bool binary = bytes.size() >= 6 && std::memcmp(bytes.data(), kAugtabMagic, 6) == 0;
     if (binary) parts.push_back(rows_of_table(load_table(path), path));
-    else parts.push_back(parse_csv_rows(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path));
+    else parts.push_back(parse_table_rows(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path));
   }
   Table t = grid_from_rows(parts, true);
   t.metadata.erase(std::remove_if(t.metadata.begin(), t.metadata.end(), [](const auto& kv) { return kv.first == "partial"; }),

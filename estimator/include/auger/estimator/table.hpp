@@ -54,8 +54,29 @@ struct Table {
   void set_meta(std::string_view key, std::string_view value);
 };
 
+/// The shortest text that reads back as exactly `value` ("160", "0.359", "1e-05").
+std::string format_number(double value);
+
 /// Unit part of a column name: "D_mm" -> "mm", "Q_std_tph" -> "tph", "fill" -> "".
 std::string unit_of_column(std::string_view name);
+
+/// The rows of a CSV table as read, before they are placed on a grid: what a partial table
+/// (a sweep's journal, a shard) is.
+struct TableRows {
+  std::string source;
+  std::vector<std::pair<std::string, std::string>> metadata;
+  std::vector<std::string> axis_names, channel_names;
+  std::size_t header_line = 0;
+  struct Row {
+    std::size_t line;             ///< in the file
+    std::vector<double> axes;     ///< in axis_names order
+    std::vector<double> channels; ///< in channel_names order
+  };
+  std::vector<Row> rows;
+};
+
+/// Parses CSV rows with every check of parse_table_csv except the full grid.
+TableRows parse_table_rows(std::string_view text, const std::string& source);
 
 /// Parses the CSV interchange format (DESIGN.md). Axis columns are those named by a
 /// "# axes: a,b,..." metadata line, or else every column before Q_tph. Requires D_mm, d_mm,
