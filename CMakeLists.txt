@@ -7,6 +7,7 @@ option(AUGER_BUILD_APPS     "Build the auger and auger-dem programs"         ON)
 option(AUGER_BUILD_TESTS    "Build the doctest suites"                       ON)
 option(AUGER_WERROR         "Treat warnings as errors"                       ON)
 option(AUGER_SANITIZE       "Build with AddressSanitizer and UBSan"          OFF)
+set(AUGER_MAX_AXES 8 CACHE STRING "Most axes a table may have (4-8); controllers lower it to save stack and RAM")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

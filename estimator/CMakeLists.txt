@@ -16,6 +16,9 @@ target_include_directories(auger_estimator_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 auger_set_warnings(auger_estimator_core)
+target_compile_definitions(auger_estimator_core PUBLIC AUGER_MAX_AXES=${AUGER_MAX_AXES})
+# Installed as auger::estimator_core and auger::estimator, the names used inside the build.
+set_target_properties(auger_estimator_core PROPERTIES EXPORT_NAME estimator_core)
 
 add_library(auger_estimator
   src/table.cpp
@@ -25,6 +28,7 @@ add_library(auger_estimator
   src/predict_bench.cpp
 )
 add_library(auger::estimator ALIAS auger_estimator)
+set_target_properties(auger_estimator PROPERTIES EXPORT_NAME estimator)
 target_link_libraries(auger_estimator PUBLIC auger_estimator_core)
 auger_set_warnings(auger_estimator)
 

@@ -8,7 +8,7 @@ core=(build-essential cmake pkg-config
       doctest-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
       libomp-dev libopenmpi-dev openmpi-bin gnuplot-nox
       clang libclang-rt-14-dev)
-cross=(g++-aarch64-linux-gnu gcc-arm-none-eabi libnewlib-arm-none-eabi
+cross=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gcc-arm-none-eabi libnewlib-arm-none-eabi
        libstdc++-arm-none-eabi-newlib qemu-user)
 
 wanted=("${core[@]}")

@@ -108,7 +108,7 @@ Status Estimator::open(const TableView* table) {
   return Status::kOk;
 }
 
-Status Estimator::predict(const Query& query, OutOfRange mode, Prediction* out) const {
+Status Estimator::predict_base(const Query& query, OutOfRange mode, Prediction* out) const {
   if (table_ == nullptr || out == nullptr) return Status::kBadArgument;
   double point[kMaxAxes];
   const double si[4] = {query.outer_diameter_m, query.shaft_diameter_m, query.pitch_m,
@@ -125,6 +125,13 @@ Status Estimator::predict(const Query& query, OutOfRange mode, Prediction* out) 
   p.base_power_W = p.channels[power_channel_] * power_to_si_;
   p.flow_kg_s = p.base_flow_kg_s;
   p.power_W = p.base_power_W;
+  return Status::kOk;
+}
+
+Status Estimator::predict(const Query& query, OutOfRange mode, Prediction* out) const {
+  const Status status = predict_base(query, mode, out);
+  if (status != Status::kOk) return status;
+  Prediction& p = *out;
   if (effects_.count > 0) {
     EffectInputs in;
     in.n_rpm = rad_s_to_rpm(query.speed_rad_s);
@@ -159,10 +166,8 @@ bool base_predict(const void* context, double n_rpm, double* Q_tph, double* P_kW
   const auto* c = static_cast<const BaseContext*>(context);
   Query q = *c->query;
   q.speed_rad_s = rpm_to_rad_s(n_rpm);
-  Estimator base = *c->estimator;
-  base.set_effects(EffectSet());
   Prediction p;
-  if (base.predict(q, OutOfRange::kClamp, &p) != Status::kOk) return false;
+  if (c->estimator->predict_base(q, OutOfRange::kClamp, &p) != Status::kOk) return false;
   *Q_tph = kg_s_to_tph(p.flow_kg_s);
   *P_kW = W_to_kW(p.power_W);
   return true;

@@ -43,16 +43,18 @@ Status interpolate(const TableView& table, const double* point, OutOfRange mode,
     ++live;
   }
 
-  // Corner weights and offsets, built one live axis at a time: after axis k the first 2^(k+1)
-  // entries hold the corners of the first k+1 axes. 2^axes multiplications in all.
+  // Corner weights and byte offsets, built one live axis at a time: after axis k the first
+  // 2^(k+1) entries hold the corners of the first k+1 axes. 2^axes multiplications in all; the
+  // arrays are what bounds the stack (kMaxAxes sets them: 24 bytes x 2^kMaxAxes).
+  const std::size_t row_bytes = table.channel_count() * 8;
   double weight[std::size_t{1} << kMaxAxes];
   std::size_t offset[std::size_t{1} << kMaxAxes];
   weight[0] = 1.0;
-  offset[0] = base;
+  offset[0] = base * row_bytes;
   std::size_t corners = 1;
   for (std::size_t k = 0; k < live; ++k) {
     const double f = fraction[k];
-    const std::size_t step = table.stride(live_axis[k]);
+    const std::size_t step = table.stride(live_axis[k]) * row_bytes;
     for (std::size_t j = 0; j < corners; ++j) {
       weight[j + corners] = weight[j] * f;
       offset[j + corners] = offset[j] + step;
@@ -62,12 +64,11 @@ Status interpolate(const TableView& table, const double* point, OutOfRange mode,
   }
   // Channel by channel, summing over the corners in a register: `out` might alias the table,
   // so accumulating through it would force a reload per corner.
-  const std::uint8_t* row[std::size_t{1} << kMaxAxes];
-  for (std::size_t j = 0; j < corners; ++j) row[j] = table.value_row(offset[j]);
+  const std::uint8_t* values = table.value_row(0);
   const std::size_t channels = table.channel_count();
   for (std::size_t c = 0; c < channels; ++c) {
     double sum = 0.0;
-    for (std::size_t j = 0; j < corners; ++j) sum += weight[j] * TableView::read_value(row[j] + 8 * c);
+    for (std::size_t j = 0; j < corners; ++j) sum += weight[j] * TableView::read_value(values + offset[j] + 8 * c);
     out[c] = sum;
   }
   if (clamped_axes != nullptr) *clamped_axes = clamped;

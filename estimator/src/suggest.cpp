@@ -70,7 +70,8 @@ class Search {
     for (int i = 0; i < kBisectSteps; ++i) {
       const Point m = eval(0.5 * (a.w + b.w));
       if (!m.ok) break;
-      if (feasible(m)) a = m;
+      // Strictly at or above the requirement, so that the speed returned never delivers less.
+      if (feasible(m) && m.Q >= required_) a = m;
       else b = m;
       if (std::fabs(a.w - b.w) <= 1e-12 * (std::fabs(a.w) + 1.0)) break;
     }

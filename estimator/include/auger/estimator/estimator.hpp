@@ -40,6 +40,9 @@ class Estimator {
   /// Predicts one operating point. kOutOfRange outside the grid unless mode is kClamp.
   Status predict(const Query& query, OutOfRange mode, Prediction* out) const;
 
+  /// The table alone, without the effects (flow_kg_s == base_flow_kg_s).
+  Status predict_base(const Query& query, OutOfRange mode, Prediction* out) const;
+
   const TableView& table() const { return *table_; }
   const EffectSet& effects() const { return effects_; }
   /// Disables or replaces the effects (the base table stays).

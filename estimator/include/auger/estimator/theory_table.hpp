@@ -29,7 +29,7 @@ std::string theory_source(const TheoryParams& p);
 /// Names of the part channels of a method, in table order (after Q_tph and P_kW).
 std::vector<std::string> theory_part_channels(TheoryMethod method);
 
-/// Values of those part channels for one result, in kW (Fo dimensionless), same order.
+/// Values of those part channels for one result, in kW (Fo and e dimensionless), same order.
 std::vector<double> theory_part_values(TheoryMethod method, const TheoryResult& r);
 
 }  // namespace auger
