@@ -1,5 +1,7 @@
 #include "cli_util.hpp"
 
+#include "auger/estimator/table.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -90,10 +92,6 @@ double parse_number(const std::string& text, const std::string& what) {
   }
 }
 
-std::string format_value(double value) {
-  char buf[40];
-  const auto r = std::to_chars(buf, buf + sizeof buf, value);
-  return std::string(buf, r.ptr);
-}
+std::string format_value(double value) { return format_number(value); }
 
 }  // namespace auger::cli
