@@ -128,8 +128,9 @@ void register_replay(CLI::App& app) {
     ro.pipeline.out = o->quiet ? nullptr : &std::cout;
     ro.pipeline.print_period_s = o->print_period_s;
     ro.pipeline.send_suggestion = o->send || (plant && plant->plant().send_suggestion);
-    if (ro.pipeline.send_suggestion && plant && plant->monitor().roles().suggestion.bound() == false) {
-      throw PlantError(o->plant + ": suggestion.signal: needed for --send-suggestion");
+    if (ro.pipeline.send_suggestion && (!plant || !plant->monitor().roles().suggestion.bound())) {
+      throw PlantError((o->plant.empty() ? std::string("--send-suggestion") : o->plant) +
+                       ": suggestion.signal: needed to send the suggested speed");
     }
     const ReplaySummary summary = replay_file(o->log, &store, plant.get(), ro);
     store.close();
@@ -210,6 +211,10 @@ void register_log(CLI::App& app) {
     po.out = o->quiet ? nullptr : &std::cout;
     po.print_period_s = o->print_period_s;
     po.send_suggestion = o->send || (plant && plant->plant().send_suggestion);
+    if (po.send_suggestion && (!plant || !plant->monitor().roles().suggestion.bound())) {
+      throw PlantError((o->plant.empty() ? std::string("--send-suggestion") : o->plant) +
+                       ": suggestion.signal: needed to send the suggested speed");
+    }
     // The suggestion frame goes out on the logger's socket.
     LiveLogger* live = nullptr;
     po.send = [&live](const CanFrame& f) {

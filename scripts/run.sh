@@ -9,3 +9,12 @@ scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
 build/apps/auger demo
+
+# The plant side: the shipped sample (a DBC, a plant file and a candump log of a conveyor
+# through speed steps) replayed against the table, measured versus predicted, and the
+# suggested speed.
+if [ -f logger/sample/plant.toml ]; then
+  echo
+  build/apps/auger replay logger/sample/conveyor.log --plant logger/sample/plant.toml \
+    --db build/sample-replay.sqlite
+fi

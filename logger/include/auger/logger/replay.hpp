@@ -1,0 +1,139 @@
+#pragma once
+/// Replay of recorded CAN traffic (candump logs, python-can SQLite logs) through the same
+/// pipeline as the live logger: raw frames to the store, error frames to bus events, and with a
+/// plant file the monitor's samples, residual events and suggested speed.
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "auger/estimator/estimator.hpp"
+#include "auger/estimator/suggest.hpp"
+#include "auger/estimator/table_view.hpp"
+#include "auger/logger/candump.hpp"
+#include "auger/logger/dbc.hpp"
+#include "auger/logger/frame.hpp"
+#include "auger/logger/monitor.hpp"
+#include "auger/logger/plant.hpp"
+#include "auger/logger/store.hpp"
+
+namespace auger::logger {
+
+/// A plant file with what it points at, loaded: the DBC, the table (or extended model) and its
+/// estimator, and the monitor. Throws PlantError / DbcError / TableError naming the file.
+class PlantRuntime {
+ public:
+  explicit PlantRuntime(const PlantConfig& plant);
+  PlantRuntime(const PlantRuntime&) = delete;
+  PlantRuntime& operator=(const PlantRuntime&) = delete;
+
+  const PlantConfig& plant() const { return plant_; }
+  const DbcDatabase& dbc() const { return dbc_; }
+  const Estimator& estimator() const { return estimator_; }
+  Monitor& monitor() { return *monitor_; }
+  /// Writes the plant keys (D_mm, d_mm, s_mm, L_m, table, dbc, required_flow_tph, ...).
+  void write_plant_keys(Store* store) const;
+
+ private:
+  PlantConfig plant_;
+  DbcDatabase dbc_;
+  std::vector<std::uint8_t> blob_;
+  TableView view_;
+  Estimator estimator_;
+  std::unique_ptr<Monitor> monitor_;
+};
+
+struct PipelineOptions {
+  std::ostream* out = nullptr;   ///< measured vs predicted lines and events; nullptr: quiet
+  double print_period_s = 5.0;   ///< frame time between printed sample lines
+  bool send_suggestion = false;  ///< publish the suggested speed as a frame (off by default)
+  /// Called with each suggestion frame (the live logger writes it to the bus); the frame is
+  /// also stored in messages.
+  std::function<void(const CanFrame&)> send;
+};
+
+struct PipelineCounters {
+  std::size_t frames = 0;
+  std::size_t error_frames = 0;
+  std::size_t samples = 0;
+  std::size_t events = 0;
+  std::size_t sent = 0;
+};
+
+/// Frames in, rows out: the part the replay and the live logger share.
+class Pipeline {
+ public:
+  /// `store` and `plant` (nullable: raw frames and bus events only) must outlive the pipeline.
+  Pipeline(Store* store, PlantRuntime* plant, const PipelineOptions& options);
+  void on_frame(const CanFrame& frame);
+  /// Records an event (and prints it).
+  void event(double t_s, const std::string& kind, const std::string& detail);
+  /// Commits everything.
+  void flush();
+  /// An event recorded at the time of the first frame (e.g. the configuration of a replay).
+  void set_start_event(const std::string& kind, const std::string& detail);
+  const PipelineCounters& counters() const { return counters_; }
+
+ private:
+  void print_sample(const Sample& s);
+
+  Store* store_;
+  PlantRuntime* plant_;
+  PipelineOptions options_;
+  BusWatcher bus_;
+  std::vector<Sample> samples_;
+  std::vector<Event> events_;
+  double origin_s_ = 0.0;
+  bool have_origin_ = false;
+  double last_send_s_ = -1e300;
+  bool header_printed_ = false;
+  long long last_print_slot_ = -1;
+  std::string start_kind_, start_detail_;
+  PipelineCounters counters_;
+};
+
+/// What a log file held besides its frames.
+struct SourceStats {
+  std::size_t frames = 0;
+  std::size_t bad_lines = 0, duplicates = 0, backward = 0;  ///< candump logs
+  std::vector<LineIssue> issues;                             ///< the first ones, with line numbers
+  std::size_t bad_rows = 0;                                  ///< python-can databases
+};
+
+/// Calls `sink` with every frame of a candump log or a python-can SQLite log (told apart by
+/// the file's first bytes), in file order. Throws on I/O errors; bad lines are counted.
+SourceStats read_frames(const std::string& path, const std::function<void(const CanFrame&)>& sink);
+
+struct ReplayOptions {
+  bool realtime = false;  ///< pace the frames by their time stamps
+  double rate = 1.0;      ///< with realtime: 2 = twice as fast
+  PipelineOptions pipeline;
+};
+
+struct ReplaySummary {
+  std::string source;
+  std::size_t frames = 0;
+  std::size_t bad_lines = 0;
+  std::size_t duplicates = 0;
+  std::size_t backward = 0;
+  std::vector<LineIssue> issues;  ///< the first bad lines, duplicates, backward steps
+  std::size_t bad_rows = 0;       ///< python-can database rows that could not be read
+  PipelineCounters pipeline;
+  MonitorCounters monitor;
+  bool have_plant = false;
+  SpeedSuggestion suggestion;
+  Status suggestion_status = Status::kBadArgument;
+  double wall_s = 0.0;
+};
+
+/// Replays a candump log or a python-can SQLite log (told apart by the file's first bytes)
+/// into `store`. `plant` may be null. Throws on I/O errors; bad lines are counted, not thrown.
+ReplaySummary replay_file(const std::string& path, Store* store, PlantRuntime* plant,
+                          const ReplayOptions& options);
+
+/// Writes a readable summary (counts, first issues with line numbers, suggestion).
+void print_replay_summary(const ReplaySummary& summary, std::ostream& out);
+
+}  // namespace auger::logger

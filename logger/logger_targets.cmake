@@ -1,0 +1,35 @@
+# auger::logger: plant data from the bus to the database (candump and python-can logs, SocketCAN
+# through Boost.Asio, DBC decoding, plant files, SQLite store, live monitor, replay).
+find_package(SQLite3 REQUIRED)
+find_package(Boost REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(auger_logger
+  src/logger/frame.cpp
+  src/logger/candump.cpp
+  src/logger/dbc.cpp
+  src/logger/decoder.cpp
+  src/logger/store.cpp
+  src/logger/plant.cpp
+  src/logger/monitor.cpp
+  src/logger/replay.cpp
+  src/logger/can_source.cpp
+  src/logger/sample.cpp
+  src/logger/bench.cpp
+)
+add_library(auger::logger ALIAS auger_logger)
+target_include_directories(auger_logger PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(auger_logger
+  PUBLIC auger::estimator
+  PRIVATE SQLite::SQLite3 Boost::headers tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+          Threads::Threads)
+auger_set_warnings(auger_logger)
+
+install(TARGETS auger_logger EXPORT augerTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/auger/logger DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/auger)

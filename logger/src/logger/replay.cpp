@@ -1,0 +1,247 @@
+#include "auger/logger/replay.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "auger/estimator/table.hpp"
+#include "auger/units.hpp"
+
+namespace auger::logger {
+
+namespace {
+
+std::string number_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.15g", v);  // 15 digits: 11.3, not 11.300000000000002
+  return buf;
+}
+
+std::string cell(double v, int width, int precision) {
+  char buf[64];
+  if (std::isfinite(v)) {
+    std::snprintf(buf, sizeof buf, "%*.*f", width, precision, v);
+  } else {
+    std::snprintf(buf, sizeof buf, "%*s", width, "-");
+  }
+  return buf;
+}
+
+}  // namespace
+
+PlantRuntime::PlantRuntime(const PlantConfig& plant) : plant_(plant) {
+  if (plant_.dbc_path.empty()) throw PlantError(plant_.path + ": dbc: missing (the DBC file)");
+  dbc_ = load_dbc(plant_.dbc_path);
+  const Table table = load_table(plant_.table_path);
+  blob_ = encode_augtab(table);
+  Status s = view_.open(blob_.data(), blob_.size());
+  if (s != Status::kOk) throw PlantError(plant_.table_path + ": " + status_message(s));
+  s = estimator_.open(&view_);
+  if (s != Status::kOk) throw PlantError(plant_.table_path + ": " + status_message(s));
+  monitor_ = std::make_unique<Monitor>(plant_, dbc_, estimator_);
+}
+
+void PlantRuntime::write_plant_keys(Store* store) const {
+  store->set_plant("name", plant_.name);
+  store->set_plant("D_mm", number_text(m_to_mm(plant_.outer_diameter_m)));
+  store->set_plant("d_mm", number_text(m_to_mm(plant_.shaft_diameter_m)));
+  store->set_plant("s_mm", number_text(m_to_mm(plant_.pitch_m)));
+  store->set_plant("L_m", number_text(plant_.length_m));
+  store->set_plant("table", plant_.table_path);
+  store->set_plant("dbc", plant_.dbc_path);
+  store->set_plant("plant_file", plant_.path);
+  store->set_plant("required_flow_tph", number_text(kg_s_to_tph(plant_.required_flow_kg_s)));
+  store->set_plant("min_speed_rpm", number_text(rad_s_to_rpm(plant_.min_speed_rad_s)));
+  store->set_plant("max_speed_rpm", number_text(rad_s_to_rpm(plant_.max_speed_rad_s)));
+  store->set_plant("flow_delay_s", number_text(plant_.flow_delay_s));
+  store->set_plant("sample_period_s", number_text(plant_.sample_period_s));
+}
+
+Pipeline::Pipeline(Store* store, PlantRuntime* plant, const PipelineOptions& options)
+    : store_(store), plant_(plant), options_(options) {}
+
+void Pipeline::event(double t_s, const std::string& kind, const std::string& detail) {
+  store_->add_event(t_s, kind, detail);
+  ++counters_.events;
+  if (options_.out != nullptr) {
+    *options_.out << "event " << cell(have_origin_ ? t_s - origin_s_ : 0.0, 8, 1) << " s  " << kind
+                  << ": " << detail << "\n";
+  }
+}
+
+void Pipeline::print_sample(const Sample& s) {
+  std::ostream& o = *options_.out;
+  if (!header_printed_) {
+    header_printed_ = true;
+    o << "     t_s   n_rpm   Q_tph  Q_pred  Q_res    P_kW  P_pred  P_res  n_sugg\n";
+  }
+  o << cell(s.t_s - origin_s_, 8, 1) << cell(s.n_rpm, 8, 1) << cell(s.Q_tph, 8, 3)
+    << cell(s.Q_pred_tph, 8, 3) << cell(s.Q_resid_tph, 7, 3) << cell(s.P_kW, 8, 3)
+    << cell(s.P_pred_kW, 8, 3) << cell(s.P_resid_kW, 7, 3) << cell(s.n_suggested_rpm, 8, 1) << "\n";
+}
+
+void Pipeline::on_frame(const CanFrame& frame) {
+  if (!have_origin_) {
+    have_origin_ = true;
+    origin_s_ = frame.ts_s;
+    if (!start_kind_.empty()) event(frame.ts_s, start_kind_, start_detail_);
+  }
+  ++counters_.frames;
+  store_->add_frame(frame);
+  Event bus_event;
+  if (bus_.on_frame(frame, &bus_event)) {
+    ++counters_.error_frames;
+    event(bus_event.t_s, bus_event.kind, bus_event.detail);
+  }
+  if (plant_ != nullptr) {
+    samples_.clear();
+    events_.clear();
+    Monitor& m = plant_->monitor();
+    m.on_frame(frame, &samples_, &events_);
+    for (const Sample& s : samples_) {
+      store_->add_sample(s);
+      ++counters_.samples;
+      if (options_.out != nullptr) {
+        const auto slot = static_cast<long long>(std::floor((s.t_s - origin_s_) / options_.print_period_s + 1e-6));
+        if (slot != last_print_slot_) {
+          last_print_slot_ = slot;
+          print_sample(s);
+        }
+      }
+      if (options_.send_suggestion && s.t_s - last_send_s_ >= plant_->plant().suggestion_period_s &&
+          m.suggestion_status() == Status::kOk) {
+        CanFrame out;
+        if (m.suggestion_frame(s.t_s, &out)) {
+          last_send_s_ = s.t_s;
+          store_->add_frame(out);
+          if (options_.send) options_.send(out);
+          ++counters_.sent;
+        }
+      }
+    }
+    for (const Event& e : events_) event(e.t_s, e.kind, e.detail);
+  }
+  store_->commit_if_due();
+}
+
+void Pipeline::flush() { store_->commit(); }
+
+void Pipeline::set_start_event(const std::string& kind, const std::string& detail) {
+  start_kind_ = kind;
+  start_detail_ = detail;
+}
+
+SourceStats read_frames(const std::string& path, const std::function<void(const CanFrame&)>& sink) {
+  SourceStats st;
+  CanFrame frame;
+  if (is_sqlite_file(path)) {
+    MessagesReader reader(path);
+    while (reader.next(&frame)) {
+      ++st.frames;
+      sink(frame);
+    }
+    st.bad_rows = reader.bad_rows();
+    return st;
+  }
+  CandumpFile file(path);
+  while (file.next(&frame)) {
+    ++st.frames;
+    sink(frame);
+  }
+  const CandumpStats& cs = file.parser().stats();
+  st.bad_lines = cs.bad_lines;
+  st.duplicates = cs.duplicates;
+  st.backward = cs.backward;
+  st.issues = cs.issues;
+  return st;
+}
+
+ReplaySummary replay_file(const std::string& path, Store* store, PlantRuntime* plant,
+                          const ReplayOptions& options) {
+  ReplaySummary summary;
+  summary.source = path;
+  summary.have_plant = plant != nullptr;
+  Pipeline pipeline(store, plant, options.pipeline);
+  const auto wall_start = std::chrono::steady_clock::now();
+  double first_ts = 0.0;
+  bool have_first = false;
+  auto feed = [&](const CanFrame& f) {
+    if (options.realtime) {
+      if (!have_first) {
+        have_first = true;
+        first_ts = f.ts_s;
+      }
+      const double due = (f.ts_s - first_ts) / (options.rate > 0 ? options.rate : 1.0);
+      const auto target = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                           std::chrono::duration<double>(due));
+      if (due > 0 && std::chrono::steady_clock::now() < target) std::this_thread::sleep_until(target);
+    }
+    pipeline.on_frame(f);
+  };
+  pipeline.set_start_event("config", "replay of " + path + (plant ? " with plant " + plant->plant().path : ""));
+  if (plant != nullptr) plant->write_plant_keys(store);
+  double last_ts = 0.0;
+  const SourceStats st = read_frames(path, [&](const CanFrame& f) {
+    last_ts = f.ts_s;
+    feed(f);
+  });
+  summary.bad_lines = st.bad_lines;
+  summary.duplicates = st.duplicates;
+  summary.backward = st.backward;
+  summary.issues = st.issues;
+  summary.bad_rows = st.bad_rows;
+  if (st.bad_lines > 0 || st.duplicates > 0 || st.backward > 0 || st.bad_rows > 0) {
+    pipeline.event(last_ts, "log_issues",
+                   std::to_string(st.bad_lines) + " bad lines, " + std::to_string(st.duplicates) +
+                       " duplicates, " + std::to_string(st.backward) + " backward time stamps, " +
+                       std::to_string(st.bad_rows) + " unreadable rows in " + path);
+  }
+  pipeline.flush();
+  summary.frames = pipeline.counters().frames;
+  summary.pipeline = pipeline.counters();
+  if (plant != nullptr) {
+    summary.monitor = plant->monitor().counters();
+    summary.suggestion = plant->monitor().suggestion();
+    summary.suggestion_status = plant->monitor().suggestion_status();
+  }
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return summary;
+}
+
+void print_replay_summary(const ReplaySummary& s, std::ostream& out) {
+  out << "replayed " << s.frames << " frames from " << s.source << " in " << cell(s.wall_s, 0, 3)
+      << " s";
+  if (s.wall_s > 0) out << " (" << cell(static_cast<double>(s.frames) / s.wall_s, 0, 0) << " frames/s)";
+  out << "\n";
+  out << "  bad lines " << s.bad_lines << ", duplicates " << s.duplicates << ", backward time stamps "
+      << s.backward << ", error frames " << s.pipeline.error_frames;
+  if (s.bad_rows > 0) out << ", unreadable rows " << s.bad_rows;
+  out << "\n";
+  const std::size_t shown = s.issues.size() < 10 ? s.issues.size() : 10;
+  for (std::size_t i = 0; i < shown; ++i) {
+    out << "  line " << s.issues[i].line << ": " << s.issues[i].reason << "\n";
+  }
+  if (s.issues.size() > shown) out << "  ... (" << s.issues.size() - shown << " more issues listed)\n";
+  if (!s.have_plant) return;
+  out << "  decoded frames " << s.monitor.decoded_frames << ", unknown ids " << s.monitor.unknown_ids
+      << ", wrong length " << s.monitor.wrong_length << ", cut-off signals " << s.monitor.cut_off_signals
+      << ", bad values " << s.monitor.bad_values << "\n";
+  out << "  samples " << s.pipeline.samples << ", events " << s.pipeline.events;
+  if (s.pipeline.sent > 0) out << ", suggestion frames sent " << s.pipeline.sent;
+  out << "\n";
+  const SpeedSuggestion& g = s.suggestion;
+  if (s.suggestion_status == Status::kOk) {
+    out << "suggested speed: " << cell(rad_s_to_rpm(g.speed_rad_s), 0, 1) << " rpm (Q "
+        << cell(kg_s_to_tph(g.flow_kg_s), 0, 3) << " t/h, P " << cell(W_to_kW(g.power_W), 0, 3)
+        << " kW, " << cell(J_per_kg_to_kWh_per_t(g.specific_energy_J_per_kg), 0, 4) << " kWh/t)\n";
+  } else if (s.suggestion_status == Status::kUnreachable) {
+    out << "suggested speed: none, the required flow is unreachable; at most "
+        << cell(kg_s_to_tph(g.max_flow_kg_s), 0, 3) << " t/h at "
+        << cell(rad_s_to_rpm(g.max_flow_speed_rad_s), 0, 1) << " rpm\n";
+  } else {
+    out << "suggested speed: none (" << status_message(s.suggestion_status) << ")\n";
+  }
+}
+
+}  // namespace auger::logger

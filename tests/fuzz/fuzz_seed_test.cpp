@@ -1,0 +1,55 @@
+// Runs a fuzz target on its seed corpus and on deterministic mutations of it, with whatever
+// compiler builds the project (libFuzzer itself needs clang: see run.sh). Fast: a unit test.
+#include <doctest/doctest.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
+TEST_CASE("the fuzz target survives its corpus and mutations of it") {
+  std::vector<std::string> seeds;
+  for (const auto& entry : std::filesystem::directory_iterator(AUGER_FUZZ_CORPUS)) {
+    std::ifstream f(entry.path(), std::ios::binary);
+    seeds.emplace_back(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  }
+  REQUIRE(!seeds.empty());
+  const unsigned seed = 4242u;
+  MESSAGE("mutation seed " << seed);
+  std::mt19937 rng(seed);
+  const char kAlphabet[] = "0123456789ABCDEFabcdef#.()_ RrTM|@+-:;\"\n[],mVBOSG_";
+  std::size_t runs = 0;
+  for (const std::string& s : seeds) {
+    LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
+    for (int k = 0; k < 1500; ++k) {
+      std::string m = s;
+      const int edits = 1 + static_cast<int>(rng() % 8);
+      for (int e = 0; e < edits; ++e) {
+        const std::size_t pos = m.empty() ? 0 : rng() % m.size();
+        switch (rng() % 4) {
+          case 0:
+            if (!m.empty()) m[pos] = kAlphabet[rng() % (sizeof kAlphabet - 1)];
+            break;
+          case 1:
+            m.insert(pos, 1, static_cast<char>(rng() % 256));
+            break;
+          case 2:
+            if (!m.empty()) m.erase(pos, 1 + rng() % 4);
+            break;
+          default:
+            m = m.substr(0, pos);
+            break;
+        }
+      }
+      LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(m.data()), m.size());
+      ++runs;
+    }
+  }
+  CHECK(runs == seeds.size() * 1500);
+}

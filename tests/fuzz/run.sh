@@ -1,0 +1,30 @@
+#!/bin/sh
+# Builds the libFuzzer targets of the logger's parsers with clang++ and runs each briefly.
+#   tests/fuzz/run.sh [seconds per target, default 20] [build folder, default build-fuzz]
+# Exit status non-zero when a target crashes (the crashing input is left in the build folder).
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+seconds=${1:-20}
+out=${2:-$root/build-fuzz}
+mkdir -p "$out"
+CXX=${CXX_FUZZ:-clang++}
+flags="-std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I$root/logger/include -I$root/estimator/include"
+lib="$root/logger/src/logger/frame.cpp $root/logger/src/logger/candump.cpp $root/logger/src/logger/dbc.cpp $root/logger/src/logger/decoder.cpp"
+status=0
+for t in candump dbc; do
+  echo "== fuzz_$t: building"
+  $CXX $flags "$here/fuzz_$t.cpp" $lib -o "$out/fuzz_$t"
+  rm -rf "$out/corpus_$t" "$out"/crash_"$t"-*
+  mkdir -p "$out/corpus_$t"
+  cp "$here/corpus/$t/"* "$out/corpus_$t/"
+  echo "== fuzz_$t: running $seconds s"
+  if ! (cd "$out" && "./fuzz_$t" -max_total_time="$seconds" -max_len=4096 -artifact_prefix="crash_$t-" -print_final_stats=1 "corpus_$t" 2>&1 | tail -n 15); then
+    status=1
+  fi
+  if ls "$out"/crash_"$t"-* >/dev/null 2>&1; then
+    echo "fuzz_$t: crash inputs in $out"
+    status=1
+  fi
+done
+exit $status

@@ -1,0 +1,12 @@
+# Unit tests of the plant logger (auger::logger): one file per source file.
+if(TARGET auger_logger)
+  find_package(SQLite3 REQUIRED)
+  find_package(Threads REQUIRED)
+  foreach(t frame candump dbc decoder store plant monitor replay can_source sample)
+    auger_add_test(test_logger_${t}
+      SOURCES test_${t}.cpp
+      LIBS auger::logger SQLite::SQLite3 Threads::Threads
+      LABELS "unit;logger"
+      TIMEOUT 120)
+  endforeach()
+endif()

@@ -1,0 +1,97 @@
+// Plant files: a full example, relative paths, and errors that name file, line and key.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "auger/logger/plant.hpp"
+#include "auger/units.hpp"
+
+using namespace auger::logger;
+
+namespace {
+
+const std::string kPlant = R"(name = "test"
+dbc = "bus.dbc"
+table = "../tables/t.augtab"
+
+[geometry]
+D_mm = 160
+d_mm = 60.0
+s_mm = 160
+L_m = 4.0
+
+[operation]
+required_flow_tph = 3.6
+min_speed_rpm = 20
+max_speed_rpm = 120
+
+[signals]
+speed = "Drive.Speed"
+torque = "Drive.Torque"
+flow = "Scale.Flow"
+
+[monitor]
+flow_delay_s = 2.5
+Q_band_tph = 0.36
+P_band_kW = 0.2
+
+[suggestion]
+send = true
+signal = "Cmd.Speed"
+)";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_plant(text, "dir/plant.toml");
+  } catch (const PlantError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const std::size_t i = s.find(from);
+  REQUIRE(i != std::string::npos);
+  return s.replace(i, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("a plant file in SI, with paths relative to the plant file") {
+  const PlantConfig p = parse_plant(kPlant, "dir/plant.toml");
+  CHECK(p.name == "test");
+  CHECK(p.dbc_path == "dir/bus.dbc");
+  CHECK(p.table_path == "dir/../tables/t.augtab");
+  CHECK(p.outer_diameter_m == doctest::Approx(0.160));
+  CHECK(p.shaft_diameter_m == doctest::Approx(0.060));
+  CHECK(p.length_m == 4.0);
+  CHECK(p.required_flow_kg_s == doctest::Approx(1.0));  // 3.6 t/h
+  CHECK(p.min_speed_rad_s == doctest::Approx(auger::rpm_to_rad_s(20)));
+  CHECK(p.speed.message == "Drive");
+  CHECK(p.speed.signal == "Speed");
+  CHECK(p.speed.line == 17);
+  CHECK(p.power.empty());
+  CHECK(p.torque.text() == "Drive.Torque");
+  CHECK(p.flow_delay_s == 2.5);
+  CHECK(p.flow_band_kg_s == doctest::Approx(0.1));
+  CHECK(p.power_band_W == doctest::Approx(200.0));
+  CHECK(p.send_suggestion);
+  CHECK(p.suggestion_signal.text() == "Cmd.Speed");
+  CHECK(parse_plant(replace(kPlant, "table = \"../tables/t.augtab\"", "table = \"/abs/t.augtab\""), "dir/p.toml")
+            .table_path == "/abs/t.augtab");
+}
+
+TEST_CASE("errors name the file, the line and the key") {
+  CHECK(error_of(replace(kPlant, "D_mm = 160", "D_mm = \"big\"")) == "dir/plant.toml:6: geometry.D_mm: must be a number");
+  CHECK(error_of(replace(kPlant, "D_mm = 160", "D_mm = -1")).find("dir/plant.toml:6: geometry.D_mm: must be greater") == 0);
+  CHECK(error_of(replace(kPlant, "d_mm = 60.0", "d_mm = 200.0")).find("dir/plant.toml:7: geometry.d_mm:") == 0);
+  CHECK(error_of(replace(kPlant, "max_speed_rpm = 120", "max_speed_rpm = 10")).find("plant.toml:14: operation.max_speed_rpm") != std::string::npos);
+  CHECK(error_of(replace(kPlant, "speed = \"Drive.Speed\"", "speed = \"DriveSpeed\"")) ==
+        "dir/plant.toml:17: signals.speed: must be \"Message.Signal\" (is \"DriveSpeed\")");
+  CHECK(error_of(replace(kPlant, "flow = \"Scale.Flow\"", "")) == "dir/plant.toml: signals.flow: missing (\"Message.Signal\")");
+  CHECK(error_of(replace(kPlant, "torque = \"Drive.Torque\"", "")).find("needs power, or torque") != std::string::npos);
+  CHECK(error_of(replace(kPlant, "table = \"../tables/t.augtab\"", "")) == "dir/plant.toml: table: missing (a string is required)");
+  CHECK(error_of(replace(kPlant, "send = true", "send = 1")).find("dir/plant.toml:27: suggestion.send") == 0);
+  CHECK(error_of("name = \"x\"\n[geometry\n").find("dir/plant.toml:2:") == 0);  // TOML syntax
+  CHECK_THROWS_WITH_AS(load_plant("/nonexistent/p.toml"), doctest::Contains("p.toml"), PlantError);
+}

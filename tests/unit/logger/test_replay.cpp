@@ -1,0 +1,136 @@
+// Replay end to end: the sample conveyor through the plant file into the database, checked
+// against the effects the sample was made with; bad lines; python-can databases as input.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "auger/logger/replay.hpp"
+#include "auger/logger/sample.hpp"
+#include "auger/units.hpp"
+#include "logger_test_util.hpp"
+
+using namespace auger;
+using namespace auger::logger;
+using auger::logger::test::ScratchDir;
+
+TEST_CASE("the sample conveyor replays into measured vs predicted, residuals that show its effects, and a suggestion") {
+  ScratchDir dir("replay");
+  SampleSpec spec;
+  spec.steps_rpm = {40, 80, 100};
+  spec.step_s = 20.0;
+  write_sample(dir.path, "", spec);
+  PlantRuntime plant(load_plant(dir.file("plant.toml")));
+  const std::string db = dir.file("out.sqlite");
+  ReplaySummary summary;
+  std::ostringstream printed;
+  {
+    Store store(db);
+    ReplayOptions o;
+    o.pipeline.out = &printed;
+    summary = replay_file(dir.file("conveyor.log"), &store, &plant, o);
+    store.close();
+  }
+  CHECK(summary.bad_lines == 0);
+  CHECK(summary.pipeline.error_frames == 2);
+  CHECK(summary.monitor.unknown_ids == 0);
+  CHECK(summary.monitor.bad_values == 0);
+  CHECK(printed.str().find("Q_pred") != std::string::npos);
+  REQUIRE(summary.suggestion_status == Status::kOk);
+
+  // The drive_losses effect of the sample: P - P_pred = P_pred (1/eta - 1) + P0 at steady speed.
+  const auto samples = read_samples(db);
+  REQUIRE(samples.size() > 500);
+  double sum_err = 0.0, sum_q = 0.0;
+  int n = 0;
+  for (const Sample& s : samples) {
+    const double t = s.t_s - spec.start_time_s;
+    const double into_step = std::fmod(t, spec.step_s);
+    if (into_step < spec.tau_s + 5.0 * spec.T_s || !std::isfinite(s.Q_resid_tph)) continue;  // steady
+    const double expected = s.P_pred_kW * (1.0 / spec.eta - 1.0) + spec.P0_kW;
+    sum_err += s.P_resid_kW - expected;
+    sum_q += s.Q_resid_tph;
+    ++n;
+  }
+  REQUIRE(n > 200);
+  CHECK(std::fabs(sum_err / n) < 0.005);  // kW, noise 0.01 kW per sample
+  CHECK(std::fabs(sum_q / n) < 0.01);     // t/h: the delay is aligned, the scale is calibrated
+
+  // The suggestion is the least-energy speed for the required flow: at that speed the table's
+  // flow is the required one (P/Q rises with n in the sample table).
+  double q = 0, p = 0;
+  REQUIRE(plant.monitor().predict(summary.suggestion.speed_rad_s, 0, 0, 0, &q, &p));
+  CHECK(q == doctest::Approx(plant.plant().required_flow_kg_s).epsilon(1e-4));
+
+  const StoreSummary st = summarize_store(db, 5, 20);
+  CHECK(st.frames == summary.frames);
+  CHECK(st.error_frames == 2);
+  CHECK(st.samples == samples.size());
+  bool config = false, warning = false, p_band = false;
+  for (const Event& e : st.latest_events) {
+    config = config || e.kind == "config";
+    warning = warning || e.kind == "error_warning";
+    p_band = p_band || e.kind == "P_out_of_band";
+  }
+  CHECK(config);
+  CHECK(warning);
+  CHECK(p_band);
+  bool have_d = false;
+  for (const auto& kv : st.plant) have_d = have_d || (kv.first == "D_mm" && kv.second == "160");
+  CHECK(have_d);
+}
+
+TEST_CASE("bad lines are counted with line numbers and the replay goes on; python-can logs replay too") {
+  ScratchDir dir("replay");
+  const std::string log = dir.file("x.log");
+  auger::logger::test::write_text(log,
+                                  "(1.000000) can0 100#01\n"
+                                  "(1.000000) can0 100#01\n"
+                                  "not a frame\n"
+                                  "(0.500000) can0 1ABCDEF0#0102030405060708\n"
+                                  "(2.000000) can0 20000040#0000000000000000\n"
+                                  "(3.000000) can0 100##1" + std::string(128, 'A') + "\n");
+  const std::string db = dir.file("raw.sqlite");
+  ReplaySummary s;
+  {
+    Store store(db);
+    s = replay_file(log, &store, nullptr, ReplayOptions{});
+    store.close();
+  }
+  CHECK(s.frames == 5);
+  CHECK(s.bad_lines == 1);
+  CHECK(s.duplicates == 1);
+  CHECK(s.backward == 1);
+  REQUIRE(s.issues.size() == 3);
+  CHECK(s.issues[1].line == 3);
+  CHECK(s.pipeline.error_frames == 1);
+  std::ostringstream out;
+  print_replay_summary(s, out);
+  CHECK(out.str().find("line 3:") != std::string::npos);
+
+  // Our database is a python-can log: replay it as one.
+  const std::string again = dir.file("again.sqlite");
+  Store store2(again);
+  const ReplaySummary s2 = replay_file(db, &store2, nullptr, ReplayOptions{});
+  store2.close();
+  CHECK(s2.frames == 5);
+  CHECK(s2.bad_rows == 0);
+  const StoreSummary a = summarize_store(db, 0, 0), b = summarize_store(again, 0, 0);
+  CHECK(a.frames == b.frames);
+  CHECK(a.error_frames == b.error_frames);
+  CHECK(a.first_t_s == b.first_t_s);
+}
+
+TEST_CASE("real-time pacing follows the time stamps") {
+  ScratchDir dir("replay");
+  const std::string log = dir.file("rt.log");
+  auger::logger::test::write_text(log, "(10.000000) can0 100#01\n(10.300000) can0 100#02\n");
+  Store store(dir.file("rt.sqlite"));
+  ReplayOptions o;
+  o.realtime = true;
+  o.rate = 1.0;
+  const ReplaySummary s = replay_file(log, &store, nullptr, o);
+  CHECK(s.wall_s >= 0.29);
+  CHECK(s.wall_s < 2.0);
+}

@@ -1,0 +1,321 @@
+// The SQLite store: the schema contract, python-can compatibility, batching, retention,
+// crash safety (kill -9 mid-write), full disk and read-only files as clear errors.
+#include <doctest/doctest.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "auger/logger/store.hpp"
+#include "logger_test_util.hpp"
+
+using namespace auger::logger;
+using auger::logger::test::ScratchDir;
+
+namespace {
+
+CanFrame numbered(std::uint32_t i) {
+  CanFrame f;
+  f.ts_s = 1000.0 + i * 0.001;
+  f.id = i % 0x7FF;
+  f.len = 8;
+  std::memcpy(f.data, &i, sizeof i);
+  return f;
+}
+
+struct Db {
+  sqlite3* db = nullptr;
+  explicit Db(const std::string& path) { REQUIRE(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK); }
+  ~Db() { sqlite3_close(db); }
+  std::vector<std::vector<std::string>> rows(const std::string& sql) {
+    sqlite3_stmt* s = nullptr;
+    REQUIRE(sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) == SQLITE_OK);
+    std::vector<std::vector<std::string>> out;
+    while (sqlite3_step(s) == SQLITE_ROW) {
+      std::vector<std::string> row;
+      for (int c = 0; c < sqlite3_column_count(s); ++c) {
+        const unsigned char* t = sqlite3_column_text(s, c);
+        row.push_back(t ? reinterpret_cast<const char*>(t) : "NULL");
+      }
+      out.push_back(row);
+    }
+    sqlite3_finalize(s);
+    return out;
+  }
+  std::string one(const std::string& sql) {
+    auto r = rows(sql);
+    return r.empty() ? "" : r[0][0];
+  }
+};
+
+}  // namespace
+
+TEST_CASE("the schema is the contract") {
+  ScratchDir dir("store");
+  const std::string path = dir.file("a.sqlite");
+  { Store s(path); }
+  Db db(path);
+  CHECK(db.one("PRAGMA user_version") == "1");
+  CHECK(db.one("PRAGMA journal_mode") == "wal");
+  auto columns = [&](const char* table) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (auto& r : db.rows(std::string("PRAGMA table_info(") + table + ")")) out.emplace_back(r[1], r[2]);
+    return out;
+  };
+  using C = std::vector<std::pair<std::string, std::string>>;
+  // python-can's SqliteWriter schema, column for column.
+  CHECK(columns("messages") == C{{"ts", "REAL"}, {"arbitration_id", "INTEGER"}, {"extended", "INTEGER"},
+                                 {"remote", "INTEGER"}, {"error", "INTEGER"}, {"dlc", "INTEGER"}, {"data", "BLOB"}});
+  CHECK(columns("samples") == C{{"t_s", "REAL"}, {"n_rpm", "REAL"}, {"P_kW", "REAL"}, {"Q_tph", "REAL"},
+                                {"hopper_level", "REAL"}, {"hours", "REAL"}, {"Q_pred_tph", "REAL"},
+                                {"P_pred_kW", "REAL"}, {"Q_resid_tph", "REAL"}, {"P_resid_kW", "REAL"},
+                                {"n_suggested_rpm", "REAL"}});
+  CHECK(columns("events") == C{{"t_s", "REAL"}, {"kind", "TEXT"}, {"detail", "TEXT"}});
+  CHECK(columns("plant") == C{{"key", "TEXT"}, {"value", "TEXT"}});
+  CHECK(db.one("SELECT \"notnull\" FROM pragma_table_info('samples') WHERE name='t_s'") == "1");
+}
+
+TEST_CASE("frames, samples, events and plant keys read back") {
+  ScratchDir dir("store");
+  const std::string path = dir.file("b.sqlite");
+  {
+    Store s(path);
+    CanFrame ext = numbered(1);
+    ext.flags = kFrameExtended;
+    ext.id = 0x18FF5010;
+    s.add_frame(ext);
+    CanFrame rtr;
+    rtr.ts_s = 2.0;
+    rtr.id = 0x123;
+    rtr.flags = kFrameRemote;
+    rtr.len = 4;
+    s.add_frame(rtr);
+    CanFrame err;
+    err.ts_s = 3.0;
+    err.flags = kFrameError;
+    err.id = 0x40;
+    err.len = 8;
+    s.add_frame(err);
+    CanFrame fd;
+    fd.ts_s = 4.0;
+    fd.id = 0x321;
+    fd.flags = kFrameFd;
+    fd.len = 64;
+    for (int i = 0; i < 64; ++i) fd.data[i] = static_cast<std::uint8_t>(i);
+    s.add_frame(fd);
+    Sample x;
+    x.t_s = 5.0;
+    x.n_rpm = 60.0;
+    x.Q_tph = 2.5;  // the rest stays NaN -> NULL
+    s.add_sample(x);
+    s.add_event(6.0, "bus_off", "bus-off");
+    s.set_plant("D_mm", "160");
+    s.set_plant("D_mm", "200");  // replaced
+    s.close();
+    CHECK(s.counters().frames_committed == 4);
+    CHECK(s.counters().samples_committed == 1);
+    CHECK(s.counters().events_committed == 1);
+  }
+  MessagesReader r(path);
+  std::vector<CanFrame> frames;
+  CanFrame f;
+  while (r.next(&f)) frames.push_back(f);
+  REQUIRE(frames.size() == 4);
+  CHECK(frames[0].extended());
+  CHECK(frames[0].id == 0x18FF5010);
+  CHECK(frames[1].remote());
+  CHECK(frames[1].len == 4);
+  CHECK(frames[2].error());
+  CHECK(frames[2].id == 0x40);
+  CHECK(frames[3].len == 64);
+  CHECK(frames[3].data[63] == 63);
+  const auto samples = read_samples(path);
+  REQUIRE(samples.size() == 1);
+  CHECK(samples[0].n_rpm == 60.0);
+  CHECK(std::isnan(samples[0].P_kW));
+  const auto events = read_events(path);
+  REQUIRE(events.size() == 1);
+  CHECK(events[0].kind == "bus_off");
+  Db db(path);
+  CHECK(db.one("SELECT value FROM plant WHERE key='D_mm'") == "200");
+  CHECK(db.one("SELECT COUNT(*) FROM samples WHERE P_kW IS NULL") == "1");
+  CHECK(is_sqlite_file(path));
+}
+
+TEST_CASE("batches commit by row count and by time") {
+  ScratchDir dir("store");
+  StoreOptions o;
+  o.commit_rows = 10;
+  o.commit_interval_s = 3600.0;
+  Store s(dir.file("c.sqlite"), o);
+  for (std::uint32_t i = 0; i < 9; ++i) {
+    s.add_frame(numbered(i));
+    CHECK_FALSE(s.commit_if_due());
+  }
+  s.add_frame(numbered(9));
+  CHECK(s.commit_if_due());
+  CHECK(s.counters().frames_committed == 10);
+  CHECK(s.counters().rows_pending == 0);
+
+  StoreOptions t;
+  t.commit_interval_s = 0.05;
+  Store s2(dir.file("d.sqlite"), t);
+  s2.add_frame(numbered(0));
+  CHECK_FALSE(s2.commit_if_due());
+  usleep(80000);
+  CHECK(s2.commit_if_due());
+  CHECK(s2.counters().frames_committed == 1);
+}
+
+TEST_CASE("retention by age and by size") {
+  ScratchDir dir("store");
+  SUBCASE("age") {
+    StoreOptions o;
+    o.retention_age_s = 10.0;
+    o.retention_check_s = 0.0;
+    const std::string path = dir.file("age.sqlite");
+    Store s(path, o);
+    for (int i = 0; i < 100; ++i) {
+      CanFrame f = numbered(static_cast<std::uint32_t>(i));
+      f.ts_s = i;  // 0..99 s
+      s.add_frame(f);
+      Sample x;
+      x.t_s = i;
+      s.add_sample(x);
+    }
+    s.commit();
+    Db db(path);
+    CHECK(db.one("SELECT MIN(ts) FROM messages") == "89.0");
+    CHECK(db.one("SELECT COUNT(*) FROM messages") == "11");
+    CHECK(db.one("SELECT MIN(t_s) FROM samples") == "89.0");
+    CHECK(s.counters().rows_deleted == 178);
+  }
+  SUBCASE("size") {
+    StoreOptions o;
+    o.retention_bytes = 400000;
+    o.retention_check_s = 0.0;
+    const std::string path = dir.file("size.sqlite");
+    Store s(path, o);
+    for (std::uint32_t i = 0; i < 40000; ++i) {
+      s.add_frame(numbered(i));
+      if (i % 5000 == 4999) s.commit();
+    }
+    s.commit();
+    CHECK(s.counters().rows_deleted > 0);
+    Db db(path);
+    const long long pages = std::stoll(db.one("PRAGMA page_count"));
+    const long long free_pages = std::stoll(db.one("PRAGMA freelist_count"));
+    const long long page = std::stoll(db.one("PRAGMA page_size"));
+    CHECK((pages - free_pages) * page <= 400000);
+    // The newest frames are the ones kept.
+    CHECK(db.one("SELECT MAX(rowid) FROM messages") == "40000");
+  }
+}
+
+TEST_CASE("kill -9 in the middle of writing: the file opens, passes integrity_check and holds every committed frame") {
+  ScratchDir dir("crash");
+  const std::string path = dir.file("crash.sqlite");
+  int pipe_fd[2];
+  REQUIRE(pipe(pipe_fd) == 0);
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    close(pipe_fd[0]);
+    try {
+      StoreOptions o;
+      o.commit_rows = 2000;
+      Store s(path, o);
+      for (std::uint32_t i = 0;; ++i) {
+        s.add_frame(numbered(i));
+        if (s.commit_if_due()) {
+          const std::uint64_t committed = s.counters().frames_committed;
+          if (write(pipe_fd[1], &committed, sizeof committed) != sizeof committed) _exit(3);
+        }
+      }
+    } catch (...) {
+      _exit(2);
+    }
+  }
+  close(pipe_fd[1]);
+  std::uint64_t last = 0, got = 0;
+  int commits = 0;
+  while (commits < 25 && read(pipe_fd[0], &got, sizeof got) == sizeof got) {
+    last = got;
+    ++commits;
+  }
+  // The child keeps writing a new batch while we kill it.
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  // Commits that were reported after our last read are also in the file: read what is left.
+  while (read(pipe_fd[0], &got, sizeof got) == sizeof got) last = got;
+  close(pipe_fd[0]);
+  REQUIRE(WIFSIGNALED(status));
+  REQUIRE(last >= 25 * 2000);
+  {
+    Db db(path);
+    CHECK(db.one("PRAGMA integrity_check") == "ok");
+    const long long n = std::stoll(db.one("SELECT COUNT(*) FROM messages"));
+    CHECK(static_cast<std::uint64_t>(n) >= last);
+    CHECK(n % 2000 == 0);  // whole batches only
+    // Frame i holds i: every frame up to the last commit, in order, none missing.
+    CHECK(db.one("SELECT COUNT(*) FROM messages WHERE abs((ts - 1000.0) * 1000.0 - (rowid - 1)) > 0.01") == "0");
+    CHECK(db.one("SELECT MAX(rowid) FROM messages") == std::to_string(n));
+  }
+  // And the logger reopens it and goes on.
+  Store again(path);
+  again.add_frame(numbered(0));
+  again.close();
+}
+
+TEST_CASE("a full disk is a clear error and what was committed stays") {
+  ScratchDir dir("full");
+  const std::string path = dir.file("full.sqlite");
+  Store s(path);
+  for (std::uint32_t i = 0; i < 100; ++i) s.add_frame(numbered(i));
+  s.commit();
+  // Limit the file to its present size: the next pages do not fit, as on a full disk.
+  REQUIRE(sqlite3_exec(s.handle(), "PRAGMA max_page_count = 1", nullptr, nullptr, nullptr) == SQLITE_OK);
+  bool thrown = false;
+  try {
+    for (std::uint32_t i = 100; i < 200000; ++i) {
+      s.add_frame(numbered(i));
+      if (i % 10000 == 0) s.commit();
+    }
+    s.commit();
+  } catch (const StoreError& e) {
+    thrown = true;
+    const std::string what = e.what();
+    CHECK(what.find(path) != std::string::npos);
+    CHECK(what.find("disk full") != std::string::npos);
+    CHECK(what.find("committed before is intact") != std::string::npos);
+  }
+  CHECK(thrown);
+  Db db(path);
+  CHECK(db.one("PRAGMA integrity_check") == "ok");
+  CHECK(db.one("SELECT COUNT(*) FROM messages") == "100");
+}
+
+TEST_CASE("a read-only file or folder is a clear error") {
+  ScratchDir dir("ro");
+  CHECK_THROWS_WITH_AS(Store(dir.file("no/such/folder/x.sqlite")), doctest::Contains("cannot open database"), StoreError);
+  CHECK_THROWS_WITH_AS(MessagesReader(dir.file("missing.db")), doctest::Contains("missing.db"), StoreError);
+  // A file that is not a database.
+  auger::logger::test::write_text(dir.file("text.db"), "this is not sqlite, but long enough to have a header......\n");
+  CHECK_THROWS_AS(Store(dir.file("text.db")), StoreError);
+  if (geteuid() == 0) {
+    MESSAGE("skipped the write-protected file check: running as root, which may write any file");
+    return;
+  }
+  const std::string path = dir.file("ro.sqlite");
+  { Store s(path); }
+  chmod(path.c_str(), 0444);
+  CHECK_THROWS_WITH_AS(Store{path}, doctest::Contains("read-only"), StoreError);
+}
