@@ -23,12 +23,14 @@ int main(int argc, char** argv) {
   std::vector<int> bench_threads{1, 2};
   int bench_repeats = 3;
   bool bench_json = false;
+  double bench_skin_mm = 0.0;
   bench->add_option("--case-dir", bench_case, "REF-160 folder (default: <source root>/../shared/cases/REF-160)");
   bench->add_option("--steps", bench_steps, "timed steps per run")->check(CLI::PositiveNumber);
   bench->add_option("--warmup", bench_warmup, "steps before timing");
   bench->add_option("--threads", bench_threads, "thread counts, e.g. 1,2")->delimiter(',');
   bench->add_option("--repeats", bench_repeats, "runs per thread count (median reported)")->check(CLI::PositiveNumber);
   bench->add_flag("--json", bench_json, "print JSON");
+  bench->add_option("--skin-mm", bench_skin_mm, "neighbour-list skin, mm (default 0.25 x radius)");
 
   auto* run = app.add_subcommand("run", "run a TOML scenario");
   std::string scenario_path, csv_override, run_case;
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
       o.warmup_steps = bench_warmup;
       o.threads = bench_threads;
       o.repeats = bench_repeats;
+      o.skin_m = auger::mm_to_m(bench_skin_mm);
       std::ostringstream quiet;
       const auto results = auger::dem::run_bench(o, bench_json ? static_cast<std::ostream&>(quiet) : std::cerr);
       if (bench_json) {
@@ -63,13 +66,15 @@ int main(int argc, char** argv) {
           const auto& r = results[i];
           std::cout << (i ? ",\n " : "") << "{\"particles\": " << r.particles << ", \"steps\": " << r.steps
                     << ", \"threads\": " << r.threads << ", \"particle_steps_per_s\": " << r.particle_steps_per_s
-                    << ", \"bytes_per_particle\": " << r.bytes_per_particle << "}";
+                    << ", \"bytes_per_particle\": " << r.bytes_per_particle
+                    << ", \"particle_steps_per_cpu_s\": " << r.particle_steps_per_cpu_s << "}";
         }
         std::cout << "]\n";
       } else {
         for (const auto& r : results)
-          std::printf("threads %d: %.3f M particle-steps/s (median of %zu), %zu particles, %llu steps, %.0f bytes/particle\n",
-                      r.threads, r.particle_steps_per_s / 1e6, r.runs.size(), r.particles,
+          std::printf("threads %d: %.3f M particle-steps/s (median of %zu; %.3f M per CPU-second), %zu particles, "
+                      "%llu steps, %.0f bytes/particle\n",
+                      r.threads, r.particle_steps_per_s / 1e6, r.runs.size(), r.particle_steps_per_cpu_s / 1e6, r.particles,
                       static_cast<unsigned long long>(r.steps), r.bytes_per_particle);
         if (results.size() >= 2)
           std::printf("speed-up %d -> %d threads: %.2fx\n", results[0].threads, results[1].threads,

@@ -1,1 +1,34 @@
-# The DEM engine target auger::dem is being built.
+# auger::dem: the DEM engine (particles, Hertz-Mindlin contacts, walls and meshes, periodic
+# boundary), the REF-160 case, scenarios and the benchmark.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(tomlplusplus REQUIRED)
+find_package(ZLIB REQUIRED)
+
+add_library(auger_dem
+  src/material.cpp
+  src/mesh.cpp
+  src/gzip_io.cpp
+  src/system.cpp
+  src/measure.cpp
+  src/ref160.cpp
+  src/scenario.cpp
+  src/vtk.cpp
+)
+add_library(auger::dem ALIAS auger_dem)
+target_include_directories(auger_dem PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(auger_dem PUBLIC auger::estimator OpenMP::OpenMP_CXX
+  PRIVATE tomlplusplus::tomlplusplus ZLIB::ZLIB)
+auger_set_warnings(auger_dem)
+# Lets the library find the shared REF-160 case next to the checkout by default.
+target_compile_definitions(auger_dem PRIVATE AUGER_DEM_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
+
+install(TARGETS auger_dem EXPORT augerTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# Sweeps into tables (cases, journal, shards, MPI): its own target, so that it is tested with
+# any case runner.
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)

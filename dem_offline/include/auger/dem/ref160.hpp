@@ -1,0 +1,57 @@
+#pragma once
+/// The REF-160 reference case (shared/cases/REF-160/README.md): a 3-pitch periodic section of a
+/// closed-tube screw conveyor, the shared screw mesh and settled start state.
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "auger/dem/system.hpp"
+
+namespace auger::dem {
+
+/// REF-160 numbers from its README (SI).
+struct Ref160 {
+  static constexpr double kPeriod_m = 0.225;
+  static constexpr double kPitch_m = 0.075;
+  static constexpr double kFlightRadius_m = 0.080;
+  static constexpr double kShaftRadius_m = 0.035;
+  static constexpr double kTubeRadius_m = 0.085;
+  static constexpr double kFlightThickness_m = 0.005;
+  static constexpr double kParticleRadius_m = 0.003;
+  static constexpr double kOmega50rpm_rad_s = -5.23599;  ///< 50 rpm, conveying toward +x
+  static constexpr double kDt_s = 2.66e-5;
+  static constexpr double kConveyorLength_m = 4.0;
+};
+
+/// Options to build the case.
+struct Ref160Options {
+  std::string case_dir;                       ///< folder with screw.stl.gz and settled_xyz.txt.gz
+  double omega_rad_s = Ref160::kOmega50rpm_rad_s;
+  double dt_s = Ref160::kDt_s;
+  int threads = 0;                            ///< 0: OpenMP default
+  bool track_energy = false;
+  double keep_below_z_m = std::numeric_limits<double>::infinity();  ///< keep only particles below
+  double skin_m = 0.0;                        ///< 0: the engine default
+};
+
+/// A built case: the system and the index of the screw and tube walls.
+struct Ref160System {
+  std::unique_ptr<System> system;
+  std::size_t screw_wall = 0;
+  std::size_t tube_wall = 0;
+};
+
+/// Loads the mesh and start state from options.case_dir and builds the system. Throws
+/// std::runtime_error naming the file and line on bad input.
+Ref160System make_ref160(const Ref160Options& options);
+
+/// Reads "id x y z" lines (m; '#' comments), plain or gzip. Throws naming file and line.
+std::vector<Vec3> read_xyz(const std::string& path);
+
+/// The REF-160 folder: the first of `candidates`, then <source root>/../shared/cases/REF-160,
+/// then ../shared/cases/REF-160 and shared/cases/REF-160 from the current directory, that holds
+/// screw.stl.gz. Throws std::runtime_error listing where it looked.
+std::string find_ref160_dir(const std::vector<std::string>& candidates = {});
+
+}  // namespace auger::dem

@@ -1,0 +1,118 @@
+#pragma once
+/// The DEM system: particles, contacts, walls, periodic boundary and the integrator.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "auger/dem/material.hpp"
+#include "auger/dem/mesh.hpp"
+#include "auger/dem/particles.hpp"
+#include "auger/dem/vec3.hpp"
+#include "auger/dem/walls.hpp"
+
+namespace auger::dem {
+
+/// A periodic boundary along one coordinate axis: x_axis in [lo, hi) wraps.
+struct Periodic {
+  int axis = -1;  ///< 0, 1, 2, or -1 for none
+  double lo_m = 0.0;
+  double hi_m = 0.0;
+};
+
+struct SystemConfig {
+  Vec3 gravity_m_s2{0.0, 0.0, -9.81};
+  double dt_s = 0.0;               ///< timestep; 0: rayleigh_fraction x the smallest Rayleigh time
+  double rayleigh_fraction = 0.2;  ///< used when dt_s is 0
+  /// dt larger than this fraction of the Rayleigh time is rejected as unstable.
+  double max_rayleigh_fraction = 0.5;
+  double skin_m = 0.0;             ///< neighbour-list skin; 0: 0.25 x the largest radius
+  Periodic periodic;
+  bool track_energy = false;       ///< sum dissipation and elastic energy every step (slower)
+  int threads = 0;                 ///< OpenMP threads; 0: the OpenMP default, one per 2000 particles at most
+  /// An overlap above this fraction of the effective radius stops the run as unstable.
+  double max_overlap_fraction = 0.3;
+};
+
+/// Energy bookkeeping (valid when SystemConfig::track_energy is on).
+struct EnergyLedger {
+  double dissipated_J = 0.0;  ///< cumulative: dashpots, friction slip, rolling resistance
+  double elastic_J = 0.0;     ///< stored in the contact springs at the last step
+  double wall_work_J = 0.0;   ///< cumulative work of moving walls on the particles
+};
+
+/// A DEM system. Build it (materials, particles, walls), then step(). Deterministic for a given
+/// thread count. Not copyable; one system per run.
+class System {
+ public:
+  System(MaterialTable materials, SystemConfig config);
+  ~System();
+  System(const System&) = delete;
+  System& operator=(const System&) = delete;
+
+  /// Adds a sphere; returns its id. Radius m, velocity m/s. Throws on radius <= 0 or a material
+  /// without a density. Allowed only before the first step.
+  std::uint32_t add_particle(const Vec3& x, const Vec3& v, double radius_m, MaterialIndex material,
+                             const Vec3& w = Vec3{});
+  /// Walls; each returns its wall index (for wall_load()). Allowed only before the first step.
+  std::size_t add_plane(PlaneWall wall);
+  std::size_t add_cylinder(CylinderWall wall);
+  std::size_t add_mesh(RotatingMesh mesh);
+
+  /// Checks the setup, fixes the timestep and builds the lists. Called by the first step().
+  /// Throws std::runtime_error when the timestep is unstable or a material pair is missing.
+  void initialize();
+  /// Advances n steps (velocity Verlet for translation and rotation).
+  /// Throws std::runtime_error when an overlap shows the run has gone unstable.
+  void step(std::uint64_t n = 1);
+  /// Sets a rotating mesh's angular speed (rad/s) from now on.
+  void set_mesh_omega(std::size_t wall, double omega_rad_s);
+
+  double time_s() const { return time_; }
+  double dt_s() const { return dt_; }
+  std::uint64_t steps() const { return steps_; }
+  /// The smallest Rayleigh time over the particles, s.
+  double rayleigh_time_s() const;
+  Particles& particles() { return p_; }
+  const Particles& particles() const { return p_; }
+  const MaterialTable& materials() const { return materials_; }
+  const SystemConfig& config() const { return cfg_; }
+  std::size_t wall_count() const;
+  const WallLoad& wall_load(std::size_t wall) const;
+  const std::string& wall_name(std::size_t wall) const;
+  /// The current turn of a rotating mesh, rad.
+  double mesh_angle_rad(std::size_t wall) const;
+  const RotatingMesh& mesh(std::size_t wall) const;
+
+  double kinetic_energy_J() const;
+  /// -sum m g . x, J (zero at the origin).
+  double potential_energy_J() const;
+  const EnergyLedger& energy() const { return ledger_; }
+  /// Contacts with overlap at the last force evaluation (pairs and walls).
+  std::size_t contact_count() const { return contacts_; }
+  /// sum m v_axis, kg m/s.
+  double momentum(int axis) const;
+  std::uint64_t rebuilds() const { return rebuilds_; }
+  /// Bytes of all per-particle state (particles, lists, histories) divided by the count.
+  double bytes_per_particle() const;
+  int threads() const;
+
+ private:
+  struct Impl;
+  MaterialTable materials_;
+  SystemConfig cfg_;
+  Particles p_;
+  EnergyLedger ledger_;
+  double time_ = 0.0;
+  double dt_ = 0.0;
+  std::uint64_t steps_ = 0;
+  std::uint64_t rebuilds_ = 0;
+  std::size_t contacts_ = 0;
+  bool initialized_ = false;
+  std::unique_ptr<Impl> impl_;
+
+  void rebuild();
+  void compute_forces();
+};
+
+}  // namespace auger::dem

@@ -1,0 +1,80 @@
+#include "auger/dem/ref160.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "auger/dem/gzip_io.hpp"
+#include "auger/dem/mesh.hpp"
+
+namespace auger::dem {
+
+std::vector<Vec3> read_xyz(const std::string& path) {
+  const std::string text = read_file_maybe_gzip(path);
+  std::istringstream in(text);
+  std::string line;
+  std::vector<Vec3> out;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream ls(line);
+    long long id;
+    Vec3 p;
+    if (!(ls >> id >> p.x >> p.y >> p.z))
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected 'id x y z', got '" + line + "'");
+    out.push_back(p);
+  }
+  if (out.empty()) throw std::runtime_error(path + ": no particles");
+  return out;
+}
+
+std::string find_ref160_dir(const std::vector<std::string>& candidates) {
+  std::vector<std::string> tries = candidates;
+#ifdef AUGER_DEM_SOURCE_ROOT
+  tries.push_back(std::string(AUGER_DEM_SOURCE_ROOT) + "/../shared/cases/REF-160");
+#endif
+  tries.push_back("../shared/cases/REF-160");
+  tries.push_back("shared/cases/REF-160");
+  std::string looked;
+  for (const auto& d : tries) {
+    std::ifstream f(d + "/screw.stl.gz", std::ios::binary);
+    if (f) return d;
+    looked += "\n  " + d;
+  }
+  throw std::runtime_error("REF-160 case folder not found (no screw.stl.gz); looked in:" + looked);
+}
+
+Ref160System make_ref160(const Ref160Options& o) {
+  MaterialTable mt;
+  const MaterialIndex cement = mt.add({"cement", 1675.0, 1.0e7, 0.25});
+  const MaterialIndex steel = mt.add({"wall", 7800.0, 1.0e7, 0.25});
+  mt.set_pair(cement, cement, {0.5, 0.25, 0.1});
+  mt.set_pair(cement, steel, {0.5, 0.52, 0.01});
+  mt.set_pair(steel, steel, {0.5, 0.52, 0.01});
+  SystemConfig cfg;
+  cfg.gravity_m_s2 = {0, 0, -9.81};
+  cfg.dt_s = o.dt_s;
+  cfg.periodic = {0, 0.0, Ref160::kPeriod_m};
+  cfg.threads = o.threads;
+  cfg.track_energy = o.track_energy;
+  cfg.skin_m = o.skin_m;
+  Ref160System out;
+  out.system = std::make_unique<System>(mt, cfg);
+  System& sys = *out.system;
+  RotatingMesh screw;
+  screw.mesh = read_stl(o.case_dir + "/screw.stl.gz");
+  screw.axis_point = {0, 0, 0};
+  screw.axis_dir = {1, 0, 0};
+  screw.omega_rad_s = o.omega_rad_s;
+  screw.material = steel;
+  screw.name = "screw";
+  out.screw_wall = sys.add_mesh(std::move(screw));
+  out.tube_wall = sys.add_cylinder({{0, 0, 0}, {1, 0, 0}, Ref160::kTubeRadius_m, true, steel, "tube"});
+  for (const Vec3& p : read_xyz(o.case_dir + "/settled_xyz.txt.gz"))
+    if (p.z < o.keep_below_z_m) sys.add_particle(p, {}, Ref160::kParticleRadius_m, cement);
+  return out;
+}
+
+}  // namespace auger::dem

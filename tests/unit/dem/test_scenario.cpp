@@ -1,0 +1,104 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "auger/dem/measure.hpp"
+#include "auger/dem/ref160.hpp"
+#include "auger/dem/scenario.hpp"
+#include "auger/dem/system.hpp"
+#include <iterator>
+
+using namespace auger::dem;
+
+namespace {
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = std::string(AUGER_BINARY_DIR) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST_CASE("batch means: the standard error of independent batches") {
+  // Batches with means 1, 2, 3, 4: se = sd(means) / sqrt(4) = 1.29099 / 2.
+  std::vector<double> x;
+  for (int b = 1; b <= 4; ++b)
+    for (int k = 0; k < 5; ++k) x.push_back(b + (k - 2) * 0.1);
+  const SeriesStats s = batch_means(x, 4);
+  CHECK(s.mean == doctest::Approx(2.5));
+  CHECK(s.stderr_ == doctest::Approx(std::sqrt(5.0 / 3.0) / 2.0));
+  CHECK(s.batches == 4);
+  CHECK_THROWS_AS(batch_means({}, 4), std::invalid_argument);
+}
+
+TEST_CASE("scenario files: values read, mistakes named with file and line") {
+  const std::string ok = write("dem_scn_ok.toml",
+                               "[case]\nkind = \"ref160\"\n[run]\nspeed_rpm = 30\nmeasure_s = 0.5\nbatches = 4\n"
+                               "[output]\ncsv = \"x.csv\"\n");
+  const Scenario s = load_scenario(ok);
+  CHECK(s.speed_rpm == 30.0);
+  CHECK(s.measure_s == 0.5);
+  CHECK(s.batches == 4);
+  CHECK(s.csv == "x.csv");
+  const std::string bad = write("dem_scn_bad.toml", "[run]\nspeed_rpm = 30\nspeed = 4\n");
+  try {
+    load_scenario(bad);
+    FAIL("no error");
+  } catch (const std::runtime_error& e) {
+    const std::string w = e.what();
+    CHECK(w.find("dem_scn_bad.toml:3") != std::string::npos);
+    CHECK(w.find("speed") != std::string::npos);
+  }
+  const std::string typed = write("dem_scn_type.toml", "[run]\nspeed_rpm = \"fast\"\n");
+  CHECK_THROWS_AS(load_scenario(typed), std::runtime_error);
+  const std::string syntax = write("dem_scn_syntax.toml", "[run\n");
+  CHECK_THROWS_AS(load_scenario(syntax), std::runtime_error);
+  std::remove(ok.c_str());
+  std::remove(bad.c_str());
+  std::remove(typed.c_str());
+  std::remove(syntax.c_str());
+}
+
+TEST_CASE("the shipped REF-160 scenario parses and the case loads") {
+  const Scenario s = load_scenario(std::string(AUGER_SOURCE_DIR) + "/dem_offline/scenarios/ref160.toml");
+  CHECK(s.speed_rpm == 50.0);
+  Ref160Options o;
+  o.case_dir = std::string(AUGER_SOURCE_DIR) + "/../shared/cases/REF-160";
+  o.keep_below_z_m = -0.07;
+  Ref160System c = make_ref160(o);
+  CHECK(c.system->particles().size() > 100);
+  CHECK(c.system->mesh(c.screw_wall).mesh.triangle_count() == 18376);  // README
+  CHECK(read_xyz(o.case_dir + "/settled_xyz.txt.gz").size() == 19076);
+  CHECK_THROWS_AS(read_xyz(write("dem_bad.xyz", "1 0.1 0.2\n")), std::runtime_error);
+}
+
+#include "auger/dem/vtk.hpp"
+
+TEST_CASE("VTK snapshots hold every particle and triangle") {
+  MaterialTable t;
+  t.add({"p", 1675, 1e7, 0.25});
+  t.set_pair(0, 0, {0.5, 0.3, 0.0});
+  System sys(t, SystemConfig{});
+  for (int i = 0; i < 5; ++i) sys.add_particle({0.01 * i, 0, 0}, {}, 0.003, 0);
+  const std::string vtu = std::string(AUGER_BINARY_DIR) + "/dem_unit_snapshot.vtu";
+  write_particles_vtu(sys, vtu);
+  std::ifstream in(vtu);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(text.find("NumberOfPoints=\"5\"") != std::string::npos);
+  CHECK(text.find("Name=\"radius\"") != std::string::npos);
+  TriangleMesh m;
+  m.add_triangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  m.weld(1e-9);
+  const std::string vtp = std::string(AUGER_BINARY_DIR) + "/dem_unit_snapshot.vtp";
+  write_mesh_vtp(m, vtp, {}, {1, 0, 0}, 3.14159265358979323846);
+  std::ifstream in2(vtp);
+  const std::string t2((std::istreambuf_iterator<char>(in2)), std::istreambuf_iterator<char>());
+  CHECK(t2.find("NumberOfPolys=\"1\"") != std::string::npos);
+  CHECK(t2.find("0 -1 ") != std::string::npos);  // (0,1,0) turned by pi about x
+  std::remove(vtu.c_str());
+  std::remove(vtp.c_str());
+  CHECK_THROWS_AS(write_particles_vtu(sys, "/nonexistent/dir/x.vtu"), std::runtime_error);
+}
