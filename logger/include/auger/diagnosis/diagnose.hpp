@@ -1,0 +1,82 @@
+#pragma once
+/// The diagnosis: predict every measured sample with a model, find which effects of the
+/// catalogue the data support, name the cause (or `none`) with one sentence of evidence, write
+/// the extended model and measure its gain on the last part of the record in time, which neither
+/// the fit nor the selection ever saw. The result is the JSON of DESIGN.md.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "auger/diagnosis/measured.hpp"
+#include "auger/diagnosis/selection.hpp"
+#include "auger/diagnosis/speed_curve.hpp"
+#include "auger/estimator/table.hpp"
+
+namespace auger::diagnosis {
+
+struct DiagnoseOptions {
+  double holdout_fraction = 0.3;      ///< last part of the record in time, never fitted
+  std::size_t max_fit_samples = 60000;///< longer fit parts are thinned (every k-th sample)
+  SelectionOptions selection;
+  /// Geometry in mm when the record has none (--geometry D,d,s); zeros: take the record's.
+  double D_mm = 0.0, d_mm = 0.0, s_mm = 0.0;
+};
+
+struct NamedParam {
+  std::string name;   ///< catalogue parameter name, e.g. "n_c_rpm"
+  double value = 0.0;
+  double lo = 0.0, hi = 0.0;  ///< 95 % interval
+};
+
+struct NamedEffect {
+  std::string name;
+  std::vector<NamedParam> params;  ///< the fitted ones (the others are at neutral values)
+  std::string evidence;            ///< one sentence a plant engineer understands
+  double effect_size = 0.0;        ///< RMS relative change when it is removed from the model
+};
+
+struct Rmse {
+  double Q_before_tph = 0.0, Q_after_tph = 0.0, P_before_kW = 0.0, P_after_kW = 0.0;
+};
+
+struct Diagnosis {
+  std::string cause = "none";      ///< the main named cause
+  std::string evidence;            ///< the main cause's sentence (or why none)
+  std::vector<NamedEffect> effects;
+  EffectSet fitted;                ///< every effect of the extended model (the model's own too)
+  Rmse fit, holdout;
+  double holdout_fraction = 0.3;
+  std::size_t fit_samples = 0, holdout_samples = 0, stride = 1;
+  std::string extended_model;      ///< path written (set by the caller that writes it)
+  Selection selection;
+};
+
+/// Runs the diagnosis of `record` against `model` (a table; its own effect lines are kept
+/// fixed). Throws MeasuredError / TableError for unusable input (no geometry, geometry outside
+/// the table, too few samples).
+Diagnosis diagnose(const Table& model, const MeasuredRecord& record, const DiagnoseOptions& options);
+
+/// Geometry the diagnosis uses: the options' when given, else the record's; throws when neither.
+void resolve_geometry(const MeasuredRecord& record, const DiagnoseOptions& options, double* D_mm,
+                      double* d_mm, double* s_mm);
+
+/// The extended model: the base table with every fitted effect as an "effect: name p=v ..."
+/// metadata line (the estimator, the logger and the firmware API apply them on load).
+Table extended_model(const Table& model, const Diagnosis& diagnosis);
+
+/// The JSON of DESIGN.md ("cause", "effects", "fit", "holdout", "extended_model"), indented.
+std::string diagnosis_json(const Diagnosis& diagnosis);
+
+}  // namespace auger::diagnosis
+
+#include "auger/estimator/theory.hpp"
+
+namespace auger::diagnosis {
+
+/// A theory as the model of a diagnosis: the method of `params` at one screw (mm) over speeds
+/// 0..n_max_rpm in `steps` intervals (the basic and ISO methods are linear in speed, so the
+/// table is exact between its nodes). Throws std::invalid_argument for bad coefficients.
+Table make_theory_model(const TheoryParams& params, double D_mm, double d_mm, double s_mm,
+                        double n_max_rpm, std::size_t steps = 64);
+
+}  // namespace auger::diagnosis

@@ -1,0 +1,56 @@
+#pragma once
+/// Which effects the data support: forward selection over the catalogue (every effect alone,
+/// then each remaining one added to the best set so far), scored by the error on held-out
+/// contiguous blocks of the fit part of the record (blocked cross-validation in time), with a
+/// penalty per fitted parameter. An effect is named only when it lowers the held-out score by
+/// more than its parameters cost AND changes the prediction by a margin a plant engineer would
+/// notice (min_effect): with a long record every tiny drift is statistically "significant".
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "auger/diagnosis/effects_fit.hpp"
+
+namespace auger::diagnosis {
+
+struct SelectionOptions {
+  std::size_t folds = 5;             ///< contiguous held-out blocks of the fit part
+  std::size_t max_effects = 3;       ///< effects named at most
+  double penalty_per_param = 0.01;   ///< held-out score (0.5 ln MSE_Q + 0.5 ln MSE_P) per parameter
+  double min_effect = 0.015;         ///< smallest RMS relative change of Q or P worth naming
+  std::size_t prescreen = 4;         ///< candidates per step cross-validated (best by fit score)
+};
+
+/// One candidate tried, for the report.
+struct CandidateScore {
+  std::size_t step = 0;       ///< forward-selection step (1: effects alone)
+  std::string label;          ///< "fill_level(f) + scale_lag(tau_s,T_s)"
+  std::size_t params = 0;
+  double fit_score = 0.0;     ///< on the whole fit part
+  double cv_score = 0.0;      ///< on held-out blocks (NaN when not cross-validated)
+  double effect_size = 0.0;   ///< RMS relative change of the prediction the added effect makes
+  bool accepted = false;
+};
+
+struct Selection {
+  FitResult best;                     ///< the chosen model, fitted on all active samples
+  double cv_none = 0.0;               ///< held-out score of the model alone
+  double cv_best = 0.0;               ///< held-out score of the chosen model
+  std::vector<CandidateScore> tried;  ///< every candidate, in the order tried
+};
+
+/// RMS over the active samples of the relative change between two models' predictions, the
+/// larger of the Q and P channels (relative to the base model's prediction).
+double effect_size(const FitData& data, const EffectSet& a, const EffectSet& b,
+                   const std::vector<std::uint8_t>& active);
+
+/// Held-out score of a candidate: each fold refitted without its block (starting from `start`),
+/// residuals of every block pooled.
+double cross_validate(const FitData& data, const Candidate& candidate, const std::vector<std::uint8_t>& active,
+                      const EffectSet& start, std::size_t folds);
+
+/// Runs the forward selection on the active samples (the fit part of the record).
+Selection select_effects(const FitData& data, const std::vector<std::uint8_t>& active,
+                         const SelectionOptions& options);
+
+}  // namespace auger::diagnosis

@@ -1,0 +1,141 @@
+// The diagnosis end to end in the library: the paper's own loop (Section 4), the extended model
+// predicting through the estimator exactly what the diagnosis fitted, the JSON contract.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "auger/estimator/estimator.hpp"
+#include "auger/estimator/theory_table.hpp"
+#include "auger/units.hpp"
+#include "support.hpp"
+
+using namespace auger;
+using namespace auger::diagnosis;
+using namespace auger::diagnosis::test;
+
+namespace {
+
+Table basic_method(double psi, double c0) {
+  TheoryParams p;
+  p.method = TheoryMethod::kBasic;
+  p.psi = psi;
+  p.c0 = c0;
+  std::vector<double> n;
+  for (int k = 0; k <= 24; ++k) n.push_back(5.0 * k);
+  return make_theory_table(p, {160.0}, {60.0}, {160.0}, n);
+}
+
+}  // namespace
+
+TEST_CASE("the paper's loop: psi 0.25 / c0 4.0 against a plant that follows psi 0.9 / c0 5.5") {
+  // Paper Section 4: the basic method with its typical coefficients underestimated the
+  // experiment; the trough ran full; psi 0.9 and c0 5.5 fixed it. Eq. 1: Q is proportional to
+  // psi, so the fill factor is 0.9 / 0.25 = 3.6; Eq. 2: P = c0 Q L / 367, so beyond the fill
+  // the power needs 5.5 / 4.0 = 1.375 more.
+  const Table corrected = basic_method(0.9, 5.5), uncorrected = basic_method(0.25, 4.0);
+  GeneratorConfig g = test_config(11);
+  const SpeedCurve plant = SpeedCurve::from_table(corrected, 160.0, 60.0, 160.0);
+  const MeasuredRecord rec = generate_measured(plant, g);
+  const Diagnosis d = diagnose(uncorrected, rec, DiagnoseOptions());
+  CHECK(d.cause == "fill_level");
+  REQUIRE(is_named(d, "fill_level"));
+  double f = 0.0;
+  for (const NamedEffect& e : d.effects) {
+    if (e.name != "fill_level") continue;
+    f = e.params[0].value;
+    CHECK(e.params[0].lo <= 3.6);
+    CHECK(e.params[0].hi >= 3.6);
+  }
+  CHECK(f == doctest::Approx(3.6).epsilon(0.01));
+  // The power correction: the extended model's power over f times the uncorrected power.
+  const SpeedCurve model = SpeedCurve::from_table(uncorrected, 160.0, 60.0, 160.0);
+  const BaseModel base = model.base_model();
+  for (double n : {40.0, 70.0, 100.0}) {
+    double Qm = 0.0, Pm = 0.0, Q = 0.0, P = 0.0;
+    model.predict(n, &Qm, &Pm);
+    EffectInputs in;
+    in.n_rpm = n;
+    in.hopper_level = 0.6;
+    in.hours = 2000.0;
+    in.t_s = rec.t_s.back();
+    REQUIRE(apply_effects(d.fitted, base, in, Qm, Pm, &Q, &P));
+    CAPTURE(n);
+    CHECK(P / (f * Pm) == doctest::Approx(5.5 / 4.0).epsilon(0.03));
+    CHECK(Q / Qm == doctest::Approx(3.6).epsilon(0.01));
+  }
+  CHECK(d.holdout.P_after_kW < 0.1 * d.holdout.P_before_kW);
+  CHECK(d.holdout.Q_after_tph < 0.1 * d.holdout.Q_before_tph);
+}
+
+TEST_CASE("the extended model predicts through the estimator what the diagnosis fitted") {
+  const Table table = synthetic_table();
+  const GeneratorConfig g = scenario_config("inlet_limit+hopper_shear", 3);
+  const SpeedCurve curve = SpeedCurve::from_table(table, 160.0, 60.0, 160.0);
+  const MeasuredRecord rec = generate_measured(curve, g);
+  const Diagnosis d = diagnose(table, rec, DiagnoseOptions());
+  REQUIRE(d.fitted.count >= 2);
+  const Table ext = extended_model(table, d);
+  const auto blob = encode_augtab(ext);
+  TableView view;
+  REQUIRE(view.open(blob.data(), blob.size()) == Status::kOk);
+  Estimator est;
+  REQUIRE(est.open(&view) == Status::kOk);
+  CHECK(est.effects().count == d.fitted.count);
+  const FitData fd = make_fit_data(rec, curve, EffectSet(), 0, rec.size(), 1);
+  std::vector<double> Q, P;
+  predict_all(fd, d.fitted, &Q, &P);
+  for (std::size_t i = 0; i < rec.size(); i += 97) {
+    Query q;
+    q.outer_diameter_m = 0.16;
+    q.shaft_diameter_m = 0.06;
+    q.pitch_m = 0.16;
+    q.speed_rad_s = rpm_to_rad_s(rec.n_rpm[i]);
+    q.hopper_level = rec.hopper_level[i];
+    q.hours = rec.hours[i];
+    q.time_s = rec.t_s[i];
+    Prediction p;
+    REQUIRE(est.predict(q, OutOfRange::kClamp, &p) == Status::kOk);
+    CHECK(kg_s_to_tph(p.flow_kg_s) == doctest::Approx(Q[i]).epsilon(1e-9));
+    CHECK(W_to_kW(p.power_W) == doctest::Approx(P[i]).epsilon(1e-9));
+  }
+  // A model that already carries effects: they stay, and the diagnosis of its own data says none.
+  const Diagnosis again = diagnose(ext, rec, DiagnoseOptions());
+  CHECK(again.cause == "none");
+  CHECK(again.fitted.count == d.fitted.count);
+}
+
+TEST_CASE("JSON: the DESIGN.md keys, none with its sentence") {
+  const Table table = synthetic_table();
+  const SpeedCurve curve = SpeedCurve::from_table(table, 160.0, 60.0, 160.0);
+  const MeasuredRecord rec = generate_measured(curve, scenario_config("clean", 5));
+  Diagnosis d = diagnose(table, rec, DiagnoseOptions());
+  d.extended_model = "x.augtab";
+  const nlohmann::json j = nlohmann::json::parse(diagnosis_json(d));
+  CHECK(j.at("cause") == "none");
+  CHECK(j.at("effects").empty());
+  CHECK(j.at("evidence").get<std::string>().find("within its noise") != std::string::npos);
+  for (const char* k : {"Q_rmse_before_tph", "Q_rmse_after_tph", "P_rmse_before_kW", "P_rmse_after_kW"}) {
+    CHECK(j.at("fit").contains(k));
+    CHECK(j.at("holdout").contains(k));
+  }
+  CHECK(j.at("holdout").at("fraction") == 0.3);
+  CHECK(j.at("extended_model") == "x.augtab");
+  // Clean data: the extended model equals the model, and the noise sets the rmse: weigher
+  // 0.5 % and drift 0.5 % of a ~5 t/h flow.
+  CHECK(d.holdout.Q_after_tph == d.holdout.Q_before_tph);
+  CHECK(d.holdout.Q_before_tph < 0.02 * 6.0);
+}
+
+TEST_CASE("bad input is refused with the reason") {
+  const Table table = synthetic_table();
+  MeasuredRecord r;
+  r.source = "r.csv";
+  for (int i = 0; i < 100; ++i) r.push(i, 60, 0.3, 5.0, 0.0, 0.0);
+  CHECK_THROWS_WITH_AS(diagnose(table, r, DiagnoseOptions()), doctest::Contains("no geometry"), MeasuredError);
+  DiagnoseOptions o;
+  o.D_mm = 300.0;
+  o.d_mm = 60.0;
+  o.s_mm = 160.0;
+  CHECK_THROWS_WITH_AS(diagnose(table, r, o), doctest::Contains("D_mm = 300 is outside"), TableError);
+}

@@ -1,0 +1,76 @@
+// Measured records: the CSV of DESIGN.md and the logger's SQLite database.
+#include <doctest/doctest.h>
+#include <sqlite3.h>
+
+#include <cstdio>
+#include <string>
+
+#include "auger/diagnosis/measured.hpp"
+
+using namespace auger::diagnosis;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_measured_csv(text, "rec.csv");
+  } catch (const MeasuredError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("measured CSV: columns in any order, optional ones, round trip") {
+  const MeasuredRecord r = parse_measured_csv(
+      "# plant: test\nQ_tph,t_s,n_rpm,P_kW,hours\n5.0,0,60,0.3,100\n5.5,1,61,0.31,100.1\n", "a.csv");
+  REQUIRE(r.size() == 2);
+  CHECK(r.t_s[1] == 1.0);
+  CHECK(r.n_rpm[0] == 60.0);
+  CHECK(r.Q_tph[1] == 5.5);
+  CHECK(r.has_hours);
+  CHECK_FALSE(r.has_hopper_level);
+  CHECK_FALSE(r.has_geometry);
+  const MeasuredRecord back = parse_measured_csv(format_measured_csv(r), "b.csv");
+  CHECK(back.size() == 2);
+  CHECK(back.P_kW[1] == doctest::Approx(0.31));
+  CHECK(back.hours[1] == doctest::Approx(100.1));
+}
+
+TEST_CASE("measured CSV: errors name file, line and field") {
+  CHECK(error_of("t_s,n_rpm,P_kW\n0,1,2\n").find("rec.csv:1: missing column 'Q_tph'") != std::string::npos);
+  CHECK(error_of("t_s,n_rpm,P_kW,Q_tph\n0,1,2,3\n1,x,2,3\n").find("rec.csv:3: field 'n_rpm' = 'x'") != std::string::npos);
+  CHECK(error_of("t_s,n_rpm,P_kW,Q_tph\n5,1,2,3\n1,1,2,3\n").find("rec.csv:3: field 't_s'") != std::string::npos);
+  CHECK(error_of("t_s,n_rpm,P_kW,Q_tph,speed\n").find("unknown column 'speed'") != std::string::npos);
+  CHECK(error_of("t_s,n_rpm,P_kW,Q_tph\n0,1,2\n").find("rec.csv:2: has 3 fields") != std::string::npos);
+  CHECK(error_of("t_s,n_rpm,P_kW,Q_tph,hopper_level\n0,1,2,3,1.7\n").find("hopper_level") != std::string::npos);
+  CHECK(error_of("t_s,n_rpm,P_kW,Q_tph,D_mm,d_mm,s_mm\n0,1,2,3,160,60,160\n1,1,2,3,200,60,160\n")
+            .find("geometry changes") != std::string::npos);
+}
+
+TEST_CASE("the logger's SQLite database reads like the CSV") {
+  const std::string path = std::string(AUGER_BINARY_DIR) + "/test_diag_measured.sqlite";
+  std::remove(path.c_str());
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+  const char* schema =
+      "CREATE TABLE samples (t_s REAL NOT NULL, n_rpm REAL, P_kW REAL, Q_tph REAL, hopper_level REAL,"
+      " hours REAL, Q_pred_tph REAL, P_pred_kW REAL, Q_resid_tph REAL, P_resid_kW REAL, n_suggested_rpm REAL);"
+      "CREATE TABLE plant (key TEXT PRIMARY KEY, value TEXT);"
+      "INSERT INTO plant VALUES ('D_mm','160'),('d_mm','60'),('s_mm','160'),('L_m','4'),('table','t.augtab');"
+      "INSERT INTO samples (t_s,n_rpm,P_kW,Q_tph,hopper_level,hours) VALUES"
+      " (1.0, 60, 0.3, 5.0, 0.5, 10.0), (0.0, 50, 0.25, 4.2, 0.6, 9.9), (2.0, NULL, 0.3, 5.0, 0.5, 10.0);";
+  REQUIRE(sqlite3_exec(db, schema, nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(db);
+  const MeasuredRecord r = load_measured(path);
+  REQUIRE(r.size() == 2);  // the row without a speed is skipped
+  CHECK(r.t_s[0] == 0.0);  // ordered by time
+  CHECK(r.n_rpm[0] == 50.0);
+  CHECK(r.hopper_level[1] == 0.5);
+  CHECK(r.has_geometry);
+  CHECK(r.D_mm == 160.0);
+  CHECK(r.s_mm == 160.0);
+  CHECK(r.model_hint == "t.augtab");
+  std::remove(path.c_str());
+}
