@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job on the shipped defaults: installs what is needed, builds, and runs `auger demo`
 # (predictions from tables/default.augtab for the paper's conveyor, the theoretical methods
-# beside them, and the suggested speed), then replays the shipped plant sample if it exists.
+# beside them, and the suggested speed), then replays the shipped plant sample and diagnoses it.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -15,6 +15,11 @@ build/apps/auger demo
 # suggested speed.
 if [ -f logger/sample/plant.toml ]; then
   echo
+  rm -f build/sample-replay.sqlite*
   build/apps/auger replay logger/sample/conveyor.log --plant logger/sample/plant.toml \
     --db build/sample-replay.sqlite
+  # What the model gets wrong on that record, the named cause and the extended model.
+  echo
+  build/apps/auger diagnose --table tables/default.augtab --measured build/sample-replay.sqlite \
+    --json build/sample-diagnosis.json --report build/sample-diagnosis --extended build/sample-extended.augtab
 fi
