@@ -23,16 +23,6 @@ namespace {
 
 using namespace auger::logger;
 
-std::string cell(double v, int width, int precision) {
-  char buf[64];
-  if (std::isfinite(v)) {
-    std::snprintf(buf, sizeof buf, "%*.*f", width, precision, v);
-  } else {
-    std::snprintf(buf, sizeof buf, "%*s", width, "-");
-  }
-  return buf;
-}
-
 struct StoreFlags {
   double retention_age_h = 0.0;
   double retention_size_MB = 0.0;

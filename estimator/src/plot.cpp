@@ -8,16 +8,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "auger/estimator/table.hpp"
 #include "auger/units.hpp"
 
 namespace auger {
 namespace {
 
-std::string num(double v) {
-  char buf[40];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string num(double v) { return format_number(v); }
 
 // A gnuplot single-quoted string: a quote is written twice.
 std::string quoted(const std::string& s) {

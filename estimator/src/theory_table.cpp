@@ -5,16 +5,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "auger/estimator/table.hpp"
 #include "auger/units.hpp"
 
 namespace auger {
 namespace {
 
-std::string num(double v) {
-  char buf[40];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string num(double v) { return format_number(v); }
 
 std::vector<double> sorted_axis(const std::vector<double>& v, const char* name) {
   if (v.empty()) throw std::invalid_argument(std::string("theory table: axis ") + name + " has no values");

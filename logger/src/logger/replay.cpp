@@ -18,6 +18,9 @@ std::string number_text(double v) {
   return buf;
 }
 
+
+}  // namespace
+
 std::string cell(double v, int width, int precision) {
   char buf[64];
   if (std::isfinite(v)) {
@@ -27,8 +30,6 @@ std::string cell(double v, int width, int precision) {
   }
   return buf;
 }
-
-}  // namespace
 
 PlantRuntime::PlantRuntime(const PlantConfig& plant) : plant_(plant) {
   if (plant_.dbc_path.empty()) throw PlantError(plant_.path + ": dbc: missing (the DBC file)");

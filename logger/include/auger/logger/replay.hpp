@@ -136,4 +136,8 @@ ReplaySummary replay_file(const std::string& path, Store* store, PlantRuntime* p
 /// Writes a readable summary (counts, first issues with line numbers, suggestion).
 void print_replay_summary(const ReplaySummary& summary, std::ostream& out);
 
+/// `v` right-aligned in `width` characters with `precision` decimals, or "-" when it is not
+/// finite (a sample without a prediction yet): the columns of replay and status output.
+std::string cell(double v, int width, int precision);
+
 }  // namespace auger::logger
