@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "auger/estimator/loaded_model.hpp"
 #include "auger/estimator/suggest.hpp"
 #include "auger/estimator/table.hpp"
 #include "auger/estimator/theory.hpp"
@@ -37,13 +38,9 @@ TheoryResult theory_at(TheoryMethod method, double n_rpm, bool corrected, CemaPo
 }
 
 void run_demo(const DemoOptions& o) {
-  const Table table = load_table(o.table);
-  const std::vector<std::uint8_t> blob = encode_augtab(table);
-  TableView view;
-  Estimator est;
-  Status s = view.open(blob.data(), blob.size());
-  if (s == Status::kOk) s = est.open(&view);
-  if (s != Status::kOk) throw std::runtime_error(o.table + ": " + status_message(s));
+  const auto model = LoadedModel::load(o.table);
+  const Table& table = model->table();
+  const Estimator& est = model->estimator();
 
   std::printf("auger demo: the paper's conveyor, D %g mm, d %g mm, s %g mm, L %g m, Portland cement %g kg/m3\n",
               kD_mm, kd_mm, ks_mm, kL_m, kRho);

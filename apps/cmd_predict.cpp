@@ -6,6 +6,7 @@
 #include <iostream>
 #include <random>
 
+#include "auger/estimator/loaded_model.hpp"
 #include "auger/estimator/predict_bench.hpp"
 #include "auger/estimator/table.hpp"
 #include "auger/units.hpp"
@@ -30,13 +31,9 @@ struct BenchOptions {
 };
 
 void run_predict(const PredictOptions& o) {
-  const Table table = load_table(o.table);
-  const std::vector<std::uint8_t> blob = encode_augtab(table);
-  TableView view;
-  Status s = view.open(blob.data(), blob.size());
-  Estimator est;
-  if (s == Status::kOk) s = est.open(&view);
-  if (s != Status::kOk) throw std::runtime_error(o.table + ": " + status_message(s));
+  const auto model = LoadedModel::load(o.table);
+  const TableView& view = model->view();
+  const Estimator& est = model->estimator();
 
   Query q;
   q.outer_diameter_m = mm_to_m(o.D_mm);
@@ -125,12 +122,8 @@ Table bench_table() {
 }
 
 void run_bench(const BenchOptions& o) {
-  const Table table = bench_table();
-  const std::vector<std::uint8_t> blob = encode_augtab(table);
-  TableView view;
-  Estimator est;
-  if (view.open(blob.data(), blob.size()) != Status::kOk || est.open(&view) != Status::kOk)
-    throw std::runtime_error("benchmark table does not load");
+  const LoadedModel model(bench_table(), "benchmark table");
+  const Estimator& est = model.estimator();
   std::mt19937_64 rng(20261214);  // fixed: the same queries every run
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Query> queries(o.queries);

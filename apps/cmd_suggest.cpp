@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "auger/estimator/estimator.hpp"
+#include "auger/estimator/loaded_model.hpp"
 #include "auger/estimator/pareto.hpp"
 #include "auger/estimator/plot.hpp"
 #include "auger/estimator/suggest.hpp"
@@ -30,24 +31,6 @@ std::string fmt(double v, int digits) {
   return buf;
 }
 
-// A loaded table with its in-place view and estimator (the view points into blob).
-struct LoadedModel {
-  Table table;
-  std::vector<std::uint8_t> blob;
-  TableView view;
-  Estimator estimator;
-};
-
-std::unique_ptr<LoadedModel> load_model(const std::string& path) {
-  auto m = std::make_unique<LoadedModel>();
-  m->table = load_table(path);
-  m->blob = encode_augtab(m->table);
-  Status s = m->view.open(m->blob.data(), m->blob.size());
-  if (s == Status::kOk) s = m->estimator.open(&m->view);
-  if (s != Status::kOk) throw TableError(path + ": " + status_message(s));
-  return m;
-}
-
 struct SuggestOptions {
   std::string table;
   double D_mm = 0, d_mm = 0, s_mm = 0, Q_required_tph = 0;
@@ -57,8 +40,8 @@ struct SuggestOptions {
 };
 
 void run_suggest(const SuggestOptions& o) {
-  const auto model = load_model(o.table);
-  const Estimator& est = model->estimator;
+  const auto model = LoadedModel::load(o.table);
+  const Estimator& est = model->estimator();
   Query q;
   q.outer_diameter_m = mm_to_m(o.D_mm);
   q.shaft_diameter_m = mm_to_m(o.d_mm);

@@ -26,6 +26,7 @@ add_library(auger_estimator
   src/pareto.cpp
   src/plot.cpp
   src/predict_bench.cpp
+  src/loaded_model.cpp
 )
 add_library(auger::estimator ALIAS auger_estimator)
 set_target_properties(auger_estimator PROPERTIES EXPORT_NAME estimator)
