@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <cstring>
 
 namespace auger::logger {
@@ -164,13 +165,7 @@ Store::Store(const std::string& path, const StoreOptions& options) : path_(path)
     prepare("BEGIN", &begin_);
     prepare("COMMIT", &commit_);
   } catch (...) {
-    sqlite3_finalize(insert_frame_);
-    sqlite3_finalize(insert_frames_);
-    sqlite3_finalize(insert_sample_);
-    sqlite3_finalize(insert_event_);
-    sqlite3_finalize(set_plant_);
-    sqlite3_finalize(begin_);
-    sqlite3_finalize(commit_);
+    finalize_statements();
     sqlite3_close(db_);
     db_ = nullptr;
     throw;
@@ -186,30 +181,24 @@ Store::~Store() {
     // Reported by close(); a destructor must not throw.
   }
   if (in_transaction_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-  sqlite3_finalize(insert_frame_);
-  sqlite3_finalize(insert_frames_);
-  sqlite3_finalize(insert_sample_);
-  sqlite3_finalize(insert_event_);
-  sqlite3_finalize(set_plant_);
-  sqlite3_finalize(begin_);
-  sqlite3_finalize(commit_);
+  finalize_statements();
   sqlite3_close(db_);
 }
 
 void Store::close() {
   if (db_ == nullptr) return;
   commit();
-  sqlite3_finalize(insert_frame_);
-  sqlite3_finalize(insert_frames_);
-  sqlite3_finalize(insert_sample_);
-  sqlite3_finalize(insert_event_);
-  sqlite3_finalize(set_plant_);
-  sqlite3_finalize(begin_);
-  sqlite3_finalize(commit_);
-  insert_frame_ = insert_frames_ = insert_sample_ = insert_event_ = set_plant_ = begin_ = commit_ = nullptr;
+  finalize_statements();
   const int rc = sqlite3_close(db_);
   db_ = nullptr;
   if (rc != SQLITE_OK) throw StoreError(path_ + ": cannot close database: " + sqlite3_errstr(rc));
+}
+
+void Store::finalize_statements() {
+  for (sqlite3_stmt** stmt : {&insert_frame_, &insert_frames_, &insert_sample_, &insert_event_, &set_plant_, &begin_, &commit_}) {
+    sqlite3_finalize(*stmt);
+    *stmt = nullptr;
+  }
 }
 
 void Store::fail(int rc, const std::string& what) {

@@ -107,6 +107,7 @@ class Store {
 
  private:
   void begin_if_needed();
+  void finalize_statements();
   void exec(const char* sql);
   [[noreturn]] void fail(int rc, const std::string& what);
   void step_insert(sqlite3_stmt* stmt, const char* what, bool count_row);
