@@ -19,10 +19,8 @@ ctest --test-dir build --output-on-failure -j"$jobs" -LE long
 step "AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DAUGER_SANITIZE=ON >/dev/null
 cmake --build build-asan -j"$jobs"
-# Open MPI's own start-up leaks by design, so the MPI test runs in the release build only. The
-# diagnosis rates run 20 seeds per effect in the release build; here the first 4 of those seeds
-# go through the same code under the sanitizers.
-AUGER_DIAG_SEEDS=4 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+# Open MPI's own start-up leaks by design, so the MPI test runs in the release build only.
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "long|mpi"
 
 if [ -x scripts/firmware-check.sh ]; then
