@@ -51,29 +51,28 @@ stage_arm32() {
     return 0
   fi
   need arm-linux-gnueabihf-g++ qemu-arm || return 1
-  cmake -S "$root" -B "$prefix-arm32" "${common[@]}" \
-      -DCMAKE_TOOLCHAIN_FILE="$root/firmware_api/cmake/arm-linux-gnueabihf.cmake" >/dev/null &&
-    cmake --build "$prefix-arm32" -j "$jobs" || return 1
-  local exe="$prefix-arm32/tests/firmware/fw_api_test"
-  if ! file "$exe" | grep -q 'ELF 32-bit.*ARM'; then
-    echo "firmware-check: $exe is not a 32-bit ARM program"
-    return 1
-  fi
-  ctest --test-dir "$prefix-arm32" -L firmware --output-on-failure
+  cross_build_and_test arm32 arm-linux-gnueabihf 'ELF 32-bit.*ARM' "a 32-bit ARM"
 }
 
 stage_aarch64() {
   step "aarch64 cross build, tests under qemu-aarch64 ($prefix-aarch64)"
   need aarch64-linux-gnu-g++ qemu-aarch64 || return 1
-  cmake -S "$root" -B "$prefix-aarch64" "${common[@]}" \
-      -DCMAKE_TOOLCHAIN_FILE="$root/firmware_api/cmake/aarch64-linux-gnu.cmake" >/dev/null &&
-    cmake --build "$prefix-aarch64" -j "$jobs" || return 1
-  local exe="$prefix-aarch64/tests/firmware/fw_api_test"
-  if ! file "$exe" | grep -q 'ARM aarch64'; then
-    echo "firmware-check: $exe is not an aarch64 program"
+  cross_build_and_test aarch64 aarch64-linux-gnu 'ARM aarch64' "an aarch64"
+}
+
+# cross_build_and_test NAME TOOLCHAIN FILE_PATTERN WHAT: builds with firmware_api/cmake/TOOLCHAIN.cmake,
+# checks that the test program is for the target, and runs the tests (under qemu-user).
+cross_build_and_test() {
+  local name=$1 toolchain=$2 pattern=$3 what=$4
+  cmake -S "$root" -B "$prefix-$name" "${common[@]}" \
+      -DCMAKE_TOOLCHAIN_FILE="$root/firmware_api/cmake/$toolchain.cmake" >/dev/null &&
+    cmake --build "$prefix-$name" -j "$jobs" || return 1
+  local exe="$prefix-$name/tests/firmware/fw_api_test"
+  if ! file "$exe" | grep -q "$pattern"; then
+    echo "firmware-check: $exe is not $what program"
     return 1
   fi
-  ctest --test-dir "$prefix-aarch64" -L firmware --output-on-failure
+  ctest --test-dir "$prefix-$name" -L firmware --output-on-failure
 }
 
 stage_m4() {
