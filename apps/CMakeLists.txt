@@ -8,6 +8,7 @@ add_executable(auger
   cmd_table.cpp
   cmd_predict.cpp
   cmd_theory.cpp
+  cmd_compare.cpp
   cmd_suggest.cpp
   cli_util.cpp
   cmd_demo.cpp
@@ -29,6 +30,11 @@ install(TARGETS auger RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(AUGER_BUILD_DEM AND TARGET auger_dem)
   add_executable(auger-dem auger_dem_main.cpp)
   target_link_libraries(auger-dem PRIVATE auger::dem CLI11::CLI11)
+  # The engine version goes into each table's provenance.
+  target_compile_definitions(auger-dem PRIVATE AUGER_VERSION="auger-dem ${PROJECT_VERSION}")
+  if(TARGET MPI::MPI_CXX)
+    target_compile_definitions(auger-dem PRIVATE AUGER_HAVE_MPI)
+  endif()
   auger_set_warnings(auger-dem)
   install(TARGETS auger-dem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

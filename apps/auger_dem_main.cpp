@@ -8,9 +8,65 @@
 #include <string>
 #include <vector>
 
+#include <ctime>
+
+#ifdef AUGER_HAVE_MPI
+#include <mpi.h>
+#endif
+
+#include "auger/dem/conveyor_case.hpp"
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/scenario.hpp"
+#include "auger/dem/sweep.hpp"
 #include "auger/units.hpp"
+
+namespace {
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+int run_sweep_command(const std::string& spec_path, const std::string& output, const std::string& shard, bool mpi,
+                      int argc, char** argv) {
+  const auger::dem::SweepSpec spec = auger::dem::load_sweep(spec_path);
+  auger::dem::read_conveyor_case(spec);  // bad [case] keys fail before any case runs
+  auger::dem::SweepOptions o;
+  o.output = output;
+  if (!shard.empty()) o.shard = auger::dem::parse_shard(shard);
+  o.engine_version = AUGER_VERSION;
+  o.created = utc_now();
+  auger::dem::SweepReport r;
+  if (mpi) {
+#ifdef AUGER_HAVE_MPI
+    MPI_Init(&argc, &argv);
+    try {
+      r = auger::dem::run_sweep_mpi(spec, auger::dem::run_conveyor_case, o, std::cerr);
+    } catch (...) {
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Finalize();
+    if (rank != 0) return 0;
+#else
+    (void)argc;
+    (void)argv;
+    throw std::runtime_error("--mpi: this auger-dem was built without MPI");
+#endif
+  } else {
+    r = auger::dem::run_sweep(spec, auger::dem::run_conveyor_case, o, std::cerr);
+  }
+  std::printf("sweep %s: %zu cases, %zu run now, %zu resumed from %s\n", spec.name.c_str(), r.cases, r.run, r.resumed,
+              r.journal.c_str());
+  if (r.table_written) std::printf("table: %s (and its .csv)\n", output.c_str());
+  else std::printf("partial table: %s (join the shards with auger table merge)\n", r.journal.c_str());
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"auger-dem: DEM simulation of screw conveyors"};
@@ -43,6 +99,14 @@ int main(int argc, char** argv) {
   run->add_option("--warmup-s", warmup_override, "warm-up time, s");
   run->add_option("--speed-rpm", rpm_override, "screw speed, rpm");
   run->add_option("--threads", run_threads, "OpenMP threads");
+
+  auto* sweep = app.add_subcommand("sweep", "run a grid of cases to steady state into a table (resumable)");
+  std::string sweep_path, sweep_out, sweep_shard;
+  bool sweep_mpi = false;
+  sweep->add_option("sweep", sweep_path, "sweep .toml ([sweep], [grid], [case])")->required();
+  sweep->add_option("-o,--output", sweep_out, "table to write (.augtab; its .csv beside it)")->required();
+  sweep->add_option("--shard", sweep_shard, "run part i/N of the cases into a partial CSV");
+  sweep->add_flag("--mpi", sweep_mpi, "spread the cases over MPI ranks (mpirun -np N auger-dem sweep ...)");
 
   try {
     app.parse(argc, argv);
@@ -80,6 +144,8 @@ int main(int argc, char** argv) {
           std::printf("speed-up %d -> %d threads: %.2fx\n", results[0].threads, results[1].threads,
                       results[1].particle_steps_per_s / results[0].particle_steps_per_s);
       }
+    } else if (*sweep) {
+      return run_sweep_command(sweep_path, sweep_out, sweep_shard, sweep_mpi, argc, argv);
     } else if (*run) {
       auger::dem::Scenario sc = auger::dem::load_scenario(scenario_path);
       if (!csv_override.empty()) sc.csv = csv_override;

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   auger::cli::register_table_commands(app);
   auger::cli::register_predict_commands(app);
   auger::cli::register_theory_commands(app);
+  auger::cli::register_compare_commands(app);
   auger::cli::register_suggest_commands(app);
 #ifdef AUGER_HAVE_LOGGER
   auger::cli::register_logger_commands(app);

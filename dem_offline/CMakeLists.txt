@@ -13,6 +13,9 @@ add_library(auger_dem
   src/ref160.cpp
   src/scenario.cpp
   src/vtk.cpp
+  src/steady_state.cpp
+  src/section_run.cpp
+  src/conveyor_case.cpp
 )
 add_library(auger::dem ALIAS auger_dem)
 target_include_directories(auger_dem PUBLIC
@@ -32,3 +35,4 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # Sweeps into tables (cases, journal, shards, MPI): its own target, so that it is tested with
 # any case runner.
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
+target_link_libraries(auger_dem PUBLIC auger::sweep)

@@ -12,3 +12,6 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(auger_sweep PRIVATE AUGER_HAVE_MPI)
 endif()
 auger_set_warnings(auger_sweep)
+install(TARGETS auger_sweep EXPORT augerTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

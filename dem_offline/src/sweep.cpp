@@ -29,22 +29,43 @@ std::string at_line(const std::string& file, const toml::node& n) {
   return file + ":" + std::to_string(n.source().begin.line);
 }
 
+// "start:stop:step", stop included when the steps land on it.
+std::vector<double> parse_grid_range(const std::string& text, const std::string& where) {
+  double a = 0, b = 0, step = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%lf:%lf:%lf%c", &a, &b, &step, &extra) != 3 || !(step > 0) || b < a)
+    throw std::runtime_error(where + ": '" + text + "' is not a range start:stop:step with stop >= start and step > 0");
+  std::vector<double> v;
+  for (long k = 0;; ++k) {
+    const double x = a + static_cast<double>(k) * step;
+    if (x > b + 1e-9 * std::max(1.0, std::abs(b))) break;
+    if (k >= 100000) throw std::runtime_error(where + ": '" + text + "' makes more than 100000 values");
+    v.push_back(std::abs(x - b) < 1e-9 * std::max(1.0, std::abs(b)) ? b : x);
+  }
+  return v;
+}
+
 std::vector<double> read_axis(const toml::table& grid, const std::string& file, const char* key, bool required) {
   const toml::node* n = grid.get(key);
   if (n == nullptr) {
     if (required) throw std::runtime_error(file + ": [grid] needs " + key + " (an array of numbers)");
     return {};
   }
-  const toml::array* arr = n->as_array();
-  if (arr == nullptr || arr->empty())
-    throw std::runtime_error(at_line(file, *n) + ": [grid] " + key + " must be a non-empty array of numbers");
   std::vector<double> v;
-  for (const toml::node& item : *arr) {
-    if (!item.is_number()) throw std::runtime_error(at_line(file, item) + ": [grid] " + key + " holds a value that is not a number");
-    const double x = *item.value<double>();
-    if (!std::isfinite(x) || x < 0) throw std::runtime_error(at_line(file, item) + ": [grid] " + key + " values must be finite and >= 0");
-    v.push_back(x);
+  if (n->is_string()) {
+    v = parse_grid_range(*n->value<std::string>(), at_line(file, *n) + ": [grid] " + key);
+  } else {
+    const toml::array* arr = n->as_array();
+    if (arr == nullptr || arr->empty())
+      throw std::runtime_error(at_line(file, *n) + ": [grid] " + key +
+                               " must be a non-empty array of numbers or a range \"start:stop:step\"");
+    for (const toml::node& item : *arr) {
+      if (!item.is_number()) throw std::runtime_error(at_line(file, item) + ": [grid] " + key + " holds a value that is not a number");
+      v.push_back(*item.value<double>());
+    }
   }
+  for (double x : v)
+    if (!std::isfinite(x) || x < 0) throw std::runtime_error(at_line(file, *n) + ": [grid] " + key + " values must be finite and >= 0");
   std::vector<double> sorted = v;
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())

@@ -48,6 +48,18 @@ TEST_CASE("the grid: axes sorted, cases row-major over D, d, s, n") {
   CHECK(spec.case_kind == "analytic");
 }
 
+TEST_CASE("the grid: an axis given as a range start:stop:step") {
+  const SweepSpec spec = load_sweep(write_file(
+      "range.toml", "[sweep]\nname = \"r\"\n[grid]\nD_mm = [150]\nd_mm = [60]\ns_mm = \"100:200:50\"\n"
+                    "n_rpm = \"20:80:10\"\n[case]\nkind = \"analytic\"\n"));
+  CHECK(spec.s_mm == std::vector<double>{100, 150, 200});
+  CHECK(spec.n_rpm == std::vector<double>{20, 30, 40, 50, 60, 70, 80});
+  CHECK_THROWS_WITH(load_sweep(write_file("range2.toml", "[sweep]\nname = \"r\"\n[grid]\nD_mm = [150]\n"
+                                                         "d_mm = [60]\ns_mm = [100]\nn_rpm = \"80:20:10\"\n"
+                                                         "[case]\nkind = \"analytic\"\n")),
+                    doctest::Contains("range2.toml:7: [grid] n_rpm: '80:20:10' is not a range"));
+}
+
 TEST_CASE("a full sweep writes the table and its CSV with every case's result and provenance") {
   const SweepSpec spec = load_sweep(write_file("full.toml", kSpec));
   SweepOptions o;

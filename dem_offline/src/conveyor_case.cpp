@@ -1,0 +1,123 @@
+#include "auger/dem/conveyor_case.hpp"
+
+#include <cmath>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <toml++/toml.h>
+
+#include "auger/dem/ref160.hpp"
+#include "auger/dem/section_run.hpp"
+#include "auger/units.hpp"
+
+namespace auger::dem {
+
+namespace {
+
+std::string key_error(const SweepSpec& spec, const std::string& key, const std::string& what) {
+  return spec.source + ": [case] " + key + " " + what;
+}
+
+double number(const SweepSpec& spec, const toml::table& t, const char* key, double fallback) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return fallback;
+  if (!n->is_number()) throw std::runtime_error(key_error(spec, key, "must be a number"));
+  return *n->value<double>();
+}
+
+void check_ref160_grid(const SweepSpec& spec, const SweepCase& c) {
+  if (std::abs(c.D_mm - 160.0) > 1e-9 || std::abs(c.d_mm - 70.0) > 1e-9 || std::abs(c.s_mm - 75.0) > 1e-9) {
+    std::ostringstream os;
+    os << spec.source << ": [case] kind \"ref160\" has one geometry (D 160, d 70, s 75 mm); the grid asks for D "
+       << c.D_mm << ", d " << c.d_mm << ", s " << c.s_mm;
+    throw std::runtime_error(os.str());
+  }
+}
+
+}  // namespace
+
+ConveyorCase read_conveyor_case(const SweepSpec& spec) {
+  toml::table t;
+  try {
+    t = toml::parse(spec.case_toml, spec.source);
+  } catch (const toml::parse_error& e) {
+    throw std::runtime_error(spec.source + ": [case]: " + std::string(e.description()));
+  }
+  static const std::set<std::string> known = {"kind", "case_dir", "threads", "sample_every_steps", "dt_s",
+                                              "block_s", "window_blocks", "rel_tol", "target_rel_se",
+                                              "min_warmup_s", "min_measure_s", "max_s", "batches"};
+  for (const auto& [k, v] : t)
+    if (!known.count(std::string(k.str())))
+      throw std::runtime_error(key_error(spec, std::string(k.str()), "is not a known key"));
+  ConveyorCase c;
+  c.kind = spec.case_kind;
+  if (c.kind != "ref160")
+    throw std::runtime_error(key_error(spec, "kind", "'" + c.kind + "' is not a known case kind (ref160)"));
+  if (const toml::node* n = t.get("case_dir")) {
+    if (!n->is_string()) throw std::runtime_error(key_error(spec, "case_dir", "must be a string"));
+    c.case_dir = *n->value<std::string>();
+  }
+  c.threads = static_cast<int>(number(spec, t, "threads", 0));
+  c.sample_every_steps = static_cast<std::uint64_t>(number(spec, t, "sample_every_steps", 10));
+  c.dt_s = number(spec, t, "dt_s", 0.0);
+  SteadyStateOptions& s = c.steady;
+  s.block_s = number(spec, t, "block_s", 0.1);
+  s.window_blocks = static_cast<std::size_t>(number(spec, t, "window_blocks", 10));
+  s.rel_tol = number(spec, t, "rel_tol", 0.03);
+  s.target_rel_se = number(spec, t, "target_rel_se", 0.01);
+  s.min_warmup_s = number(spec, t, "min_warmup_s", 0.5);
+  s.min_measure_s = number(spec, t, "min_measure_s", 1.0);
+  s.max_s = number(spec, t, "max_s", 8.0);
+  s.batches = static_cast<std::size_t>(number(spec, t, "batches", 8));
+  // Torque and power near zero at rest: absolute floors keep the tests meaningful there.
+  s.abs_tol = {0.01, 0.05, 0.05};
+  s.abs_se = {0.002, 0.01, 0.01};
+  try {
+    validate(s, kSectionChannels);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(spec.source + ": [case] " + e.what());
+  }
+  return c;
+}
+
+CaseResult run_conveyor_case(const SweepSpec& spec, const SweepCase& sc, std::ostream& progress) {
+  const ConveyorCase cc = read_conveyor_case(spec);
+  check_ref160_grid(spec, sc);
+  Ref160Options o;
+  o.case_dir = cc.case_dir.empty() ? find_ref160_dir() : cc.case_dir;
+  o.omega_rad_s = -rpm_to_rad_s(sc.n_rpm);  // REF-160 conveys toward +x turning about -x
+  if (cc.dt_s > 0) o.dt_s = cc.dt_s;
+  o.threads = cc.threads;
+  Ref160System sys = make_ref160(o);
+
+  SectionRunOptions ro;
+  ro.section_length_m = Ref160::kPeriod_m;
+  ro.screw_wall = sys.screw_wall;
+  ro.sample_every_steps = cc.sample_every_steps;
+  ro.steady = cc.steady;
+  std::ostringstream label;
+  label << "  [n " << sc.n_rpm << " rpm] ";
+  ro.label = label.str();
+  const SectionRunResult r = run_section_to_steady_state(*sys.system, ro, progress);
+  progress << ro.label << r.steady.describe({"Q", "torque", "power"}) << "\n";
+  if (!r.steady.settled)
+    throw std::runtime_error("case n " + std::to_string(sc.n_rpm) + " rpm did not reach steady state in " +
+                             std::to_string(cc.steady.max_s) + " s (raise [case] max_s)");
+
+  const double scale = spec.length_m / Ref160::kPeriod_m;
+  const auto& ch = r.steady.channels;
+  CaseResult out;
+  out.Q_tph = kg_s_to_tph(ch[kFlow].mean);
+  out.Q_std_tph = kg_s_to_tph(ch[kFlow].stderr_);
+  out.P_kW = W_to_kW(ch[kPower].mean * scale);
+  out.P_std_kW = W_to_kW(ch[kPower].stderr_ * scale);
+  // The closed tube stays as full as its settled start state: fill 1 by definition.
+  out.fill = 1.0;
+  out.fill_std = 0.0;
+  out.run_s = r.steady.total_s;
+  out.steps = static_cast<double>(r.steps);
+  return out;
+}
+
+}  // namespace auger::dem
