@@ -13,6 +13,8 @@ add_library(auger_dem
   src/ref160.cpp
   src/scenario.cpp
   src/vtk.cpp
+  src/screw_geometry.cpp
+  src/mesh_properties.cpp
 )
 add_library(auger::dem ALIAS auger_dem)
 target_include_directories(auger_dem PUBLIC

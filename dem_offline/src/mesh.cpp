@@ -184,6 +184,26 @@ void write_stl(const TriangleMesh& mesh, const std::string& path) {
   if (!out) throw std::runtime_error(path + ": write failed");
 }
 
+void write_stl_ascii(const TriangleMesh& mesh, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out.precision(9);
+  out << "solid auger-dem\n";
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const Vec3& a = mesh.vertices[mesh.triangles[3 * t]];
+    const Vec3& b = mesh.vertices[mesh.triangles[3 * t + 1]];
+    const Vec3& c = mesh.vertices[mesh.triangles[3 * t + 2]];
+    Vec3 nrm = cross(b - a, c - a);
+    const double l = norm(nrm);
+    if (l > 0) nrm *= 1.0 / l;
+    out << "facet normal " << nrm.x << ' ' << nrm.y << ' ' << nrm.z << "\n outer loop\n";
+    for (const Vec3* v : {&a, &b, &c}) out << "  vertex " << v->x << ' ' << v->y << ' ' << v->z << '\n';
+    out << " endloop\nendfacet\n";
+  }
+  out << "endsolid auger-dem\n";
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
 MeshBins::MeshBins(const TriangleMesh& mesh, double margin_m, double cell_m) : margin_(margin_m) {
   if (!(cell_m > 0.0) || !(margin_m >= 0.0)) throw std::invalid_argument("MeshBins: cell and margin must be > 0");
   Vec3 lo, hi;

@@ -41,6 +41,8 @@ TriangleMesh read_stl(const std::string& path, double scale = 1.0);
 TriangleMesh parse_stl(const std::string& bytes, const std::string& name, double scale = 1.0);
 /// Writes a binary STL.
 void write_stl(const TriangleMesh& mesh, const std::string& path);
+/// Writes an ASCII STL (9 significant digits, about 1e-9 m at 1 m): readable, 5x bigger.
+void write_stl_ascii(const TriangleMesh& mesh, const std::string& path);
 
 /// Which part of a triangle is closest to a point.
 enum class Feature : std::uint8_t { kFace, kEdge01, kEdge12, kEdge20, kVertex0, kVertex1, kVertex2 };
