@@ -11,6 +11,7 @@
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/scenario.hpp"
 #include "auger/units.hpp"
+#include "dem_mesh_cmd.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"auger-dem: DEM simulation of screw conveyors"};
@@ -44,13 +45,17 @@ int main(int argc, char** argv) {
   run->add_option("--speed-rpm", rpm_override, "screw speed, rpm");
   run->add_option("--threads", run_threads, "OpenMP threads");
 
+  auger::dem_cli::MeshCommand mesh(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   try {
-    if (*bench) {
+    if (mesh.selected()) {
+      mesh.run(std::cout);
+    } else if (*bench) {
       auger::dem::BenchOptions o;
       o.case_dir = bench_case;
       o.steps = bench_steps;

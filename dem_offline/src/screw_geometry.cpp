@@ -21,6 +21,13 @@ constexpr double kAngleTol = 1e-9;  // rad: angles closer than this are one colu
   throw std::invalid_argument(m.str());
 }
 
+std::string num(double v) {
+  std::ostringstream m;
+  m.precision(9);
+  m << v;
+  return m.str();
+}
+
 void require_positive(const std::string& what, const std::string& name, double v) {
   if (!(v > 0.0) || !std::isfinite(v)) bad(what, name, v, "must be > 0");
 }
@@ -127,10 +134,10 @@ std::vector<Flight> plan_flights(const ScrewParams& p) {
   require_positive(w, "shaft_diameter_m", p.shaft_diameter_m);
   require_positive(w, "thickness_m", p.thickness_m);
   if (!(p.shaft_diameter_m < p.outer_diameter_m))
-    bad(w, "shaft_diameter_m", p.shaft_diameter_m, "must be < outer_diameter_m = " + std::to_string(p.outer_diameter_m));
+    bad(w, "shaft_diameter_m", p.shaft_diameter_m, "must be < outer_diameter_m = " + num(p.outer_diameter_m));
   if (p.outer_diameter_end_m > 0.0 && !(p.shaft_diameter_m < p.outer_diameter_end_m))
     bad(w, "outer_diameter_end_m", p.outer_diameter_end_m,
-        "must be > shaft_diameter_m = " + std::to_string(p.shaft_diameter_m));
+        "must be > shaft_diameter_m = " + num(p.shaft_diameter_m));
   if (!std::isfinite(p.outer_diameter_end_m)) bad(w, "outer_diameter_end_m", p.outer_diameter_end_m, "must be finite");
   require_at_least(w, "segments_per_turn", p.segments_per_turn, 3);
   require_at_least(w, "radial_divisions", p.radial_divisions, 1);
@@ -152,9 +159,9 @@ std::vector<Flight> plan_flights(const ScrewParams& p) {
     if (!std::isfinite(s.pitch_end_m)) bad(w, n + "pitch_end_m", s.pitch_end_m, "must be finite");
     const double p1 = s.pitch_end_m > 0.0 ? s.pitch_end_m : s.pitch_m;
     if (!(p.thickness_m < s.pitch_m))
-      bad(w, "thickness_m", p.thickness_m, "must be < " + n + "pitch_m = " + std::to_string(s.pitch_m));
+      bad(w, "thickness_m", p.thickness_m, "must be < " + n + "pitch_m = " + num(s.pitch_m));
     if (!(p.thickness_m < p1))
-      bad(w, "thickness_m", p.thickness_m, "must be < " + n + "pitch_end_m = " + std::to_string(p1));
+      bad(w, "thickness_m", p.thickness_m, "must be < " + n + "pitch_end_m = " + num(p1));
     double turns = s.turns;
     if (s.length_m > 0.0) {
       if (!std::isfinite(s.length_m)) bad(w, n + "length_m", s.length_m, "must be finite");
