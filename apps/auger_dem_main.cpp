@@ -19,6 +19,7 @@
 #include "auger/dem/scenario.hpp"
 #include "auger/dem/sweep.hpp"
 #include "auger/units.hpp"
+#include "dem_mesh_cmd.hpp"
 
 namespace {
 
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
   sweep->add_option("-o,--output", sweep_out, "table to write (.augtab; its .csv beside it)")->required();
   sweep->add_option("--shard", sweep_shard, "run part i/N of the cases into a partial CSV");
   sweep->add_flag("--mpi", sweep_mpi, "spread the cases over MPI ranks (mpirun -np N auger-dem sweep ...)");
+  auger::dem_cli::MeshCommand mesh(app);
 
   try {
     app.parse(argc, argv);
@@ -114,7 +116,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
-    if (*bench) {
+    if (mesh.selected()) {
+      mesh.run(std::cout);
+    } else if (*bench) {
       auger::dem::BenchOptions o;
       o.case_dir = bench_case;
       o.steps = bench_steps;

@@ -16,6 +16,8 @@ add_library(auger_dem
   src/steady_state.cpp
   src/section_run.cpp
   src/conveyor_case.cpp
+  src/screw_geometry.cpp
+  src/mesh_properties.cpp
 )
 add_library(auger::dem ALIAS auger_dem)
 target_include_directories(auger_dem PUBLIC
