@@ -6,6 +6,8 @@ find_package(ZLIB REQUIRED)
 
 add_library(auger_dem
   src/material.cpp
+  src/contact/registry.cpp
+  src/heap_test.cpp
   src/mesh.cpp
   src/gzip_io.cpp
   src/system.cpp

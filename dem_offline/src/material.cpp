@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "auger/dem/contact/registry.hpp"
+
 namespace auger::dem {
 
 namespace {
@@ -46,17 +48,13 @@ void MaterialTable::grow() {
 void MaterialTable::set_pair(MaterialIndex a, MaterialIndex b, const PairProperties& p) {
   const std::size_t n = materials_.size();
   if (a >= n || b >= n) throw std::out_of_range("material pair index out of range");
-  if (!(p.friction >= 0.0)) throw std::invalid_argument("pair friction must be >= 0");
-  if (!(p.rolling_friction >= 0.0)) throw std::invalid_argument("pair rolling_friction must be >= 0");
   const Material& ma = materials_[a];
   const Material& mb = materials_[b];
   PairCoefficients c;
   c.E_star = 1.0 / ((1.0 - ma.poisson * ma.poisson) / ma.youngs_modulus() +
                     (1.0 - mb.poisson * mb.poisson) / mb.youngs_modulus());
   c.G_star = 1.0 / ((2.0 - ma.poisson) / ma.shear_modulus + (2.0 - mb.poisson) / mb.shear_modulus);
-  c.beta = damping_ratio_from_restitution(p.restitution);
-  c.friction = p.friction;
-  c.rolling_friction = p.rolling_friction;
+  contact::configure_laws(p, c);
   pairs_[a * n + b] = c;
   pairs_[b * n + a] = c;
   set_[a * n + b] = set_[b * n + a] = 1;

@@ -12,7 +12,7 @@
 #include <omp.h>
 #endif
 
-#include "auger/dem/contact/hertz_mindlin.hpp"
+#include "auger/dem/contact/registry.hpp"
 
 namespace auger::dem {
 
@@ -38,6 +38,7 @@ struct WallDef {
   std::size_t index;  // into planes / cylinders / meshes
   std::string name;
   MaterialIndex material;
+  bool enabled = true;
 };
 
 struct WallSlot {
@@ -97,16 +98,21 @@ struct System::Impl {
   std::vector<WallLoad> loads;
   std::vector<PairCoefficients> pair;  // nmat x nmat
   std::size_t nmat = 0;
+  bool any_epsd = false;      // some pair that can meet rolls with EPSD: keep rolling histories
+  bool any_cohesion = false;  // some pair that can meet is cohesive
+  std::vector<double> cylinder_start;  // per cylinder: axial start of its active part, m
 
   // Neighbour list (half, CSR) with tangential history.
   std::vector<std::uint32_t> offset;
   std::vector<ParticleIndex> nbr;
   std::vector<Vec3> shear;
+  std::vector<Vec3> roll;  // EPSD rolling spring per list entry (empty without EPSD)
   std::vector<Vec3> x0;  // positions at the last rebuild
   double skin = 0.0;
   double r_max = 0.0;
 
   std::vector<WallSlot> slots;  // kWallSlots per particle
+  std::vector<Vec3> wall_roll;  // EPSD rolling spring per wall slot (empty without EPSD)
   std::vector<ThreadAcc> acc;
   int nthreads = 1;
 
@@ -162,6 +168,7 @@ std::size_t System::add_cylinder(CylinderWall wall) {
   wall.axis *= 1.0 / l;
   impl_->walls.push_back({WallKind::kCylinder, impl_->cylinders.size(), wall.name, wall.material});
   impl_->cylinders.push_back(wall);
+  impl_->cylinder_start.push_back(-std::numeric_limits<double>::infinity());
   return impl_->walls.size() - 1;
 }
 
@@ -187,6 +194,16 @@ void System::set_mesh_omega(std::size_t wall, double omega_rad_s) {
   const WallDef& w = impl_->walls.at(wall);
   if (w.kind != WallKind::kMesh) throw std::invalid_argument("wall '" + w.name + "' is not a mesh");
   impl_->meshes[w.index]->def.omega_rad_s = omega_rad_s;
+}
+
+void System::set_wall_enabled(std::size_t wall, bool enabled) { impl_->walls.at(wall).enabled = enabled; }
+
+bool System::wall_enabled(std::size_t wall) const { return impl_->walls.at(wall).enabled; }
+
+void System::set_cylinder_start(std::size_t wall, double axial_m) {
+  const WallDef& w = impl_->walls.at(wall);
+  if (w.kind != WallKind::kCylinder) throw std::invalid_argument("wall '" + w.name + "' is not a cylinder");
+  impl_->cylinder_start[w.index] = axial_m;
 }
 
 std::size_t System::wall_count() const { return impl_->walls.size(); }
@@ -235,9 +252,14 @@ void System::initialize() {
       const bool needed = (used[a] && used[b]) ||
                           (used[a] && std::any_of(m.walls.begin(), m.walls.end(),
                                                   [&](const WallDef& w) { return w.material == b; }));
-      if (materials_.has_pair(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b)))
-        m.pair[a * m.nmat + b] = materials_.pair(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
-      else if (needed)
+      if (materials_.has_pair(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b))) {
+        const PairCoefficients& c = materials_.pair(static_cast<MaterialIndex>(a), static_cast<MaterialIndex>(b));
+        m.pair[a * m.nmat + b] = c;
+        if (needed) {
+          m.any_epsd |= c.rolling_model == contact::RollingModel::kEpsd;
+          m.any_cohesion |= c.cohesion_model != contact::CohesionModel::kNone;
+        }
+      } else if (needed)
         throw std::runtime_error("material pair '" + materials_.material(static_cast<MaterialIndex>(a)).name + "' / '" +
                                  materials_.material(static_cast<MaterialIndex>(b)).name + "' is not set");
     }
@@ -271,6 +293,7 @@ void System::initialize() {
   }
   m.loads.assign(m.walls.size(), WallLoad{});
   m.slots.assign(p_.size() * kWallSlots, WallSlot{});
+  if (m.any_epsd) m.wall_roll.assign(p_.size() * kWallSlots, Vec3{});
   m.acc.resize(static_cast<std::size_t>(m.nthreads));
   for (std::size_t t = 1; t < m.acc.size(); ++t) {
     m.acc[t].f.assign(p_.size(), {});
@@ -366,6 +389,12 @@ void System::rebuild() {
       for (int q = 0; q < kWallSlots; ++q) s[k * kWallSlots + q] = m.slots[m.order[k] * kWallSlots + q];
     m.slots.swap(s);
   }
+  if (!m.wall_roll.empty()) {
+    std::vector<Vec3> s(m.wall_roll.size());
+    for (std::size_t k = 0; k < n; ++k)
+      for (int q = 0; q < kWallSlots; ++q) s[k * kWallSlots + q] = m.wall_roll[m.order[k] * kWallSlots + q];
+    m.wall_roll.swap(s);
+  }
   for (auto& ms : m.meshes) { permute(ms->cand); permute(ms->build_pos); }
 
   // New half neighbour list: j > i within cut.
@@ -412,6 +441,7 @@ void System::rebuild() {
   for (std::size_t i = 0; i < n; ++i) noff[i + 1] += noff[i];
   std::vector<ParticleIndex> nnbr(noff[n]);
   std::vector<Vec3> nshear(noff[n]);
+  std::vector<Vec3> nroll(m.any_epsd ? noff[n] : 0);
 #pragma omp parallel for schedule(static) num_threads(m.nthreads)
   for (long long ii = 0; ii < nn; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
@@ -427,19 +457,34 @@ void System::rebuild() {
       const auto first = m.nbr.begin() + m.offset[a], last = m.nbr.begin() + m.offset[a + 1];
       const auto it = std::lower_bound(first, last, b);
       if (it != last && *it == b) {
-        const Vec3 s = m.shear[static_cast<std::size_t>(it - m.nbr.begin())];
+        const auto old = static_cast<std::size_t>(it - m.nbr.begin());
+        const Vec3 s = m.shear[old];
         nshear[q] = oi < oj ? s : -s;
+        if (!nroll.empty() && !m.roll.empty()) nroll[q] = oi < oj ? m.roll[old] : -m.roll[old];
       }
     }
   }
   m.offset.swap(noff);
   m.nbr.swap(nnbr);
   m.shear.swap(nshear);
+  m.roll.swap(nroll);
   m.x0 = p_.x;
   ++rebuilds_;
 }
 
 void System::compute_forces() {
+  const Impl& m = *impl_;
+  if (m.any_epsd) {
+    if (m.any_cohesion) compute_forces_with<true, true>();
+    else compute_forces_with<true, false>();
+  } else {
+    if (m.any_cohesion) compute_forces_with<false, true>();
+    else compute_forces_with<false, false>();
+  }
+}
+
+template <bool kEpsd, bool kCohesion>
+void System::compute_forces_with() {
   Impl& m = *impl_;
   const std::size_t n = p_.size();
   const long long nn = static_cast<long long>(n);
@@ -493,6 +538,7 @@ void System::compute_forces() {
         const double r2 = norm2(d);
         if (r2 >= sum * sum) {
           m.shear[k] = Vec3{};
+          if constexpr (kEpsd) m.roll[k] = Vec3{};
           continue;
         }
         const double r = std::sqrt(r2);
@@ -507,7 +553,14 @@ void System::compute_forces() {
         const double mj = p_.mass[j];
         s.m_star = mi * mj / (mi + mj);
         s.dt = dt;
-        const contact::ContactResult res = contact::hertz_mindlin(s, prow[p_.material[j]], m.shear[k]);
+        Vec3 no_roll;
+        Vec3& roll = kEpsd ? m.roll[k] : no_roll;
+        if constexpr (kEpsd) {
+          const double Ii = 1.4 * mi * Ri * Ri, Ij = 1.4 * mj * Rj * Rj;  // I + m R^2 of a sphere
+          s.I_star = Ii * Ij / (Ii + Ij);
+        }
+        const contact::ContactResult res =
+            contact::evaluate<kEpsd, kCohesion>(s, prow[p_.material[j]], m.shear[k], roll);
         fi += res.force;
         F[j] -= res.force;
         ti += cross(ci * s.n, res.tangential) + res.rolling_torque;
@@ -541,6 +594,7 @@ void System::compute_forces() {
       };
       for (std::size_t w = 0; w < nwalls; ++w) {
         const WallDef& def = m.walls[w];
+        if (!def.enabled) continue;
         if (def.kind == WallKind::kPlane) {
           const PlaneWall& pl = m.planes[def.index];
           const double dist = dot(xi - pl.point, pl.normal);
@@ -549,7 +603,9 @@ void System::compute_forces() {
         } else if (def.kind == WallKind::kCylinder) {
           const CylinderWall& cy = m.cylinders[def.index];
           Vec3 r = xi - cy.point;
-          r -= dot(r, cy.axis) * cy.axis;
+          const double along = dot(r, cy.axis);
+          if (along < m.cylinder_start[def.index]) continue;
+          r -= along * cy.axis;
           const double rl = norm(r);
           if (!(rl > 0.0)) continue;
           const double ov = cy.inside ? rl + Ri - cy.radius_m : cy.radius_m + Ri - rl;
@@ -654,6 +710,8 @@ void System::compute_forces() {
       // History: match each contact to the last step's slot of the same wall and direction.
       WallSlot* sl = &m.slots[i * kWallSlots];
       WallSlot fresh[kWallSlots];
+      Vec3 fresh_roll[kWallSlots];
+      Vec3* wroll = kEpsd ? &m.wall_roll[i * kWallSlots] : nullptr;
       bool taken[kWallSlots] = {false, false, false, false};
       int nfresh = 0;
       const double mi = p_.mass[i];
@@ -661,7 +719,7 @@ void System::compute_forces() {
       Vec3 fi{}, ti{};
       for (int c = 0; c < nwc; ++c) {
         const WallContact& k = wc[c];
-        Vec3 shear{};
+        Vec3 shear{}, roll{};
         int best = -1;
         double best_dot = 0.5;
         for (int q = 0; q < kWallSlots; ++q)
@@ -669,7 +727,11 @@ void System::compute_forces() {
             const double dd = dot(sl[q].n, k.n);
             if (dd > best_dot) { best_dot = dd; best = q; }
           }
-        if (best >= 0) { shear = sl[best].shear; taken[best] = true; }
+        if (best >= 0) {
+          shear = sl[best].shear;
+          if constexpr (kEpsd) roll = wroll[best];
+          taken[best] = true;
+        }
         contact::ContactState s;
         s.overlap = k.overlap;
         s.n = -k.n;
@@ -679,7 +741,9 @@ void System::compute_forces() {
         s.R_star = Ri;
         s.m_star = mi;
         s.dt = dt;
-        const contact::ContactResult res = contact::hertz_mindlin(s, prow[m.walls[k.wall].material], shear);
+        if constexpr (kEpsd) s.I_star = 1.4 * mi * Ri * Ri;
+        const contact::ContactResult res =
+            contact::evaluate<kEpsd, kCohesion>(s, prow[m.walls[k.wall].material], shear, roll);
         fi += res.force;
         ti += cross(s.n * arm, res.tangential) + res.rolling_torque;
         WallLoad& ld = acc.loads[k.wall];
@@ -694,9 +758,14 @@ void System::compute_forces() {
           acc.dissipated += res.dissipated_J;
           acc.elastic += res.elastic_J;
         }
-        if (nfresh < kWallSlots) fresh[nfresh++] = WallSlot{k.wall + 1, k.n, shear};
+        if (nfresh < kWallSlots) {
+          if constexpr (kEpsd) fresh_roll[nfresh] = roll;
+          fresh[nfresh++] = WallSlot{k.wall + 1, k.n, shear};
+        }
       }
       for (int q = 0; q < kWallSlots; ++q) sl[q] = q < nfresh ? fresh[q] : WallSlot{};
+      if constexpr (kEpsd)
+        for (int q = 0; q < kWallSlots; ++q) wroll[q] = q < nfresh ? fresh_roll[q] : Vec3{};
       p_.f[i] += fi;
       p_.t[i] += ti;
     }
@@ -792,6 +861,7 @@ double System::bytes_per_particle() const {
   const double n = static_cast<double>(std::max<std::size_t>(1, p_.size()));
   double b = static_cast<double>(Particles::bytes_per_particle()) * n;
   b += static_cast<double>(m.offset.capacity() * 4 + m.nbr.capacity() * 4 + m.shear.capacity() * sizeof(Vec3) +
+                           m.roll.capacity() * sizeof(Vec3) + m.wall_roll.capacity() * sizeof(Vec3) +
                            m.x0.capacity() * sizeof(Vec3) + m.slots.capacity() * sizeof(WallSlot) +
                            m.cell_of.capacity() * 4 + m.order.capacity() * 4);
   for (const auto& a : m.acc) b += static_cast<double>((a.f.capacity() + a.t.capacity()) * sizeof(Vec3));

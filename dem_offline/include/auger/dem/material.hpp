@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "auger/dem/contact/cohesion.hpp"
+#include "auger/dem/contact/rolling.hpp"
+
 namespace auger::dem {
 
 using MaterialIndex = std::uint8_t;
@@ -19,11 +22,18 @@ struct Material {
   double youngs_modulus() const { return 2.0 * shear_modulus * (1.0 + poisson); }
 };
 
-/// What is set for a pair of materials.
+/// What is set for a pair of materials. The law names are those of contact/registry.hpp; a
+/// value that the chosen laws do not read (rolling_damping without "epsd", a cohesion energy
+/// density without "sjkr") is refused by MaterialTable::set_pair.
 struct PairProperties {
   double restitution = 0.5;        ///< normal coefficient of restitution e in (0, 1]
   double friction = 0.5;           ///< Coulomb sliding friction mu >= 0
-  double rolling_friction = 0.0;   ///< rolling resistance coefficient mu_r >= 0 (CDT model)
+  double rolling_friction = 0.0;   ///< rolling resistance coefficient mu_r >= 0
+  std::string contact_model = "hertz_mindlin";  ///< normal and tangential law
+  std::string rolling_model = "cdt";            ///< "cdt" or "epsd"
+  double rolling_damping = 0.0;    ///< epsd: viscous rolling damping ratio eta_r >= 0
+  std::string cohesion_model = "none";          ///< "none" or "sjkr"
+  double cohesion_energy_density_J_m3 = 0.0;    ///< sjkr: k in F = k A, >= 0
 };
 
 /// Coefficients used by the contact laws for one pair of materials.
@@ -32,7 +42,11 @@ struct PairCoefficients {
   double G_star = 0.0;    ///< effective shear modulus, 1/G* = sum (2 - nu_i) / G_i, Pa
   double beta = 0.0;      ///< damping ratio -ln e / sqrt(ln^2 e + pi^2), >= 0
   double friction = 0.0;  ///< mu
-  double rolling_friction = 0.0;  ///< mu_r
+  double rolling_friction = 0.0;  ///< mu_r of the CDT law; 0 when another rolling law is chosen
+  contact::RollingModel rolling_model = contact::RollingModel::kCdt;
+  contact::CohesionModel cohesion_model = contact::CohesionModel::kNone;
+  contact::EpsdRolling epsd;      ///< parameters when rolling_model is kEpsd
+  contact::SjkrCohesion sjkr;     ///< parameters when cohesion_model is kSjkr
 };
 
 /// All materials and their pairs. Every pair that is used must be set.
@@ -41,7 +55,8 @@ class MaterialTable {
   /// Adds a material and returns its index. Throws std::invalid_argument on a bad value or
   /// more than 255 materials.
   MaterialIndex add(const Material& m);
-  /// Sets the properties of the pair (a, b), symmetric. Throws on a bad value.
+  /// Sets the properties of the pair (a, b), symmetric. Throws std::invalid_argument on a bad
+  /// value or an unknown law name (the message lists the known ones, contact/registry.hpp).
   void set_pair(MaterialIndex a, MaterialIndex b, const PairProperties& p);
   /// The index of the named material; throws std::out_of_range when unknown.
   MaterialIndex find(const std::string& name) const;

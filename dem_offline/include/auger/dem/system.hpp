@@ -67,6 +67,14 @@ class System {
   void step(std::uint64_t n = 1);
   /// Sets a rotating mesh's angular speed (rad/s) from now on.
   void set_mesh_omega(std::size_t wall, double omega_rad_s);
+  /// Switches a wall off (no contacts, no load) or on again, from the next force evaluation;
+  /// allowed at any time. Its contacts' histories are dropped when it is off.
+  void set_wall_enabled(std::size_t wall, bool enabled);
+  bool wall_enabled(std::size_t wall) const;
+  /// A cylinder acts only on particles whose centre lies at axial_m or beyond along its axis,
+  /// measured from its point (m; default -infinity): moving it up lifts the tube off a heap.
+  /// Allowed at any time. Throws std::invalid_argument when the wall is not a cylinder.
+  void set_cylinder_start(std::size_t wall, double axial_m);
 
   double time_s() const { return time_; }
   double dt_s() const { return dt_; }
@@ -113,6 +121,9 @@ class System {
 
   void rebuild();
   void compute_forces();
+  // The contact loop, compiled once per combination of non-default laws in use.
+  template <bool kEpsd, bool kCohesion>
+  void compute_forces_with();
 };
 
 }  // namespace auger::dem

@@ -7,40 +7,21 @@
 /// (Mindlin 1949; Tsuji et al. 1992 for the d^{1/4} damping; EDEM Theory Reference Guide 2011,
 /// eqs. 1-8; LIGGGHTS normal_model_hertz / tangential_model_history). When the spring force
 /// exceeds mu F_n the history is scaled back to the cap and the tangential dashpot is dropped.
-/// Rolling resistance: constant directional torque, M_r = -mu_r R* F_n w_r / |w_r|
-/// (Ai et al., Powder Technology 206 (2011) 269, model A).
+/// hertz_mindlin() adds the default rolling resistance (CDT, rolling.hpp); the other rolling
+/// and cohesion laws are composed with hertz_mindlin_sliding() by contact::evaluate() (registry.hpp).
 #include <cmath>
 
+#include "auger/dem/contact/contact_state.hpp"
+#include "auger/dem/contact/rolling.hpp"
 #include "auger/dem/material.hpp"
 #include "auger/dem/vec3.hpp"
 
 namespace auger::dem::contact {
 
-/// The geometric and kinematic state of one contact, seen from the particle.
-struct ContactState {
-  double overlap = 0.0;  ///< d > 0, m
-  Vec3 n;                ///< unit normal from the particle toward the other body
-  Vec3 v_rel;            ///< velocity of the particle's contact point minus the other's, m/s
-  Vec3 w_rel;            ///< angular velocity of the particle minus the other's, rad/s
-  double R_star = 0.0;   ///< effective radius, m
-  double m_star = 0.0;   ///< effective mass, kg
-  double dt = 0.0;       ///< timestep, s
-};
-
-/// What a contact gives the particle.
-struct ContactResult {
-  Vec3 force;           ///< total force on the particle, N
-  Vec3 tangential;      ///< the tangential part of force, N (its torque arm is the caller's)
-  Vec3 rolling_torque;  ///< rolling-resistance torque on the particle, N m
-  double fn = 0.0;      ///< normal force, N (> 0 repulsive)
-  double dissipated_J = 0.0;  ///< energy dissipated during this step (dashpots, slip, rolling), J
-  double elastic_J = 0.0;     ///< elastic energy stored now (normal and tangential springs), J
-};
-
-/// Evaluates the contact and updates the tangential history `shear` (m, in the contact's
-/// tangent plane; turned with the contact frame and kept at its length). Pure apart from
-/// `shear`. O(1).
-inline ContactResult hertz_mindlin(const ContactState& s, const PairCoefficients& c, Vec3& shear) {
+/// The normal and tangential parts only (no rolling torque): updates the tangential history
+/// `shear` (m, in the contact's tangent plane; turned with the contact frame and kept at its
+/// length). Pure apart from `shear`. O(1).
+inline ContactResult hertz_mindlin_sliding(const ContactState& s, const PairCoefficients& c, Vec3& shear) {
   constexpr double k2sqrt56 = 1.8257418583505538;  // 2 sqrt(5/6)
   ContactResult r;
   const double sqrt_rd = std::sqrt(s.R_star * s.overlap);
@@ -51,6 +32,7 @@ inline ContactResult hertz_mindlin(const ContactState& s, const PairCoefficients
   const double fn_el = (2.0 / 3.0) * Sn * s.overlap;
   const double fn = fn_el + eta_n * vn;
   r.fn = fn;
+  r.kn = (2.0 / 3.0) * Sn;
   const Vec3 vt = s.v_rel - vn * s.n;
 
   // Turn the history into the current tangent plane, keeping its length.
@@ -87,16 +69,19 @@ inline ContactResult hertz_mindlin(const ContactState& s, const PairCoefficients
   r.tangential = ft;
   r.force = ft - fn * s.n;
   r.elastic_J = 0.4 * fn_el * s.overlap + 0.5 * St * norm2(sh);
-
-  if (c.rolling_friction > 0.0) {
-    const double w = norm(s.w_rel);
-    if (w > 1e-12) {
-      const double mr = c.rolling_friction * s.R_star * (fn > 0.0 ? fn : 0.0);
-      r.rolling_torque = s.w_rel * (-mr / w);
-      diss += mr * w * s.dt;
-    }
-  }
   r.dissipated_J = diss;
+  return r;
+}
+
+/// Hertz-Mindlin with the CDT rolling torque of c.rolling_friction: the default law of the
+/// engine. Updates `shear` as hertz_mindlin_sliding(). O(1).
+inline ContactResult hertz_mindlin(const ContactState& s, const PairCoefficients& c, Vec3& shear) {
+  ContactResult r = hertz_mindlin_sliding(s, c, shear);
+  if (c.rolling_friction > 0.0) {
+    const RollingResult rr = CdtRolling{c.rolling_friction}.evaluate(s, r.fn);
+    r.rolling_torque = rr.torque;
+    r.dissipated_J += rr.dissipated_J;
+  }
   return r;
 }
 
