@@ -9,6 +9,10 @@ add_library(auger_dem
   src/mesh.cpp
   src/gzip_io.cpp
   src/system.cpp
+  src/system_regions.cpp
+  src/regions.cpp
+  src/checkpoint.cpp
+  src/fill_profile.cpp
   src/measure.cpp
   src/ref160.cpp
   src/scenario.cpp

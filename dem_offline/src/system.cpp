@@ -12,7 +12,9 @@
 #include <omp.h>
 #endif
 
+#include "auger/dem/checkpoint.hpp"
 #include "auger/dem/contact/hertz_mindlin.hpp"
+#include "system_regions.hpp"
 
 namespace auger::dem {
 
@@ -115,7 +117,8 @@ struct System::Impl {
 };
 
 System::System(MaterialTable materials, SystemConfig config)
-    : materials_(std::move(materials)), cfg_(config), impl_(std::make_unique<Impl>()) {
+    : materials_(std::move(materials)), cfg_(config), impl_(std::make_unique<Impl>()),
+      regions_(std::make_unique<Regions>()) {
   const Periodic& pb = cfg_.periodic;
   if (pb.axis >= 3 || pb.axis < -1) throw std::invalid_argument("periodic axis must be 0, 1, 2 or -1");
   if (pb.axis >= 0 && !(pb.hi_m > pb.lo_m)) throw std::invalid_argument("periodic range must have hi > lo");
@@ -126,11 +129,15 @@ System::~System() = default;
 
 std::uint32_t System::add_particle(const Vec3& x, const Vec3& v, double radius_m, MaterialIndex material,
                                    const Vec3& w) {
-  if (initialized_) throw std::logic_error("add_particle after the first step");
   if (!(radius_m > 0.0)) throw std::invalid_argument("particle radius must be > 0");
+  if (initialized_ && radius_m > impl_->r_max)
+    throw std::invalid_argument("particle radius " + std::to_string(radius_m) + " m is above the " +
+                                std::to_string(impl_->r_max) +
+                                " m the lists were built for (set SystemConfig::max_radius_m)");
   const Material& m = materials_.material(material);
   const double mass = m.density_kg_m3 * (4.0 / 3.0) * 3.14159265358979323846 * radius_m * radius_m * radius_m;
-  const auto id = static_cast<std::uint32_t>(p_.size());
+  const std::uint32_t id = next_id_++;
+  const std::size_t old_n = p_.size();
   p_.x.push_back(x);
   p_.v.push_back(v);
   p_.w.push_back(w);
@@ -141,6 +148,14 @@ std::uint32_t System::add_particle(const Vec3& x, const Vec3& v, double radius_m
   p_.inv_inertia.push_back(1.0 / (0.4 * mass * radius_m * radius_m));
   p_.material.push_back(material);
   p_.id.push_back(id);
+  regions_->ledger.added_kg += mass;
+  ++regions_->ledger.added;
+  if (initialized_) {
+    // No contacts yet: the first half kick sees gravity; the lists are rebuilt before the drift.
+    p_.f.back() = mass * cfg_.gravity_m_s2;
+    grow_engine_state(old_n);
+    pending_rebuild_ = true;
+  }
   return id;
 }
 
@@ -216,8 +231,15 @@ double System::rayleigh_time_s() const {
 
 void System::initialize() {
   if (initialized_) return;
+  setup();
+  rebuild();
+  compute_forces();
+}
+
+void System::setup() {
   Impl& m = *impl_;
-  if (p_.size() == 0) throw std::runtime_error("no particles");
+  const auto& inlets = regions_->inlets;
+  if (p_.size() == 0 && inlets.empty()) throw std::runtime_error("no particles");
 #ifdef _OPENMP
   m.nthreads = cfg_.threads > 0 ? cfg_.threads : omp_get_max_threads();
   // Small systems run faster on one thread than through the barriers; an explicit count holds.
@@ -230,6 +252,7 @@ void System::initialize() {
   m.pair.assign(m.nmat * m.nmat, PairCoefficients{});
   std::vector<char> used(m.nmat, 0);
   for (auto mat : p_.material) used[mat] = 1;
+  for (const auto& in : inlets) used.at(in.def.spec.material) = 1;
   for (std::size_t a = 0; a < m.nmat; ++a)
     for (std::size_t b = 0; b < m.nmat; ++b) {
       const bool needed = (used[a] && used[b]) ||
@@ -241,8 +264,10 @@ void System::initialize() {
         throw std::runtime_error("material pair '" + materials_.material(static_cast<MaterialIndex>(a)).name + "' / '" +
                                  materials_.material(static_cast<MaterialIndex>(b)).name + "' is not set");
     }
-  // Timestep.
-  const double tr = rayleigh_time_s();
+  // Timestep: the smallest Rayleigh time of the particles and of what the inlets will bring.
+  double tr = rayleigh_time_s();
+  for (const auto& in : inlets)
+    tr = std::min(tr, rayleigh_time(in.def.spec.sizes.smallest_m(), materials_.material(in.def.spec.material)));
   dt_ = cfg_.dt_s > 0.0 ? cfg_.dt_s : cfg_.rayleigh_fraction * tr;
   if (!(dt_ > 0.0)) throw std::runtime_error("timestep must be > 0");
   if (dt_ > cfg_.max_rayleigh_fraction * tr) {
@@ -251,7 +276,8 @@ void System::initialize() {
        << " s: unstable (at most " << cfg_.max_rayleigh_fraction << ")";
     throw std::runtime_error(os.str());
   }
-  m.r_max = *std::max_element(p_.radius.begin(), p_.radius.end());
+  m.r_max = std::max(cfg_.max_radius_m, p_.size() ? *std::max_element(p_.radius.begin(), p_.radius.end()) : 0.0);
+  for (const auto& in : inlets) m.r_max = std::max(m.r_max, in.def.spec.sizes.largest_m());
   m.skin = cfg_.skin_m > 0.0 ? cfg_.skin_m : 0.25 * m.r_max;
   const Periodic& pb = cfg_.periodic;
   for (auto& ms : m.meshes) {
@@ -276,9 +302,9 @@ void System::initialize() {
     m.acc[t].f.assign(p_.size(), {});
     m.acc[t].t.assign(p_.size(), {});
   }
+  m.offset.assign(p_.size() + 1, 0);  // an empty list, so that the first build carries nothing over
+  m.x0 = p_.x;
   initialized_ = true;
-  rebuild();
-  compute_forces();
 }
 
 void System::rebuild() {
@@ -286,6 +312,14 @@ void System::rebuild() {
   const std::size_t n = p_.size();
   const Periodic& pb = cfg_.periodic;
   const double L = pb.axis >= 0 ? pb.hi_m - pb.lo_m : 0.0;
+  if (n == 0) {  // every particle has left (or none came yet)
+    m.offset.assign(1, 0);
+    m.nbr.clear();
+    m.shear.clear();
+    m.x0.clear();
+    ++rebuilds_;
+    return;
+  }
   // Wrap into the period.
   if (pb.axis >= 0)
     for (auto& x : p_.x) {
@@ -738,10 +772,15 @@ void System::compute_forces() {
 void System::step(std::uint64_t nsteps) {
   if (!initialized_) initialize();
   Impl& m = *impl_;
-  const long long nn = static_cast<long long>(p_.size());
   const double dt = dt_;
   const double trigger2 = 0.25 * m.skin * m.skin;
   for (std::uint64_t s = 0; s < nsteps; ++s) {
+    if (pending_rebuild_) {
+      rebuild();
+      pending_rebuild_ = false;
+    }
+    const long long nn = static_cast<long long>(p_.size());
+    if (regions_active_) regions_before_drift();
     double maxd2 = 0.0;
 #pragma omp parallel for schedule(static) num_threads(m.nthreads) reduction(max : maxd2)
     for (long long i = 0; i < nn; ++i) {
@@ -751,6 +790,7 @@ void System::step(std::uint64_t nsteps) {
       p_.x[i] += p_.v[i] * dt;
       maxd2 = std::max(maxd2, norm2(p_.x[i] - m.x0[i]));
     }
+    if (regions_active_) regions_after_drift();
     for (auto& ms : m.meshes) ms->angle += ms->def.omega_rad_s * dt;
     time_ += dt;
     ++steps_;
@@ -765,6 +805,7 @@ void System::step(std::uint64_t nsteps) {
       ld.work_J += ld.power_W * dt;
       ledger_.wall_work_J += ld.power_W * dt;
     }
+    if (regions_active_) regions_end_of_step();
   }
 }
 
@@ -800,6 +841,279 @@ double System::bytes_per_particle() const {
     for (const auto& c : ms->cand) b += static_cast<double>(c.capacity() * sizeof(c[0]));
   }
   return b / n;
+}
+
+}  // namespace auger::dem
+
+// ---- Particles added and removed during a run, wall probe, checkpoint of the engine state ----
+
+namespace auger::dem {
+
+void System::grow_engine_state(std::size_t old_n) {
+  Impl& m = *impl_;
+  const std::size_t n = p_.size();
+  m.slots.resize(n * kWallSlots, WallSlot{});
+  for (auto& ms : m.meshes) {
+    ms->cand.resize(n);
+    ms->build_pos.resize(n, Vec3{1e300, 1e300, 1e300});
+  }
+  for (std::size_t t = 1; t < m.acc.size(); ++t) {
+    m.acc[t].f.resize(n);
+    m.acc[t].t.resize(n);
+  }
+  // The new particles get empty rows, so the next build carries the others' histories over.
+  if (m.offset.empty()) m.offset.push_back(0);
+  m.offset.resize(n + 1, m.offset.back());
+  for (std::size_t i = old_n; i < n; ++i) m.x0.push_back(p_.x[i]);
+}
+
+void System::remove_marked(const std::vector<char>& gone) {
+  Impl& m = *impl_;
+  const std::size_t n = p_.size();
+  constexpr std::uint32_t kGone = 0xffffffffu;
+  std::vector<std::uint32_t> to(n, kGone);
+  std::uint32_t k = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!gone[i]) to[i] = k++;
+  if (k == n) return;
+  auto compact = [&](auto& v, std::size_t stride) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (to[i] != kGone && to[i] != i)
+        for (std::size_t q = 0; q < stride; ++q) v[to[i] * stride + q] = std::move(v[i * stride + q]);
+    v.resize(std::size_t(k) * stride);
+  };
+  compact(p_.x, 1); compact(p_.v, 1); compact(p_.w, 1); compact(p_.f, 1); compact(p_.t, 1);
+  compact(p_.radius, 1); compact(p_.mass, 1); compact(p_.inv_inertia, 1); compact(p_.material, 1); compact(p_.id, 1);
+  compact(m.slots, kWallSlots);
+  for (auto& ms : m.meshes) { compact(ms->cand, 1); compact(ms->build_pos, 1); }
+  if (m.x0.size() == n) compact(m.x0, 1);
+  for (std::size_t t = 1; t < m.acc.size(); ++t) {
+    m.acc[t].f.resize(k);
+    m.acc[t].t.resize(k);
+  }
+  // The neighbour list stays valid without the removed rows and entries (pairs only vanish).
+  if (m.offset.size() == n + 1) {
+    std::vector<std::uint32_t> off(std::size_t(k) + 1, 0);
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (to[i] == kGone) continue;
+      for (std::uint32_t q = m.offset[i]; q < m.offset[i + 1]; ++q) {
+        const std::uint32_t j = to[m.nbr[q]];
+        if (j == kGone) continue;
+        m.nbr[w] = j;
+        m.shear[w] = m.shear[q];
+        ++w;
+      }
+      off[to[i] + 1] = static_cast<std::uint32_t>(w);
+    }
+    m.nbr.resize(w);
+    m.shear.resize(w);
+    m.offset.swap(off);
+  }
+}
+
+double System::max_radius_m() const { return initialized_ ? impl_->r_max : 0.0; }
+
+bool System::touches_wall(const Vec3& x, double r) const {
+  const Impl& m = *impl_;
+  for (const PlaneWall& pl : m.planes)
+    if (dot(x - pl.point, pl.normal) < r) return true;
+  for (const CylinderWall& cy : m.cylinders) {
+    Vec3 d = x - cy.point;
+    d -= dot(d, cy.axis) * cy.axis;
+    const double rl = norm(d);
+    if (cy.inside ? rl + r > cy.radius_m : rl - r < cy.radius_m) return true;
+  }
+  if (m.meshes.empty()) return false;
+  // Before the first step the meshes have no bins yet: build probe bins on demand.
+  std::vector<MeshBins>& probe = regions_->probe_bins;
+  if (!initialized_ && (probe.size() != m.meshes.size() || regions_->probe_margin_m < r)) {
+    regions_->probe_margin_m = std::max(r, 2.0 * regions_->probe_margin_m);
+    probe.clear();
+    for (const auto& ms : m.meshes)
+      probe.emplace_back(ms->def.mesh, regions_->probe_margin_m, std::max(regions_->probe_margin_m, 1e-3));
+  }
+  const int pa = cfg_.periodic.axis;
+  const double L = pa >= 0 ? cfg_.periodic.hi_m - cfg_.periodic.lo_m : 0.0;
+  for (std::size_t k = 0; k < m.meshes.size(); ++k) {
+    const MeshState& ms = *m.meshes[k];
+    const MeshBins& bins = initialized_ ? ms.bins : probe[k];
+    const RotatingMesh& rm = ms.def;
+    const Vec3 pm = Rot3::about(rm.axis_dir, ms.angle).apply_inverse(x - rm.axis_point) + rm.axis_point;
+    for (int sh = pa >= 0 ? -1 : 0; sh <= (pa >= 0 ? 1 : 0); ++sh) {
+      Vec3 q = pm;
+      if (pa >= 0) q.at(pa) -= sh * L;
+      const TriangleIndex *b, *e;
+      bins.query(q, b, e);
+      for (; b != e; ++b) {
+        const std::uint32_t* tv = &rm.mesh.triangles[3 * *b];
+        Feature ft;
+        const Vec3 cp = closest_point_on_triangle(q, rm.mesh.vertices[tv[0]], rm.mesh.vertices[tv[1]],
+                                                  rm.mesh.vertices[tv[2]], ft);
+        if (norm2(q - cp) < r * r) return true;
+      }
+    }
+  }
+  return false;
+}
+
+namespace {
+constexpr std::uint32_t kEngineTag = 0x454e4731u;  // "ENG1"
+}
+
+void System::save_engine(ByteWriter& w) const {
+  const Impl& m = *impl_;
+  w.put(kEngineTag);
+  // What the set-up must match.
+  w.put<std::uint64_t>(materials_.size());
+  w.put<std::uint64_t>(m.walls.size());
+  for (const auto& wd : m.walls) {
+    w.put(static_cast<std::uint8_t>(wd.kind));
+    w.put_string(wd.name);
+  }
+  w.put(cfg_.periodic.axis);
+  w.put(cfg_.periodic.lo_m);
+  w.put(cfg_.periodic.hi_m);
+  // Clock and counters.
+  w.put(time_); w.put(dt_); w.put(steps_); w.put(rebuilds_); w.put<std::uint64_t>(contacts_);
+  w.put(ledger_.dissipated_J); w.put(ledger_.elastic_J); w.put(ledger_.wall_work_J);
+  w.put(next_id_);
+  w.put<std::uint8_t>(pending_rebuild_ ? 1 : 0);
+  w.put<std::int32_t>(m.nthreads);
+  w.put(m.r_max); w.put(m.skin);
+  // Particles, in their current order.
+  w.put_vector(p_.x); w.put_vector(p_.v); w.put_vector(p_.w); w.put_vector(p_.f); w.put_vector(p_.t);
+  w.put_vector(p_.radius); w.put_vector(p_.mass); w.put_vector(p_.inv_inertia); w.put_vector(p_.material);
+  w.put_vector(p_.id);
+  // Neighbour list with the pair histories, and the positions of the last build.
+  w.put_vector(m.offset); w.put_vector(m.nbr); w.put_vector(m.shear); w.put_vector(m.x0);
+  // Wall histories.
+  w.put<std::uint64_t>(m.slots.size());
+  for (const WallSlot& s : m.slots) { w.put(s.key); w.put(s.n); w.put(s.shear); }
+  for (const WallLoad& ld : m.loads) {
+    w.put(ld.force_N); w.put(ld.axial_torque_N_m); w.put(ld.rolling_torque_N_m); w.put(ld.power_W);
+    w.put(ld.work_J); w.put<std::uint64_t>(ld.contacts);
+  }
+  for (const auto& ms : m.meshes) {
+    w.put(ms->angle);
+    w.put(ms->def.omega_rad_s);
+    w.put_vector(ms->build_pos);
+    w.put<std::uint64_t>(ms->cand.size());
+    for (const auto& c : ms->cand) {
+      w.put<std::uint64_t>(c.size());
+      for (const auto& e : c) { w.put(e.first); w.put(e.second); }
+    }
+  }
+}
+
+void System::load_engine(ByteReader& r) {
+  Impl& m = *impl_;
+  if (r.get<std::uint32_t>("engine tag") != kEngineTag) r.fail("engine section tag not found");
+  const auto nmat = r.get<std::uint64_t>("material count");
+  if (nmat != materials_.size())
+    r.fail("written with " + std::to_string(nmat) + " materials, this set-up has " + std::to_string(materials_.size()));
+  const auto nw = r.get<std::uint64_t>("wall count");
+  if (nw != m.walls.size())
+    r.fail("written with " + std::to_string(nw) + " walls, this set-up has " + std::to_string(m.walls.size()));
+  for (const auto& wd : m.walls) {
+    const auto kind = r.get<std::uint8_t>("wall kind");
+    const std::string name = r.get_string("wall name");
+    if (kind != static_cast<std::uint8_t>(wd.kind) || name != wd.name)
+      r.fail("wall '" + name + "' in the file where this set-up has '" + wd.name + "' of another kind or name");
+  }
+  const auto axis = r.get<int>("periodic axis");
+  const auto lo = r.get<double>("periodic lo");
+  const auto hi = r.get<double>("periodic hi");
+  if (axis != cfg_.periodic.axis || lo != cfg_.periodic.lo_m || hi != cfg_.periodic.hi_m)
+    r.fail("the periodic boundary differs from this set-up's");
+  const auto time = r.get<double>("time");
+  const auto dt = r.get<double>("dt");
+  if (cfg_.dt_s > 0.0 && cfg_.dt_s != dt)
+    r.fail("written with dt " + std::to_string(dt) + " s, this set-up asks for " + std::to_string(cfg_.dt_s) + " s");
+  const auto steps = r.get<std::uint64_t>("steps");
+  const auto rebuilds = r.get<std::uint64_t>("rebuilds");
+  const auto contacts = r.get<std::uint64_t>("contacts");
+  EnergyLedger led;
+  led.dissipated_J = r.get<double>("dissipated");
+  led.elastic_J = r.get<double>("elastic");
+  led.wall_work_J = r.get<double>("wall work");
+  const auto next_id = r.get<std::uint32_t>("next id");
+  const bool pending = r.get<std::uint8_t>("pending rebuild") != 0;
+  const auto nthreads = r.get<std::int32_t>("threads");
+  const auto r_max = r.get<double>("r_max");
+  const auto skin = r.get<double>("skin");
+  r.get_vector(p_.x, "positions");
+  const std::uint64_t n = p_.x.size();
+  r.get_vector(p_.v, "velocities", n); r.get_vector(p_.w, "angular velocities", n);
+  r.get_vector(p_.f, "forces", n); r.get_vector(p_.t, "torques", n);
+  r.get_vector(p_.radius, "radii", n); r.get_vector(p_.mass, "masses", n);
+  r.get_vector(p_.inv_inertia, "inverse inertias", n); r.get_vector(p_.material, "materials", n);
+  r.get_vector(p_.id, "ids", n);
+  for (auto mat : p_.material)
+    if (mat >= materials_.size()) r.fail("particle material " + std::to_string(mat) + " is not in the table");
+  for (double rad : p_.radius)
+    if (!(rad > 0.0) || rad > r_max) r.fail("a particle radius is out of range");
+  setup();  // pair table, bins and buffers for these particles; then the stored values win
+  time_ = time;
+  dt_ = dt;
+  steps_ = steps;
+  rebuilds_ = rebuilds;
+  contacts_ = static_cast<std::size_t>(contacts);
+  ledger_ = led;
+  next_id_ = next_id;
+  pending_rebuild_ = pending;
+  if (cfg_.threads <= 0) m.nthreads = std::max(1, static_cast<int>(nthreads));
+  m.acc.resize(static_cast<std::size_t>(m.nthreads));
+  m.r_max = r_max;
+  m.skin = skin;
+  r.get_vector(m.offset, "neighbour offsets", n + 1);
+  r.get_vector(m.nbr, "neighbours");
+  r.get_vector(m.shear, "pair histories", m.nbr.size());
+  if (m.offset.front() != 0 || m.offset.back() != m.nbr.size() || !std::is_sorted(m.offset.begin(), m.offset.end()))
+    r.fail("neighbour offsets are inconsistent");
+  for (auto j : m.nbr)
+    if (j >= n) r.fail("a neighbour index is out of range");
+  r.get_vector(m.x0, "build positions");
+  if (m.x0.size() != n && !m.x0.empty()) r.fail("build positions do not match the particle count");
+  const auto nslots = r.get<std::uint64_t>("wall slot count");
+  if (nslots != n * kWallSlots) r.fail("wall history count does not match the particle count");
+  m.slots.resize(static_cast<std::size_t>(nslots));
+  for (WallSlot& s : m.slots) {
+    s.key = r.get<std::uint32_t>("wall slot");
+    s.n = r.get<Vec3>("wall slot");
+    s.shear = r.get<Vec3>("wall slot");
+  }
+  for (WallLoad& ld : m.loads) {
+    ld.force_N = r.get<Vec3>("wall load");
+    ld.axial_torque_N_m = r.get<double>("wall load");
+    ld.rolling_torque_N_m = r.get<double>("wall load");
+    ld.power_W = r.get<double>("wall load");
+    ld.work_J = r.get<double>("wall load");
+    ld.contacts = static_cast<std::size_t>(r.get<std::uint64_t>("wall load"));
+  }
+  const double margin = m.r_max + m.skin;
+  for (auto& ms : m.meshes) {
+    ms->angle = r.get<double>("mesh angle");
+    ms->def.omega_rad_s = r.get<double>("mesh omega");
+    r.get_vector(ms->build_pos, "mesh build positions", n);
+    if (r.get<std::uint64_t>("mesh candidates") != n) r.fail("mesh candidate lists do not match the particle count");
+    ms->cand.assign(static_cast<std::size_t>(n), {});
+    for (auto& c : ms->cand) {
+      const auto nc = r.get<std::uint64_t>("mesh candidates");
+      if (nc > ms->def.mesh.triangle_count() * 3) r.fail("a mesh candidate list is too long");
+      c.resize(static_cast<std::size_t>(nc));
+      for (auto& e : c) {
+        e.first = r.get<std::uint32_t>("mesh candidate");
+        e.second = r.get<float>("mesh candidate");
+        if ((e.first & 0x3fffffffu) >= ms->def.mesh.triangle_count()) r.fail("a mesh candidate is out of range");
+      }
+    }
+    if (ms->bins.margin() != margin) ms->bins = MeshBins(ms->def.mesh, margin, margin);
+  }
+  for (std::size_t t = 1; t < m.acc.size(); ++t) {
+    m.acc[t].f.assign(static_cast<std::size_t>(n), {});
+    m.acc[t].t.assign(static_cast<std::size_t>(n), {});
+  }
 }
 
 }  // namespace auger::dem

@@ -8,10 +8,14 @@
 #include "auger/dem/material.hpp"
 #include "auger/dem/mesh.hpp"
 #include "auger/dem/particles.hpp"
+#include "auger/dem/regions.hpp"
 #include "auger/dem/vec3.hpp"
 #include "auger/dem/walls.hpp"
 
 namespace auger::dem {
+
+class ByteWriter;
+class ByteReader;
 
 /// A periodic boundary along one coordinate axis: x_axis in [lo, hi) wraps.
 struct Periodic {
@@ -32,6 +36,9 @@ struct SystemConfig {
   int threads = 0;                 ///< OpenMP threads; 0: the OpenMP default, one per 2000 particles at most
   /// An overlap above this fraction of the effective radius stops the run as unstable.
   double max_overlap_fraction = 0.3;
+  /// The largest radius the lists are built for (m); 0: the largest present or due from an
+  /// inlet at initialize(). Particles added later may not be larger.
+  double max_radius_m = 0.0;
 };
 
 /// Energy bookkeeping (valid when SystemConfig::track_energy is on).
@@ -50,10 +57,55 @@ class System {
   System(const System&) = delete;
   System& operator=(const System&) = delete;
 
-  /// Adds a sphere; returns its id. Radius m, velocity m/s. Throws on radius <= 0 or a material
-  /// without a density. Allowed only before the first step.
+  /// Adds a sphere; returns its id (ids are never reused). Radius m, velocity m/s. Throws on
+  /// radius <= 0 or a material without a density. During a run the neighbour lists are rebuilt
+  /// before the next step; the sphere should not overlap others (its first half-step feels
+  /// gravity only) and may not be larger than the radius the lists were built for.
   std::uint32_t add_particle(const Vec3& x, const Vec3& v, double radius_m, MaterialIndex material,
                              const Vec3& w = Vec3{});
+  /// Inserts spheres at random free positions (InsertSpec, regions.hpp), before or during a run.
+  /// O(inserted x attempts) plus one pass over the particles. Throws std::invalid_argument on a
+  /// bad spec (no target, region too small for the spheres).
+  InsertReport insert(const InsertSpec& spec);
+
+  /// Inlets, outlets and flow planes (regions.hpp), processed by step(); each returns its index.
+  /// Allowed before and during a run; a system without any costs nothing per step.
+  std::size_t add_inlet(Inlet inlet);
+  std::size_t add_outlet(Outlet outlet);
+  std::size_t add_flow_plane(FlowPlane plane);
+  /// Hands an inlet extra mass to insert (kg), e.g. what an outlet removed (closed loop).
+  void feed_inlet(std::size_t inlet, double mass_kg);
+  std::size_t inlet_count() const;
+  std::size_t outlet_count() const;
+  std::size_t flow_plane_count() const;
+  const Tally& inlet_tally(std::size_t inlet) const;
+  const Tally& outlet_tally(std::size_t outlet) const;
+  const Tally& flow_plane_tally(std::size_t plane) const;
+  /// The particles an outlet with keep_removed has removed since the last call.
+  std::vector<RemovedParticle> take_removed(std::size_t outlet);
+  /// Starts a new interval for the interval parts of every tally.
+  void begin_interval();
+  /// Simulated time at the last begin_interval() (0 before), s.
+  double interval_start_s() const;
+  /// Mass and count added and removed since the start.
+  const MassLedger& mass_ledger() const;
+  /// The largest radius the lists are built for, m (0 before initialize()).
+  double max_radius_m() const;
+  /// Whether a sphere of radius r (m) at x would touch a wall or mesh in their current pose
+  /// (a plane: on or behind it within r). A centre deep inside a thick mesh is not detected:
+  /// use InsertSpec::reject for that. O(walls + triangles in one bin).
+  bool touches_wall(const Vec3& x, double r_m) const;
+
+  /// Writes the full dynamic state to a checkpoint file (checkpoint.hpp): particles, contact
+  /// histories, mesh angles and speeds, time, step count, inlet RNG states, tallies and the
+  /// ledgers, and `user` bytes (e.g. a runner's own state). Initializes the system first.
+  /// Throws std::runtime_error on I/O failure.
+  void write_checkpoint(const std::string& path, const std::string& user = {});
+  /// Restores a checkpoint into a system built with the same materials, config, walls, meshes,
+  /// inlets, outlets and planes, before its first step; particles added so far are replaced.
+  /// The run then continues bit-identically to the one that wrote it (same thread count).
+  /// Returns the `user` bytes. Throws std::runtime_error naming the file and what is wrong.
+  std::string restore_checkpoint(const std::string& path);
   /// Walls; each returns its wall index (for wall_load()). Allowed only before the first step.
   std::size_t add_plane(PlaneWall wall);
   std::size_t add_cylinder(CylinderWall wall);
@@ -99,6 +151,7 @@ class System {
 
  private:
   struct Impl;
+  struct Regions;
   MaterialTable materials_;
   SystemConfig cfg_;
   Particles p_;
@@ -110,9 +163,27 @@ class System {
   std::size_t contacts_ = 0;
   bool initialized_ = false;
   std::unique_ptr<Impl> impl_;
+  std::unique_ptr<Regions> regions_;
+  std::uint32_t next_id_ = 0;
+  bool pending_rebuild_ = false;  // particles added since the last list build
+  bool regions_active_ = false;   // any inlet, outlet or plane
 
   void rebuild();
   void compute_forces();
+  // Set-up of initialize() without the first list build and force evaluation.
+  void setup();
+  // Keeps the per-particle engine state in step with appended particles.
+  void grow_engine_state(std::size_t old_n);
+  // Removes the particles marked non-zero, keeping lists and histories of the others.
+  void remove_marked(const std::vector<char>& gone);
+  // Step hooks for regions (system_regions.cpp).
+  void regions_before_drift();
+  void regions_after_drift();
+  void regions_end_of_step();
+  void save_engine(ByteWriter& w) const;
+  void load_engine(ByteReader& r);
+  void save_regions(ByteWriter& w) const;
+  void load_regions(ByteReader& r);
 };
 
 }  // namespace auger::dem
