@@ -1,6 +1,7 @@
 // auger-dem: the workstation DEM simulator. Parses, calls auger::dem, prints.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
   bench->add_option("--skin-mm", bench_skin_mm, "neighbour-list skin, mm (default 0.25 x radius)");
 
   auto* run = app.add_subcommand("run", "run a TOML scenario");
-  std::string scenario_path, csv_override, run_case;
+  std::string scenario_path, csv_override, run_case, restart_path, checkpoint_override;
   double measure_override = -1.0, warmup_override = -1.0, rpm_override = -1.0;
   int run_threads = -1;
   run->add_option("scenario", scenario_path, "scenario .toml")->required();
@@ -43,6 +44,8 @@ int main(int argc, char** argv) {
   run->add_option("--warmup-s", warmup_override, "warm-up time, s");
   run->add_option("--speed-rpm", rpm_override, "screw speed, rpm");
   run->add_option("--threads", run_threads, "OpenMP threads");
+  run->add_option("--restart", restart_path, "continue the run from this checkpoint file");
+  run->add_option("--checkpoint", checkpoint_override, "checkpoint file (overrides [output] checkpoint)");
 
   try {
     app.parse(argc, argv);
@@ -88,16 +91,31 @@ int main(int argc, char** argv) {
       if (warmup_override >= 0) sc.warmup_s = warmup_override;
       if (rpm_override >= 0) sc.speed_rpm = rpm_override;
       if (run_threads >= 0) sc.threads = run_threads;
+      if (!checkpoint_override.empty()) sc.checkpoint = checkpoint_override;
+      sc.restart = restart_path;
       const auto s = auger::dem::run_scenario(sc, std::cerr);
-      std::printf("particles %zu, steps %llu, simulated %.3f s, wall %.1f s, %.3f M particle-steps/s\n", s.particles,
-                  static_cast<unsigned long long>(s.steps), s.simulated_s, s.wall_s, s.particle_steps_per_s / 1e6);
+      std::printf("particles %zu, steps %llu (%llu in this run), simulated %.3f s, wall %.1f s, %.3f M particle-steps/s\n",
+                  s.particles, static_cast<unsigned long long>(s.steps), static_cast<unsigned long long>(s.steps_this_run),
+                  s.simulated_s, s.wall_s, s.particle_steps_per_s / 1e6);
       std::printf("Q = %.4f +- %.4f t/h (mean +- standard error, %zu batch means)\n",
                   auger::kg_s_to_tph(s.flow_kg_s.mean), auger::kg_s_to_tph(s.flow_kg_s.stderr_), s.flow_kg_s.batches);
       std::printf("torque = %.4f N m (sd %.4f, se %.4f; rolling resistance part %.4f N m, counted)\n",
                   s.torque_N_m.mean, s.torque_N_m.stddev, s.torque_N_m.stderr_, s.rolling_torque_N_m);
       std::printf("power = %.3f W for the section (se %.3f), %.4f kW scaled to L = 4.0 m\n", s.power_W.mean,
                   s.power_W.stderr_, auger::W_to_kW(s.power_scaled_W));
+      for (std::size_t k = 0; k < s.plane_x_m.size(); ++k)
+        std::printf("Q through plane x = %.4f m: %.4f +- %.4f t/h\n", s.plane_x_m[k],
+                    auger::kg_s_to_tph(s.plane_flow_kg_s[k].mean), auger::kg_s_to_tph(s.plane_flow_kg_s[k].stderr_));
+      if (!s.fill_fraction.empty()) {
+        double mean = 0.0, lo = 1e300, hi = -1e300;
+        for (double f : s.fill_fraction) { mean += f; lo = std::min(lo, f); hi = std::max(hi, f); }
+        std::printf("fill fraction along x: mean %.4f, min %.4f, max %.4f over %zu bins\n",
+                    mean / static_cast<double>(s.fill_fraction.size()), lo, hi, s.fill_fraction.size());
+      }
       if (!sc.csv.empty()) std::printf("time series: %s\n", sc.csv.c_str());
+      if (!s.planes_csv.empty()) std::printf("plane flows: %s\n", s.planes_csv.c_str());
+      if (!s.fill_csv.empty()) std::printf("fill profile: %s\n", s.fill_csv.c_str());
+      if (!sc.checkpoint.empty()) std::printf("checkpoint: %s\n", sc.checkpoint.c_str());
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "auger-dem: %s\n", e.what());

@@ -160,6 +160,9 @@ void check_spec(const InsertSpec& s, bool need_target) {
 
 InsertReport System::insert(const InsertSpec& spec) {
   check_spec(spec, true);
+  if (initialized_ && spec.sizes.largest_m() > max_radius_m())
+    throw std::invalid_argument("insertion: radii above the " + std::to_string(max_radius_m()) +
+                                " m the lists were built for (set SystemConfig::max_radius_m)");
   const double density = materials_.material(spec.material).density_kg_m3;
   SplitMix64 rng(spec.seed);
   auto blocked = [&](const Vec3& x, double r) { return touches_wall(x, r) || (spec.reject && spec.reject(x, r)); };

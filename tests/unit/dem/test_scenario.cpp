@@ -62,6 +62,37 @@ TEST_CASE("scenario files: values read, mistakes named with file and line") {
   std::remove(syntax.c_str());
 }
 
+TEST_CASE("scenario files: checkpoint, flow planes and fill profile keys") {
+  const std::string ok = write("dem_scn_measure.toml",
+                               "[output]\ncheckpoint = \"run.ckpt\"\ncheckpoint_every_s = 0.5\n"
+                               "[measure]\nplanes_x_m = [0.0, 0.1125]\nfill_bins = 15\nfill_every_steps = 50\n");
+  const Scenario s = load_scenario(ok);
+  CHECK(s.checkpoint == "run.ckpt");
+  CHECK(s.checkpoint_every_s == 0.5);
+  REQUIRE(s.planes_x_m.size() == 2);
+  CHECK(s.planes_x_m[1] == 0.1125);
+  CHECK(s.fill_bins == 15);
+  CHECK(s.fill_every_steps == 50);
+  const std::string unknown = write("dem_scn_measure_bad.toml", "[measure]\nfill_bins = 15\nplanes = [0.0]\n");
+  try {
+    load_scenario(unknown);
+    FAIL("no error");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("dem_scn_measure_bad.toml:3") != std::string::npos);
+    CHECK(std::string(e.what()).find("planes") != std::string::npos);
+  }
+  const std::string typed = write("dem_scn_measure_type.toml", "[measure]\n\nplanes_x_m = [0.0, \"a\"]\n");
+  try {
+    load_scenario(typed);
+    FAIL("no error");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("dem_scn_measure_type.toml:3") != std::string::npos);
+  }
+  std::remove(ok.c_str());
+  std::remove(unknown.c_str());
+  std::remove(typed.c_str());
+}
+
 TEST_CASE("the shipped REF-160 scenario parses and the case loads") {
   const Scenario s = load_scenario(std::string(AUGER_SOURCE_DIR) + "/dem_offline/scenarios/ref160.toml");
   CHECK(s.speed_rpm == 50.0);

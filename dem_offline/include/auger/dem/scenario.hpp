@@ -15,7 +15,10 @@ namespace auger::dem {
 ///   [run]    speed_rpm = 50; warmup_s = 1.0; measure_s = 2.4; dt_s = 2.66e-5 (optional);
 ///            threads = 0; batches = 8; sample_every_steps = 10
 ///   [output] csv = "ref160.csv"; progress_every_s = 5.0 (wall clock);
-///            vtk_every_s = 0.1; vtk_prefix = "snapshots/ref160" (ParaView snapshots, optional)
+///            vtk_every_s = 0.1; vtk_prefix = "snapshots/ref160" (ParaView snapshots, optional);
+///            checkpoint = "ref160.ckpt"; checkpoint_every_s = 0.5 (simulated time; 0: only at the end)
+///   [measure] planes_x_m = [0.0, 0.1125] (mass flow through planes normal to x, <csv stem>_planes.csv);
+///            fill_bins = 15; fill_every_steps = 100 (fill along the axis, <csv stem>_fill.csv)
 struct Scenario {
   std::string source;  ///< the file it came from, for messages
   std::string kind = "ref160";
@@ -31,6 +34,12 @@ struct Scenario {
   double progress_every_s = 5.0;
   double vtk_every_s = 0.0;     ///< simulated time between VTK snapshots; 0: none
   std::string vtk_prefix = "snapshot";  ///< files <prefix>_particles_<k>.vtu, <prefix>_screw_<k>.vtp
+  std::string checkpoint;            ///< checkpoint file; empty: none
+  double checkpoint_every_s = 0.0;   ///< simulated time between checkpoints; 0: only at the end
+  std::vector<double> planes_x_m;    ///< flow planes x = const (normal +x), m
+  std::size_t fill_bins = 0;         ///< bins of the fill profile over the period; 0: none
+  std::uint64_t fill_every_steps = 100;
+  std::string restart;               ///< checkpoint to continue from (command line); empty: fresh start
 };
 
 /// Parses a scenario file. Throws std::runtime_error naming the file, line and key on bad
@@ -49,10 +58,17 @@ struct RunSummary {
   SeriesStats power_W;       ///< drive power of the section
   double rolling_torque_N_m = 0.0;  ///< mean of the rolling-resistance part of torque_N_m
   double power_scaled_W = 0.0;      ///< power_W.mean scaled to the conveyor length
+  std::vector<double> plane_x_m;             ///< the flow planes
+  std::vector<SeriesStats> plane_flow_kg_s;  ///< mass flow through each plane over the measurement
+  std::vector<double> fill_fraction;         ///< time-averaged fill per bin (empty without fill_bins)
+  std::string planes_csv, fill_csv;          ///< files written (empty: none)
+  std::uint64_t steps_this_run = 0;          ///< steps done by this call (less than steps on a restart)
 };
 
 /// Runs the scenario: warm-up, then measurement, writing the time series CSV (when set) and
-/// progress lines (elapsed, ETA, particle-steps/s) to `progress`.
+/// progress lines (elapsed, ETA, particle-steps/s) to `progress`. With sc.restart it continues
+/// the run that wrote that checkpoint (the statistics gathered before it included), appending
+/// to the CSVs. Checkpoints are written every checkpoint_every_s and at the end.
 RunSummary run_scenario(const Scenario& sc, std::ostream& progress);
 
 /// Benchmark settings.
