@@ -34,21 +34,30 @@ void SteadyStateDetector::add_block(double t_end_s, const std::vector<double>& m
   if (means.size() != channels_) throw std::invalid_argument("steady state: a block needs one mean per channel");
   for (std::size_t c = 0; c < channels_; ++c) blocks_[c].push_back(means[c]);
   t_end_.push_back(t_end_s);
-  if (settled()) return;
   const std::size_t n = t_end_.size();
+  if (settled()) {
+    // A trend the first window's noise hid shows once the measurement is long: before calling
+    // it done, its own halves must agree too, else the older half is dropped as warm-up.
+    // Three standard errors here: the check runs every block, and a false alarm costs time.
+    const double measured = t_end_s - (onset_block_ == 0 ? t_end_[0] - o_.block_s : t_end_[onset_block_ - 1]);
+    if (measured + 1e-12 >= o_.min_measure_s && !halves_agree(onset_block_, n, 3.0))
+      onset_block_ += (n - onset_block_) / 2;
+    return;
+  }
   if (n < o_.window_blocks) return;
   const std::size_t first = n - o_.window_blocks;
   const double window_start = first == 0 ? t_end_[0] - o_.block_s : t_end_[first - 1];
   if (window_start + 1e-12 < o_.min_warmup_s) return;
   // The first half was the reference; measurement starts with the second.
-  if (window_flat()) onset_block_ = first + o_.window_blocks / 2;
+  if (halves_agree(first, n, 2.0)) onset_block_ = first + o_.window_blocks / 2;
 }
 
-// The halves of the latest window agree within the tolerance plus twice the noise of their
+// The halves of blocks [first, end) agree within the tolerance plus z times the noise of their
 // difference: a trend larger than the noise keeps the run in warm-up. The noise comes from
 // successive differences of the blocks, which a smooth trend hardly inflates.
-bool SteadyStateDetector::window_flat() const {
-  const std::size_t n = t_end_.size(), h = o_.window_blocks / 2;
+bool SteadyStateDetector::halves_agree(std::size_t first, std::size_t end, double z) const {
+  const std::size_t h = (end - first) / 2, n = first + 2 * h;
+  if (h < 2) return true;
   for (std::size_t c = 0; c < channels_; ++c) {
     const auto& b = blocks_[c];
     double m1 = 0, m2 = 0, dd = 0;
@@ -62,7 +71,7 @@ bool SteadyStateDetector::window_flat() const {
     const double var = dd / (2.0 * static_cast<double>(2 * h - 1));
     const double se_diff = std::sqrt(2.0 * var / static_cast<double>(h));
     const double tol = std::max(o_.rel_tol * std::abs(0.5 * (m1 + m2)), o_.abs_tol[c]);
-    if (std::abs(m2 - m1) > tol + 2.0 * se_diff) return false;
+    if (std::abs(m2 - m1) > tol + z * se_diff) return false;
   }
   return true;
 }

@@ -58,6 +58,20 @@ TEST_CASE("steady state: an exponential approach is measured after its transient
   }
 }
 
+TEST_CASE("steady state: a slow approach hidden by noise at first does not stay in the mean") {
+  // Block noise of 5 % hides the trend of a 2 s time constant in the first window; the check
+  // of the measured window's halves drops the early part until what is left is flat.
+  SteadyStateOptions o = options();
+  o.max_s = 60.0;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    SteadyStateDetector det(o, 1);
+    const auto r = feed(det, [](double t) { return 1.0 - std::exp(-t / 2.0); }, 0.05, seed);
+    REQUIRE(r.settled);
+    CHECK(r.onset_s > 3.0);
+    CHECK(std::abs(r.channels[0].mean - 1.0) < 0.03);
+  }
+}
+
 TEST_CASE("steady state: a drift that never ends is not called steady") {
   SteadyStateOptions o = options();
   o.max_s = 6.0;

@@ -3,7 +3,9 @@
 /// of simulated time, each block gives the mean of every channel (flow, torque, ...), and the
 /// run is steady once the two halves of the latest window of blocks agree. Measurement then
 /// starts with the second half of that window and lasts until every channel's mean is known to the standard error
-/// asked for (batch means over the measured blocks), or the run reaches its time limit.
+/// asked for (batch means over the measured blocks) and the measured window's own halves agree
+/// (else its older half is dropped, so a slow trend that the first window's noise hid cannot
+/// stay in the mean), or the run reaches its time limit.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -55,7 +57,7 @@ class SteadyStateDetector {
 
  private:
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  bool window_flat() const;
+  bool halves_agree(std::size_t first, std::size_t end, double z) const;
   bool precise() const;
   SeriesStats stats(std::size_t channel) const;
 
