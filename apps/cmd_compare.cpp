@@ -1,6 +1,7 @@
 // auger compare: several models (DEM tables, theory tables written by `auger theory -o`, any
 // table of DESIGN.md's format) at one construction over speed, side by side: a text table with
 // each model's ratio to the first, a CSV, and one PNG of Q and P against speed.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -51,9 +52,11 @@ void run_compare(const CompareOptions& o) {
 
   std::vector<SpeedCurve> curves;
   std::string csv = "model,n_rpm,Q_tph,P_kW\n";
-  std::printf("D %s d %s s %s mm\n%8s", format_value(g[0]).c_str(), format_value(g[1]).c_str(),
-              format_value(g[2]).c_str(), "n rpm");
-  for (const Model& m : models) std::printf("  %28s", (m.label + " Q t/h, P kW").c_str());
+  std::vector<int> width;
+  for (const Model& m : models) width.push_back(static_cast<int>(std::max<std::size_t>(m.label.size(), 30)));
+  std::printf("D %s d %s s %s mm; each model: Q t/h, P kW\n%8s", format_value(g[0]).c_str(),
+              format_value(g[1]).c_str(), format_value(g[2]).c_str(), "n rpm");
+  for (std::size_t i = 0; i < models.size(); ++i) std::printf("  %*s", width[i], models[i].label.c_str());
   std::printf("\n");
   std::vector<std::vector<double>> Q(models.size()), P(models.size());
   for (std::size_t i = 0; i < models.size(); ++i) {
@@ -88,7 +91,7 @@ void run_compare(const CompareOptions& o) {
       else
         std::snprintf(cell, sizeof cell, "%.3f (x%.2f) %.4f (x%.2f)", Q[i][k], Q[i][k] / Q[0][k], P[i][k],
                       P[i][k] / P[0][k]);
-      std::printf("  %28s", cell);
+      std::printf("  %*s", width[i], cell);
     }
     std::printf("\n");
   }

@@ -29,6 +29,16 @@ function(auger_cli_test name)
   endif()
 endfunction()
 
+# compare: the second model's ratio to the first at a grid speed; a speed outside a table is said.
+file(WRITE ${cli_dir}/half.csv
+  "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n"
+  "160,70,75,20,1,0.2\n"
+  "160,70,75,70,3.5,0.7\n")
+auger_cli_test(compare_ratio ARGS compare speed.csv=ref half.csv=half --geometry 160,70,75 --n 20,45,70
+               PASS "45 +4\\.500 +0\\.2250 +2\\.250 \\(x0\\.50\\) 0\\.4500 \\(x2\\.00\\)")
+auger_cli_test(compare_outside ARGS compare speed.csv half.csv --n 20,80 PASS "80 +outside the table")
+auger_cli_test(compare_no_overlap ARGS compare gap.csv --geometry 160,70,75 WILL_FAIL)
+
 # 45 rpm lies halfway: Q = 4.5 t/h, P = 0.225 kW.
 auger_cli_test(predict_json ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 45 --json
                PASS "\"Q_tph\": 4\\.5,[^}]*\"P_kW\": 0\\.22(5|49999)")
