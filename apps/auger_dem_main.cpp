@@ -20,6 +20,7 @@
 #include "auger/dem/scenario.hpp"
 #include "auger/dem/sweep.hpp"
 #include "auger/units.hpp"
+#include "dem_calibrate_cmd.hpp"
 #include "dem_mesh_cmd.hpp"
 
 namespace {
@@ -112,6 +113,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--shard", sweep_shard, "run part i/N of the cases into a partial CSV");
   sweep->add_flag("--mpi", sweep_mpi, "spread the cases over MPI ranks (mpirun -np N auger-dem sweep ...)");
   auger::dem_cli::MeshCommand mesh(app);
+  auger::dem_cli::CalibrateCommand calibrate(app);
 
   try {
     app.parse(argc, argv);
@@ -121,6 +123,8 @@ int main(int argc, char** argv) {
   try {
     if (mesh.selected()) {
       mesh.run(std::cout);
+    } else if (calibrate.selected()) {
+      calibrate.run(std::cout, std::cerr);
     } else if (*bench) {
       auger::dem::BenchOptions o;
       o.case_dir = bench_case;

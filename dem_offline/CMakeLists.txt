@@ -8,6 +8,7 @@ add_library(auger_dem
   src/material.cpp
   src/contact/registry.cpp
   src/heap_test.cpp
+  src/calibrate.cpp
   src/mesh.cpp
   src/gzip_io.cpp
   src/system.cpp

@@ -6,4 +6,15 @@ if(TARGET auger_dem)
   auger_add_test(dem_validation_rolling_cohesion SOURCES test_rolling_cohesion.cpp LIBS auger::dem LABELS "validation" TIMEOUT 300)
   # Short heap (800 spheres, about a minute); AUGER_DEM_LONG=1 runs 8000 (minutes).
   auger_add_test(dem_validation_heap SOURCES test_heap.cpp LIBS auger::dem LABELS "validation" TIMEOUT 900)
+  # Container fill and a 3-run heap search on 250 spheres (~15 s).
+  auger_add_test(dem_validation_calibrate SOURCES test_calibrate.cpp LIBS auger::dem LABELS "validation" TIMEOUT 300)
+endif()
+# auger-dem calibrate refuses bad options before any run, naming the option.
+if(TARGET auger-dem)
+  foreach(bad "--seeds;0" "--budget;1;--seeds;2" "--rolling-max;-1" "--floor;steel" "--angle-deg;95")
+    list(GET bad 0 opt)
+    string(REPLACE "-" "" id "${opt}")
+    add_test(NAME dem_cli_calibrate_bad_${id} COMMAND auger-dem calibrate ${bad})
+    set_tests_properties(dem_cli_calibrate_bad_${id} PROPERTIES LABELS "unit" PASS_REGULAR_EXPRESSION "auger-dem: ${opt}")
+  endforeach()
 endif()
