@@ -113,7 +113,7 @@ void CalibrateCommand::run(std::ostream& out, std::ostream& progress) const {
   const dem::CalibrationReport r = dem::run_calibration(c);
 
   const double bulk_fit = r.has_fill ? r.fill_fitted.bulk_density_kg_m3 : r.fitted.bulk_density_kg_m3;
-  out << "evaluations (" << r.search.evaluations.size() << ", " << r.heap_runs << " heap runs with Table 3):\n"
+  out << "evaluations (" << r.search.evaluations.size() << ", " << r.heap_runs << " heap runs in all):\n"
       << "   #  stage      mu     mu_r   angle  (line   cone)  tube bulk kg/m3\n";
   auto row = [&](const std::string& id, const dem::HeapEvaluation& e) {
     char buf[160];

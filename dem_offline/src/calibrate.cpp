@@ -582,7 +582,7 @@ void plot_calibration(const CalibrationReport& r, const std::string& png_path) {
   gp << "EOD\n";
   gp << "set title 'Heap test: angle of repose against rolling resistance (" << r.config.heap.particles
      << " spheres)'\nset xlabel 'rolling resistance mu_r (particle-particle)'\nset ylabel 'angle of repose (deg)'\n"
-     << "set grid\nset key left top\nset offsets 0.02, 0.02, 2, 2\n";
+     << "set grid\nset key right bottom box opaque\nset offsets 0.02, 0.02, 2, 2\n";
   gp << "plot " << jnum(r.config.target_angle_deg) << " with lines dt 2 lc rgb 'black' title 'target "
      << fmt(r.config.target_angle_deg) << " deg'";
   k = 0;
