@@ -94,7 +94,8 @@ bool SteadyStateDetector::precise() const {
 
 bool SteadyStateDetector::done() const {
   const double t = t_end_.empty() ? 0.0 : t_end_.back();
-  if (t + 1e-12 >= o_.max_s) return true;
+  // Half a block of slack: block ends are sums of timesteps and fall just short of round times.
+  if (t + 0.5 * o_.block_s >= o_.max_s) return true;
   if (!settled()) return false;
   const double onset = onset_block_ == 0 ? t_end_[0] - o_.block_s : t_end_[onset_block_ - 1];
   return t - onset + 1e-12 >= o_.min_measure_s && precise();
