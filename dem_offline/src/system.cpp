@@ -545,12 +545,10 @@ void System::compute_forces_with() {
     acc.dissipated = acc.elastic = 0.0;
     acc.contacts = 0;
     acc.max_overlap_ratio = 0.0;
+    // The other threads' buffers are zero here: the sum below clears what it reads, spread over
+    // the threads like the rest of the loop instead of a whole-array fill by each helper.
     Vec3* F = tid == 0 ? p_.f.data() : acc.f.data();
     Vec3* T = tid == 0 ? p_.t.data() : acc.t.data();
-    if (tid != 0) {
-      std::fill(acc.f.begin(), acc.f.end(), Vec3{});
-      std::fill(acc.t.begin(), acc.t.end(), Vec3{});
-    }
 #pragma omp for schedule(static)
     for (long long ii = 0; ii < nn; ++ii) {
       p_.f[ii] = p_.mass[ii] * g;
@@ -601,7 +599,8 @@ void System::compute_forces_with() {
         ti += cross(ci * s.n, res.tangential) + res.rolling_torque;
         T[j] += cross(cj * s.n, res.tangential) - res.rolling_torque;
         ++acc.contacts;
-        acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, s.overlap / s.R_star);
+        // Divide only for a new maximum: a division per contact is slow, and only the largest counts.
+        if (s.overlap > acc.max_overlap_ratio * s.R_star) acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, s.overlap / s.R_star);
         if (energy) {
           acc.dissipated += res.dissipated_J;
           acc.elastic += res.elastic_J;
@@ -619,6 +618,8 @@ void System::compute_forces_with() {
       for (std::size_t t = 1; t < m.acc.size(); ++t) {
         p_.f[i] += m.acc[t].f[i];
         p_.t[i] += m.acc[t].t[i];
+        m.acc[t].f[i] = Vec3{};
+        m.acc[t].t[i] = Vec3{};
       }
       if (nwalls == 0) continue;
       const Vec3 xi = p_.x[i];
@@ -743,7 +744,9 @@ void System::compute_forces_with() {
         }
       }
       // History: match each contact to the last step's slot of the same wall and direction.
+      // Most particles touch no wall and had none: leave their empty slots untouched.
       WallSlot* sl = &m.slots[i * kWallSlots];
+      if (nwc == 0 && sl[0].key == 0) continue;
       WallSlot fresh[kWallSlots];
       Vec3 fresh_roll[kWallSlots];
       Vec3* wroll = kEpsd ? &m.wall_roll[i * kWallSlots] : nullptr;
@@ -788,7 +791,7 @@ void System::compute_forces_with() {
         ld.power_W += dot(res.force, k.v_wall) + dot(res.rolling_torque, k.w_wall);
         ++ld.contacts;
         ++acc.contacts;
-        acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, k.overlap / Ri);
+        if (k.overlap > acc.max_overlap_ratio * Ri) acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, k.overlap / Ri);
         if (energy) {
           acc.dissipated += res.dissipated_J;
           acc.elastic += res.elastic_J;
