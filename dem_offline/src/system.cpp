@@ -509,16 +509,19 @@ void System::rebuild() {
 
 void System::compute_forces() {
   const Impl& m = *impl_;
+  // Energy bookkeeping is a compile-time choice too: without it the contact laws' energy terms
+  // (a square root in a sliding contact among them) are dropped as unused.
+  const bool e = cfg_.track_energy;
   if (m.any_epsd) {
-    if (m.any_cohesion) compute_forces_with<true, true>();
-    else compute_forces_with<true, false>();
+    if (m.any_cohesion) e ? compute_forces_with<true, true, true>() : compute_forces_with<true, true, false>();
+    else e ? compute_forces_with<true, false, true>() : compute_forces_with<true, false, false>();
   } else {
-    if (m.any_cohesion) compute_forces_with<false, true>();
-    else compute_forces_with<false, false>();
+    if (m.any_cohesion) e ? compute_forces_with<false, true, true>() : compute_forces_with<false, true, false>();
+    else e ? compute_forces_with<false, false, true>() : compute_forces_with<false, false, false>();
   }
 }
 
-template <bool kEpsd, bool kCohesion>
+template <bool kEpsd, bool kCohesion, bool kEnergy>
 void System::compute_forces_with() {
   Impl& m = *impl_;
   const std::size_t n = p_.size();
@@ -528,7 +531,6 @@ void System::compute_forces_with() {
   const double L = pa >= 0 ? pb.hi_m - pb.lo_m : 0.0;
   const double half = 0.5 * L;
   const double dt = dt_;
-  const bool energy = cfg_.track_energy;
   const std::size_t nwalls = m.walls.size();
   const std::size_t nmat = m.nmat;
   const Vec3 g = cfg_.gravity_m_s2;
@@ -601,7 +603,7 @@ void System::compute_forces_with() {
         ++acc.contacts;
         // Divide only for a new maximum: a division per contact is slow, and only the largest counts.
         if (s.overlap > acc.max_overlap_ratio * s.R_star) acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, s.overlap / s.R_star);
-        if (energy) {
+        if constexpr (kEnergy) {
           acc.dissipated += res.dissipated_J;
           acc.elastic += res.elastic_J;
         }
@@ -792,7 +794,7 @@ void System::compute_forces_with() {
         ++ld.contacts;
         ++acc.contacts;
         if (k.overlap > acc.max_overlap_ratio * Ri) acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, k.overlap / Ri);
-        if (energy) {
+        if constexpr (kEnergy) {
           acc.dissipated += res.dissipated_J;
           acc.elastic += res.elastic_J;
         }
@@ -830,7 +832,7 @@ void System::compute_forces_with() {
       ld.contacts += a.loads[w].contacts;
     }
   }
-  if (energy) {
+  if (kEnergy) {
     ledger_.dissipated_J += diss;
     ledger_.elastic_J = el;
   }
