@@ -18,6 +18,7 @@
 #include "auger/dem/conveyor_case.hpp"
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/scenario.hpp"
+#include "auger/dem/scenario_file.hpp"
 #include "auger/dem/sweep.hpp"
 #include "auger/units.hpp"
 #include "dem_mesh_cmd.hpp"
@@ -153,6 +154,17 @@ int main(int argc, char** argv) {
       }
     } else if (*sweep) {
       return run_sweep_command(sweep_path, sweep_out, sweep_shard, sweep_mpi, argc, argv);
+    } else if (*run && auger::dem::scenario_file_kind(scenario_path) != "ref160") {
+      auger::dem::ScenarioOverrides o;
+      o.measure_s = measure_override;
+      o.warmup_s = warmup_override;
+      if (rpm_override >= 0) o.speed_rpm = rpm_override;
+      o.threads = run_threads;
+      o.csv = csv_override;
+      o.checkpoint = checkpoint_override;
+      o.restart = restart_path;
+      for (const std::string& line : auger::dem::run_scenario_file(scenario_path, o, std::cerr))
+        std::printf("%s\n", line.c_str());
     } else if (*run) {
       auger::dem::Scenario sc = auger::dem::load_scenario(scenario_path);
       if (!csv_override.empty()) sc.csv = csv_override;

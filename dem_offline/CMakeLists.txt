@@ -18,6 +18,15 @@ add_library(auger_dem
   src/measure.cpp
   src/ref160.cpp
   src/scenario.cpp
+  src/toml_keys.cpp
+  src/scenario_parts.cpp
+  src/scenario_mesh.cpp
+  src/scenario_general.cpp
+  src/scenario_file.cpp
+  src/velocity_field.cpp
+  src/conveyor_scenario.cpp
+  src/conveyor_toml.cpp
+  src/conveyor_plots.cpp
   src/vtk.cpp
   src/steady_state.cpp
   src/section_run.cpp

@@ -36,7 +36,9 @@ SectionRunResult run_section_to_steady_state(System& sys, const SectionRunOption
     r.steps += steps_per_block;
     const double samples = static_cast<double>((steps_per_block + o.sample_every_steps - 1) / o.sample_every_steps);
     const double inv = 1.0 / static_cast<double>(steps_per_block);
-    det.add_block(sys.time_s(), {q / samples, tq * inv, pw * inv});
+    const std::vector<double> means{q / samples, tq * inv, pw * inv};
+    det.add_block(sys.time_s(), means);
+    if (o.on_block) o.on_block(sys, sys.time_s(), means, det.settled());
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (el >= next_progress || det.done()) {
       next_progress = el + o.progress_every_s;

@@ -2,8 +2,10 @@
 /// Runs a periodic screw section until its flow and torque are steady and measured: the loop
 /// that `auger-dem sweep` case runners and `auger-dem run` share.
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "auger/dem/steady_state.hpp"
 #include "auger/dem/system.hpp"
@@ -18,6 +20,10 @@ struct SectionRunOptions {
   SteadyStateOptions steady;
   std::string label;                    ///< prefix of progress lines
   double progress_every_s = 10.0;       ///< wall-clock seconds between progress lines
+  /// Called after each block with the system, the block's end time (s), its channel means
+  /// (SectionChannel order) and whether the detector has found the onset: time series, fill
+  /// profiles and velocity fields are sampled here.
+  std::function<void(System&, double t_end_s, const std::vector<double>& means, bool settled)> on_block;
 };
 
 /// Channels of the steady-state detector, in this order.

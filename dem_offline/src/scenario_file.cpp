@@ -1,0 +1,109 @@
+#include "auger/dem/scenario_file.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "auger/dem/conveyor_scenario.hpp"
+#include "auger/units.hpp"
+#include "conveyor_toml.hpp"
+#include "toml_keys.hpp"
+
+namespace auger::dem {
+
+namespace {
+
+std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), f, a, b, c, d);
+  return buf;
+}
+
+template <class Spec>
+void apply(const ScenarioOverrides& o, Spec& s) {
+  if (o.speed_rpm > -1e299) s.speed_rpm = o.speed_rpm;
+  if (o.threads >= 0) s.threads = o.threads;
+  if (o.warmup_s >= 0) s.steady.min_warmup_s = o.warmup_s;
+  if (o.measure_s > 0) {
+    s.steady.min_measure_s = o.measure_s;
+    s.steady.max_s = s.steady.min_warmup_s + o.measure_s + 1e-9;
+  }
+  if (!o.csv.empty()) {
+    s.outputs.prefix = o.csv;
+    if (o.csv.size() > 4 && o.csv.compare(o.csv.size() - 4, 4, ".csv") == 0) s.outputs.prefix.resize(o.csv.size() - 4);
+  }
+  if (!o.checkpoint.empty() || !o.restart.empty())
+    throw std::invalid_argument("checkpoint and restart are not available for the conveyor kinds yet");
+}
+
+void common_lines(const ConveyorResult& r, double length_m, std::vector<std::string>& out) {
+  const auto& ch = r.steady.channels;
+  out.push_back(fmt("free volume %.6g m3, poured %.6g kg of %.6g kg in %.0f layers", r.free_volume_m3, r.pour.mass_kg,
+                    r.target_mass_kg, r.pour.layers));
+  out.push_back(fmt("particles %.0f, steps %.0f, wall %.1f s, fill measured %.4f", static_cast<double>(r.particles),
+                    static_cast<double>(r.steps), r.wall_s, r.fill_measured));
+  out.push_back(std::string(r.steady.settled ? "steady" : "NOT steady") + fmt(" from t = %.3f s over %.3f s%s",
+                r.steady.onset_s, r.steady.measure_s) + (r.steady.precise ? "" : " (standard-error target not reached)"));
+  if (ch.size() >= 3) {
+    out.push_back(fmt("Q = %.4f +- %.4f t/h", kg_s_to_tph(ch[0].mean), kg_s_to_tph(ch[0].stderr_)));
+    out.push_back(fmt("torque = %.4f +- %.4f N m, power = %.3f +- %.3f W", ch[1].mean, ch[1].stderr_, ch[2].mean,
+                      ch[2].stderr_));
+    out.push_back(fmt("power per length %.4f W/m over %.4f m of screw", ch[2].mean / length_m, length_m));
+  }
+}
+
+}  // namespace
+
+std::string scenario_file_kind(const std::string& path) {
+  return tomlkeys::case_kind(tomlkeys::parse_file(path), path);
+}
+
+std::vector<std::string> run_scenario_file(const std::string& path, const ScenarioOverrides& o, std::ostream& progress) {
+  const toml::table root = tomlkeys::parse_file(path);
+  const std::string kind = tomlkeys::case_kind(root, path);
+  std::vector<std::string> out;
+  if (kind == "general") {
+    const GeneralScenario sc = load_general_scenario(path);
+    const GeneralRunSummary s = run_general_scenario(sc, o, progress);
+    out.push_back(fmt("particles %.0f at the start, %.0f at the end; steps %.0f, simulated %.4f s", double(s.particles_start),
+                      double(s.particles_end), double(s.steps), s.simulated_s));
+    out.push_back(fmt("wall %.1f s; rms speed at the end %.4g m/s; mass added %.6g kg, removed %.6g kg", s.wall_s,
+                      s.rms_speed_end_m_s, s.ledger.added_kg, s.ledger.removed_kg));
+    for (std::size_t w = 0; w < s.torque_N_m.size(); ++w)
+      out.push_back("wall '" + sc.torque_walls[w] + "': " +
+                    fmt("torque %.4f +- %.4f N m, power %.4f +- %.4f W", s.torque_N_m[w].mean, s.torque_N_m[w].stderr_,
+                        s.power_W[w].mean, s.power_W[w].stderr_));
+    for (std::size_t q = 0; q < s.plane_flow_kg_s.size(); ++q)
+      out.push_back("flow plane '" + sc.flow_planes[q].name + "': " +
+                    fmt("%.5f +- %.5f kg/s", s.plane_flow_kg_s[q].mean, s.plane_flow_kg_s[q].stderr_));
+    for (std::size_t i = 0; i < s.outlet_mass_kg.size(); ++i)
+      out.push_back("outlet '" + sc.outlets[i].name + "': " + fmt("%.6g kg removed", s.outlet_mass_kg[i]));
+    for (const auto& f : s.files) out.push_back("wrote " + f);
+  } else if (kind == "periodic_section") {
+    PeriodicSectionSpec s = periodic_section_from_file(root, path);
+    apply(o, s);
+    const ConveyorResult r = run_periodic_section(s, progress);
+    common_lines(r, r.section_length_m, out);
+    for (const auto& f : r.files) out.push_back("wrote " + f);
+  } else if (kind == "hopper_conveyor") {
+    HopperConveyorSpec s = hopper_conveyor_from_file(root, path);
+    apply(o, s);
+    const ConveyorResult r = run_hopper_conveyor(s, progress);
+    common_lines(r, r.section_length_m, out);
+    out.push_back(fmt("loop: %.6g kg poured; at the end %.6g kg present + %.6g kg in transit; max error %.3g kg",
+                      r.loop_mass_kg, r.present_kg, r.in_transit_kg, r.max_loop_error_kg));
+    out.push_back(fmt("outlet took %.6g kg, the hopper got %.6g kg back; hopper level %.4f", r.outlet_mass_kg,
+                      r.returned_mass_kg, r.hopper_level));
+    for (std::size_t k = 0; k < r.plane_flow_kg_s.size(); ++k)
+      out.push_back(fmt("Q through x = %.4f m: %.4f +- %.4f t/h", r.plane_x_m[k], kg_s_to_tph(r.plane_flow_kg_s[k].mean),
+                        kg_s_to_tph(r.plane_flow_kg_s[k].stderr_)));
+    for (const auto& f : r.files) out.push_back("wrote " + f);
+  } else if (kind == "ref160") {
+    throw std::invalid_argument(path + ": kind ref160 runs through run_scenario (scenario.hpp)");
+  } else {
+    throw std::runtime_error(path + ": [case] kind '" + kind +
+                             "' is not known (ref160, general, periodic_section, hopper_conveyor)");
+  }
+  return out;
+}
+
+}  // namespace auger::dem

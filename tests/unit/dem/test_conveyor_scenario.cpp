@@ -1,0 +1,168 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "auger/dem/conveyor_scenario.hpp"
+#include "auger/dem/scenario_general.hpp"
+#include "auger/units.hpp"
+
+using namespace auger::dem;
+
+namespace {
+
+// A small section: D 100, d 40, s 60 mm, one pitch, 4 mm spheres, one thread.
+PeriodicSectionSpec small_section(double fill, Hand hand) {
+  PeriodicSectionSpec s;
+  s.geometry.D_m = 0.100;
+  s.geometry.d_m = 0.040;
+  s.geometry.s_m = 0.060;
+  s.geometry.thickness_m = 0.004;
+  s.geometry.hand = hand;
+  s.pitches = 1;
+  s.fill = fill;
+  s.material.sizes = SizeDistribution::fixed(0.004);
+  s.threads = 1;
+  s.pour.max_settle_s = 0.4;
+  return s;
+}
+
+double mean_flow_kg_s(System& sys, double L, double seconds) {
+  const auto n = static_cast<std::uint64_t>(seconds / sys.dt_s());
+  double q = 0.0;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    sys.step();
+    q += sys.momentum(0) / L;
+  }
+  return q / static_cast<double>(n);
+}
+
+double poured_fill(ConveyorSystem& cs, const PeriodicSectionSpec& s) {
+  double m = 0.0;
+  for (double v : cs.system->particles().mass) m += v;
+  return m / (s.material.bulk_density_kg_m3 * cs.free_volume_m3);
+}
+
+void pour(ConveyorSystem& cs, const PeriodicSectionSpec& s, std::ostream& log) {
+  const double R = s.geometry.trough_radius_m(), L = cs.section_length_m, rs = 0.5 * s.geometry.d_m;
+  const PourReport r = pour_in_layers(*cs.system, Region::box({0, -R, -R}, {L, R, R}), cs.target_mass_kg,
+                                      s.material.sizes, 0, s.pour,
+                                      [=](const Vec3& x, double rad) {
+                                        const double d = std::hypot(x.y, x.z);
+                                        return d < rs + rad || d > R - rad;
+                                      },
+                                      log);
+  MESSAGE("poured " << r.mass_kg << " of " << cs.target_mass_kg << " kg in " << r.layers << " layers, "
+                    << r.particles << " spheres, " << r.simulated_s << " s");
+  CHECK(r.complete);
+}
+
+}  // namespace
+
+TEST_CASE("periodic section: the REF-160 geometry has REF-160's free volume and particle count") {
+  ConveyorGeometry g;  // defaults: D 160, d 70, s 75, thickness 5, tube, clearance 5
+  const double V = section_free_volume_m3(g, 3);
+  MESSAGE("free volume " << V << " m3 (REF-160: 3.997e-3)");
+  CHECK(V == doctest::Approx(3.997e-3).epsilon(0.01));
+  PeriodicSectionSpec s;  // fill 1.0, 3 mm cement spheres, bulk density 904
+  const ConveyorSystem cs = make_periodic_section(s);
+  CHECK(cs.free_volume_m3 == doctest::Approx(V));
+  const double m1 = 1675.0 * 4.0 / 3.0 * auger::kPi * std::pow(0.003, 3);
+  const double count = cs.target_mass_kg / m1;
+  MESSAGE("planned particles " << count << " (REF-160: 19,076)");
+  CHECK(count == doctest::Approx(19076).epsilon(0.03));
+  // A U-trough section is larger by the side walls' rectangle.
+  g.trough = ConveyorGeometry::Trough::kUTrough;
+  CHECK(section_free_volume_m3(g, 3) > V);
+}
+
+TEST_CASE("periodic section: a pour in layers reaches the asked fill past random insertion") {
+  // Fill 0.8 of the free volume at 904 kg/m3 is a solids fraction 0.43 of it: more than one
+  // random insertion (about 0.3) gives, so it needs layers that settle.
+  const PeriodicSectionSpec s = small_section(0.8, Hand::kRight);
+  ConveyorSystem cs = make_periodic_section(s);
+  std::ostringstream log;
+  pour(cs, s, log);
+  const double f = poured_fill(cs, s);
+  MESSAGE("fill measured " << f << " (asked 0.8)");
+  CHECK(f == doctest::Approx(0.8).epsilon(0.03));
+  for (const Vec3& x : cs.system->particles().x) {
+    const double r = std::hypot(x.y, x.z);
+    CHECK_MESSAGE((r > 0.020 && r < s.geometry.trough_radius_m()), "a sphere outside the free space");
+  }
+}
+
+TEST_CASE("periodic section: the flow follows the hand and the sense of turning") {
+  std::ostringstream log;
+  double q_right = 0, q_right_back = 0, q_left = 0;
+  {
+    const PeriodicSectionSpec s = small_section(0.5, Hand::kRight);
+    ConveyorSystem cs = make_periodic_section(s);
+    pour(cs, s, log);
+    cs.system->set_mesh_omega(cs.screw_wall, cs.omega_rad_s * 1.2);  // 60 rpm
+    (void)mean_flow_kg_s(*cs.system, cs.section_length_m, 0.1);
+    q_right = mean_flow_kg_s(*cs.system, cs.section_length_m, 0.2);
+    cs.system->set_mesh_omega(cs.screw_wall, -cs.omega_rad_s * 1.2);
+    (void)mean_flow_kg_s(*cs.system, cs.section_length_m, 0.1);
+    q_right_back = mean_flow_kg_s(*cs.system, cs.section_length_m, 0.2);
+  }
+  {
+    const PeriodicSectionSpec s = small_section(0.5, Hand::kLeft);
+    ConveyorSystem cs = make_periodic_section(s);
+    pour(cs, s, log);
+    cs.system->set_mesh_omega(cs.screw_wall, cs.omega_rad_s * 1.2);
+    (void)mean_flow_kg_s(*cs.system, cs.section_length_m, 0.1);
+    q_left = mean_flow_kg_s(*cs.system, cs.section_length_m, 0.2);
+  }
+  MESSAGE("Q right hand " << auger::kg_s_to_tph(q_right) << " t/h, reversed " << auger::kg_s_to_tph(q_right_back)
+                          << " t/h, left hand " << auger::kg_s_to_tph(q_left) << " t/h");
+  CHECK(q_right > 0.01);
+  CHECK(q_right_back < -0.01);
+  CHECK(q_left < -0.01);
+}
+
+TEST_CASE("hopper conveyor: the loop keeps its mass, material leaves and comes back") {
+  HopperConveyorSpec s;
+  s.geometry.D_m = 0.080;
+  s.geometry.d_m = 0.030;
+  s.geometry.s_m = 0.060;
+  s.geometry.thickness_m = 0.004;
+  // Wider than a sphere: in a U-trough a sphere that cannot pass the gap wedges between the
+  // descending rim and the side wall.
+  s.geometry.clearance_m = 0.010;
+  s.turns = 3;
+  s.total_mass_kg = 150;
+  s.scale = 0.002;  // 0.3 kg
+  s.material.sizes = SizeDistribution::fixed(0.004);
+  s.speed_rpm = 60;
+  s.hopper_pitches = 1.5;
+  s.hopper_height_m = 0.08;
+  s.threads = 1;
+  s.pour.max_settle_s = 0.3;
+  s.feed_every_steps = 50;
+  s.steady.block_s = 0.05;
+  s.steady.window_blocks = 4;
+  s.steady.min_warmup_s = 0.2;
+  s.steady.min_measure_s = 0.4;
+  s.steady.max_s = 0.65;
+  s.steady.abs_tol = {0.01, 0.05, 0.05};
+  s.steady.abs_se = {0.002, 0.01, 0.01};
+  std::ostringstream log;
+  ConveyorResult r;
+  try {
+    r = run_hopper_conveyor(s, log);
+  } catch (const std::exception& e) {
+    const std::string what = std::string(e.what()) + "\n" + log.str();
+    FAIL(what);
+  }
+  MESSAGE("loop " << r.loop_mass_kg << " kg: present " << r.present_kg << " + in transit " << r.in_transit_kg
+                  << ", max error " << r.max_loop_error_kg << " kg; outlet " << r.outlet_mass_kg << " kg, back "
+                  << r.returned_mass_kg << " kg; particles " << r.particles << ", hopper level " << r.hopper_level);
+  CHECK(r.pour.complete);
+  CHECK(r.loop_mass_kg == doctest::Approx(0.3).epsilon(0.01));
+  CHECK(r.max_loop_error_kg < 1e-9);
+  CHECK(r.present_kg + r.in_transit_kg == doctest::Approx(r.loop_mass_kg).epsilon(1e-12));
+  CHECK(r.outlet_mass_kg > 0.01);
+  CHECK(r.returned_mass_kg > 0.005);
+}
