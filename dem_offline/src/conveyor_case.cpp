@@ -7,9 +7,11 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
+#include "auger/dem/conveyor_scenario.hpp"
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/section_run.hpp"
 #include "auger/units.hpp"
+#include "conveyor_toml.hpp"
 
 namespace auger::dem {
 
@@ -44,16 +46,35 @@ ConveyorCase read_conveyor_case(const SweepSpec& spec) {
   } catch (const toml::parse_error& e) {
     throw std::runtime_error(spec.source + ": [case]: " + std::string(e.description()));
   }
+  ConveyorCase c;
+  c.kind = spec.case_kind;
+  if (c.kind == "periodic_section" || c.kind == "hopper_conveyor") {
+    // Every key is checked here, before any case runs; the runner reads them again per case.
+    const tomlkeys::Keys k(t, spec.source, "[case]");
+    if (c.kind == "periodic_section") {
+      const PeriodicSectionSpec s = periodic_section_from_case(k, !spec.fill_set.empty());
+      c.threads = s.threads;
+      c.steady = s.steady;
+    } else {
+      if (!spec.fill_set.empty())
+        throw std::runtime_error(spec.source + ": [grid] fill_set does not apply to hopper_conveyor (its fill follows "
+                                               "from the loop mass)");
+      const HopperConveyorSpec s = hopper_conveyor_from_case(k);
+      c.threads = s.threads;
+      c.steady = s.steady;
+    }
+    return c;
+  }
   static const std::set<std::string> known = {"kind", "case_dir", "threads", "sample_every_steps", "dt_s",
                                               "block_s", "window_blocks", "rel_tol", "target_rel_se",
                                               "min_warmup_s", "min_measure_s", "max_s", "batches"};
   for (const auto& [k, v] : t)
     if (!known.count(std::string(k.str())))
       throw std::runtime_error(key_error(spec, std::string(k.str()), "is not a known key"));
-  ConveyorCase c;
-  c.kind = spec.case_kind;
   if (c.kind != "ref160")
-    throw std::runtime_error(key_error(spec, "kind", "'" + c.kind + "' is not a known case kind (ref160)"));
+    throw std::runtime_error(key_error(spec, "kind", "'" + c.kind +
+                                                         "' is not a known case kind (ref160, periodic_section, "
+                                                         "hopper_conveyor)"));
   if (const toml::node* n = t.get("case_dir")) {
     if (!n->is_string()) throw std::runtime_error(key_error(spec, "case_dir", "must be a string"));
     c.case_dir = *n->value<std::string>();
@@ -81,8 +102,62 @@ ConveyorCase read_conveyor_case(const SweepSpec& spec) {
   return c;
 }
 
+namespace {
+
+// A conveyor kind's result as a table row: power scaled from the simulated screw length to L_m.
+CaseResult row_of(const SweepSpec& spec, const SweepCase& sc, const ConveyorResult& r, double max_s) {
+  if (!r.steady.settled)
+    throw std::runtime_error("case D " + std::to_string(sc.D_mm) + " s " + std::to_string(sc.s_mm) + " n " +
+                             std::to_string(sc.n_rpm) + " rpm did not reach steady state in " + std::to_string(max_s) +
+                             " s (raise [case] max_s)");
+  const double scale = spec.length_m / r.section_length_m;
+  const auto& ch = r.steady.channels;
+  CaseResult out;
+  out.Q_tph = kg_s_to_tph(ch[kFlow].mean);
+  out.Q_std_tph = kg_s_to_tph(ch[kFlow].stderr_);
+  out.P_kW = W_to_kW(ch[kPower].mean * scale);
+  out.P_std_kW = W_to_kW(ch[kPower].stderr_ * scale);
+  out.fill = r.fill_measured;  // mass present / (bulk density x free volume)
+  out.fill_std = 0.0;
+  out.run_s = r.steady.total_s;
+  out.steps = static_cast<double>(r.steps);
+  return out;
+}
+
+toml::table case_table(const SweepSpec& spec) {
+  try {
+    return toml::parse(spec.case_toml, spec.source);
+  } catch (const toml::parse_error& e) {
+    throw std::runtime_error(spec.source + ": [case]: " + std::string(e.description()));
+  }
+}
+
+template <class Spec>
+void set_grid_point(Spec& s, const SweepCase& sc) {
+  s.geometry.D_m = mm_to_m(sc.D_mm);
+  s.geometry.d_m = mm_to_m(sc.d_mm);
+  s.geometry.s_m = mm_to_m(sc.s_mm);
+  s.speed_rpm = sc.n_rpm;
+  s.outputs.prefix.clear();
+}
+
+}  // namespace
+
 CaseResult run_conveyor_case(const SweepSpec& spec, const SweepCase& sc, std::ostream& progress) {
   const ConveyorCase cc = read_conveyor_case(spec);
+  if (cc.kind == "periodic_section") {
+    const toml::table t = case_table(spec);
+    PeriodicSectionSpec s = periodic_section_from_case(tomlkeys::Keys(t, spec.source, "[case]"), !spec.fill_set.empty());
+    set_grid_point(s, sc);
+    if (!spec.fill_set.empty()) s.fill = sc.fill_set;
+    return row_of(spec, sc, run_periodic_section(s, progress), s.steady.max_s);
+  }
+  if (cc.kind == "hopper_conveyor") {
+    const toml::table t = case_table(spec);
+    HopperConveyorSpec s = hopper_conveyor_from_case(tomlkeys::Keys(t, spec.source, "[case]"));
+    set_grid_point(s, sc);
+    return row_of(spec, sc, run_hopper_conveyor(s, progress), s.steady.max_s);
+  }
   check_ref160_grid(spec, sc);
   Ref160Options o;
   o.case_dir = cc.case_dir.empty() ? find_ref160_dir() : cc.case_dir;
