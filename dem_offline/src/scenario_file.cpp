@@ -1,5 +1,6 @@
 #include "auger/dem/scenario_file.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -24,8 +25,12 @@ void apply(const ScenarioOverrides& o, Spec& s) {
   if (o.threads >= 0) s.threads = o.threads;
   if (o.warmup_s >= 0) s.steady.min_warmup_s = o.warmup_s;
   if (o.measure_s > 0) {
+    // A fixed window: no trend test (any window counts as flat), blocks short enough for it.
     s.steady.min_measure_s = o.measure_s;
     s.steady.max_s = s.steady.min_warmup_s + o.measure_s + 1e-9;
+    s.steady.window_blocks = 4;
+    s.steady.block_s = std::min(s.steady.block_s, 0.25 * o.measure_s);
+    s.steady.rel_tol = 1e6;
   }
   if (!o.csv.empty()) {
     s.outputs.prefix = o.csv;
@@ -41,8 +46,9 @@ void common_lines(const ConveyorResult& r, double length_m, std::vector<std::str
                     r.target_mass_kg, r.pour.layers));
   out.push_back(fmt("particles %.0f, steps %.0f, wall %.1f s, fill measured %.4f", static_cast<double>(r.particles),
                     static_cast<double>(r.steps), r.wall_s, r.fill_measured));
-  out.push_back(std::string(r.steady.settled ? "steady" : "NOT steady") + fmt(" from t = %.3f s over %.3f s%s",
-                r.steady.onset_s, r.steady.measure_s) + (r.steady.precise ? "" : " (standard-error target not reached)"));
+  out.push_back(std::string(r.steady.settled ? "steady" : "NOT steady") +
+                fmt(" from t = %.3f s over %.3f s", r.steady.onset_s, r.steady.measure_s) +
+                (r.steady.precise ? "" : " (standard-error target not reached)"));
   if (ch.size() >= 3) {
     out.push_back(fmt("Q = %.4f +- %.4f t/h", kg_s_to_tph(ch[0].mean), kg_s_to_tph(ch[0].stderr_)));
     out.push_back(fmt("torque = %.4f +- %.4f N m, power = %.3f +- %.3f W", ch[1].mean, ch[1].stderr_, ch[2].mean,

@@ -4,7 +4,10 @@
 ///
 ///   [case] kind = "ref160"   the REF-160 section from its shared settled state at speed n (the
 ///                            grid must be D 160, d 70, s 75); case_dir = "..." (optional)
-///   steady-state keys (all optional): block_s, window_blocks, rel_tol, target_rel_se,
+///   [case] kind = "periodic_section" | "hopper_conveyor"   built from the grid's D, d, s, n (and
+///                            fill with fill_set) and the other keys of conveyor_scenario.hpp's
+///                            kinds, flat in [case] (docs/dem.md, "Screw-conveyor kinds")
+///   ref160 steady-state keys (all optional): block_s, window_blocks, rel_tol, target_rel_se,
 ///   min_warmup_s, min_measure_s, max_s, batches; and threads, sample_every_steps, dt_s.
 #include <iosfwd>
 #include <string>

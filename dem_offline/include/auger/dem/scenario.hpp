@@ -9,7 +9,7 @@
 
 namespace auger::dem {
 
-/// A scenario as read from TOML. Only the REF-160 periodic section is a case kind so far.
+/// A REF-160 scenario as read from TOML (the other kinds: scenario_file.hpp).
 ///
 ///   [case]   kind = "ref160"; case_dir = "..." (optional: found as find_ref160_dir does)
 ///   [run]    speed_rpm = 50; warmup_s = 1.0; measure_s = 2.4; dt_s = 2.66e-5 (optional);
