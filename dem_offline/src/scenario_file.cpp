@@ -27,9 +27,10 @@ void apply(const ScenarioOverrides& o, Spec& s) {
   if (o.measure_s > 0) {
     // A fixed window: no trend test (any window counts as flat), blocks short enough for it.
     s.steady.min_measure_s = o.measure_s;
-    s.steady.max_s = s.steady.min_warmup_s + o.measure_s + 1e-9;
     s.steady.window_blocks = 4;
     s.steady.block_s = std::min(s.steady.block_s, 0.25 * o.measure_s);
+    // The onset is the second half of the first window after the warm-up: two blocks late.
+    s.steady.max_s = s.steady.min_warmup_s + o.measure_s + 2.0 * s.steady.block_s + 1e-9;
     s.steady.rel_tol = 1e6;
   }
   if (!o.csv.empty()) {

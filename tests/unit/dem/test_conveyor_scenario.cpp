@@ -24,7 +24,7 @@ PeriodicSectionSpec small_section(double fill, Hand hand) {
   s.fill = fill;
   s.material.sizes = SizeDistribution::fixed(0.004);
   s.threads = 1;
-  s.pour.max_settle_s = 0.4;
+  s.pour.max_settle_s = 0.3;
   return s;
 }
 
@@ -101,19 +101,19 @@ TEST_CASE("periodic section: the flow follows the hand and the sense of turning"
     ConveyorSystem cs = make_periodic_section(s);
     pour(cs, s, log);
     cs.system->set_mesh_omega(cs.screw_wall, cs.omega_rad_s * 1.2);  // 60 rpm
-    (void)mean_flow_kg_s(*cs.system, cs.section_length_m, 0.1);
-    q_right = mean_flow_kg_s(*cs.system, cs.section_length_m, 0.2);
+    (void)mean_flow_kg_s(*cs.system, cs.section_length_m, 0.06);
+    q_right = mean_flow_kg_s(*cs.system, cs.section_length_m, 0.12);
     cs.system->set_mesh_omega(cs.screw_wall, -cs.omega_rad_s * 1.2);
-    (void)mean_flow_kg_s(*cs.system, cs.section_length_m, 0.1);
-    q_right_back = mean_flow_kg_s(*cs.system, cs.section_length_m, 0.2);
+    (void)mean_flow_kg_s(*cs.system, cs.section_length_m, 0.06);
+    q_right_back = mean_flow_kg_s(*cs.system, cs.section_length_m, 0.12);
   }
   {
     const PeriodicSectionSpec s = small_section(0.5, Hand::kLeft);
     ConveyorSystem cs = make_periodic_section(s);
     pour(cs, s, log);
     cs.system->set_mesh_omega(cs.screw_wall, cs.omega_rad_s * 1.2);
-    (void)mean_flow_kg_s(*cs.system, cs.section_length_m, 0.1);
-    q_left = mean_flow_kg_s(*cs.system, cs.section_length_m, 0.2);
+    (void)mean_flow_kg_s(*cs.system, cs.section_length_m, 0.06);
+    q_left = mean_flow_kg_s(*cs.system, cs.section_length_m, 0.12);
   }
   MESSAGE("Q right hand " << auger::kg_s_to_tph(q_right) << " t/h, reversed " << auger::kg_s_to_tph(q_right_back)
                           << " t/h, left hand " << auger::kg_s_to_tph(q_left) << " t/h");
