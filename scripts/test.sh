@@ -17,7 +17,9 @@ cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs" -LE long
 
 step "AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DAUGER_SANITIZE=ON >/dev/null
+# -O1: the sanitizers' own advice for speed; the DEM and diagnosis tests run minutes at -O0.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DCMAKE_C_FLAGS_DEBUG="-g -O1" \
+  -DAUGER_SANITIZE=ON >/dev/null
 cmake --build build-asan -j"$jobs"
 # Open MPI's own start-up leaks by design, so the MPI test runs in the release build only.
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \

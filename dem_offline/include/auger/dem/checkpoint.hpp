@@ -41,7 +41,9 @@ class ByteWriter {
 
  private:
   std::string buf_;
-  void append(const void* p, std::size_t n) { buf_.append(static_cast<const char*>(p), n); }
+  void append(const void* p, std::size_t n) {
+    if (n != 0) buf_.append(static_cast<const char*>(p), n);
+  }
 };
 
 /// Reads what a ByteWriter wrote; every read is bounds-checked and a short or inconsistent
@@ -66,6 +68,7 @@ class ByteReader {
       fail(std::string(what) + ": " + std::to_string(n) + " entries where " + std::to_string(expect) + " belong");
     if (n > (buf_.size() - pos_) / sizeof(T)) fail(std::string(what) + ": count " + std::to_string(n) + " runs past the end");
     out.resize(static_cast<std::size_t>(n));
+    if (n == 0) return;  // an empty vector's data() may be null, which memcpy must not see
     std::memcpy(out.data(), buf_.data() + pos_, static_cast<std::size_t>(n) * sizeof(T));
     pos_ += static_cast<std::size_t>(n) * sizeof(T);
   }
