@@ -18,16 +18,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double rms_speed(const System& sys) {
-  const Particles& p = sys.particles();
-  double mv2 = 0.0, m = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    mv2 += p.mass[i] * norm2(p.v[i]);
-    m += p.mass[i];
-  }
-  return m > 0.0 ? std::sqrt(mv2 / m) : 0.0;
-}
-
 // Steps until the rms speed is below the threshold (checked every 5 ms), within [min, max] s.
 void settle(System& sys, double speed_m_s, double min_s, double max_s) {
   sys.initialize();  // fixes dt before it is read; a no-op after the first step
@@ -37,7 +27,7 @@ void settle(System& sys, double speed_m_s, double min_s, double max_s) {
     sys.step(chunk);
     const double t = sys.time_s() - t0;
     if (t >= max_s) break;
-    if (t >= min_s && rms_speed(sys) < speed_m_s) break;
+    if (t >= min_s && sys.rms_speed_m_s() < speed_m_s) break;
   }
 }
 
@@ -324,14 +314,7 @@ HeapEvaluation evaluate_heap(const CalibrationConfig& cfg, double friction, doub
     }
     h.log = {};
     HeapTestResult r = run_heap_test(h);
-    // A bed one or two layers deep has no flank: its "cone" is the centre column over the
-    // first ring (atan(1.3 d / d) = 52 deg for a monolayer), so it counts as no heap.
-    const double d = 2.0 * h.radius_m;
-    if (r.height_m < 2.0 * d || r.base_radius_m < 3.0 * d) {
-      r.angle_deg = 0.0;
-      r.angle_cone_deg = 0.0;
-      ++e.collapsed;
-    }
+    if (r.spread_flat) ++e.collapsed;
     const double a = cfg.angle == AngleMeasure::kCone ? r.angle_cone_deg : r.angle_deg;
     e.seed_angles_deg.push_back(a);
     e.angle_line_deg += r.angle_deg;

@@ -104,24 +104,30 @@ ConveyorCase read_conveyor_case(const SweepSpec& spec) {
 
 namespace {
 
-// A conveyor kind's result as a table row: power scaled from the simulated screw length to L_m.
-CaseResult row_of(const SweepSpec& spec, const SweepCase& sc, const ConveyorResult& r, double max_s) {
-  if (!r.steady.settled)
+// A steady run as a table row: power scaled from the simulated screw length to L_m.
+CaseResult row_of(const SweepSpec& spec, const SweepCase& sc, const SteadyStateResult& steady, double section_m,
+                  double fill, std::uint64_t steps, double max_s) {
+  if (!steady.settled)
     throw std::runtime_error("case D " + std::to_string(sc.D_mm) + " s " + std::to_string(sc.s_mm) + " n " +
                              std::to_string(sc.n_rpm) + " rpm did not reach steady state in " + std::to_string(max_s) +
                              " s (raise [case] max_s)");
-  const double scale = spec.length_m / r.section_length_m;
-  const auto& ch = r.steady.channels;
+  const double scale = spec.length_m / section_m;
+  const auto& ch = steady.channels;
   CaseResult out;
   out.Q_tph = kg_s_to_tph(ch[kFlow].mean);
   out.Q_std_tph = kg_s_to_tph(ch[kFlow].stderr_);
   out.P_kW = W_to_kW(ch[kPower].mean * scale);
   out.P_std_kW = W_to_kW(ch[kPower].stderr_ * scale);
-  out.fill = r.fill_measured;  // mass present / (bulk density x free volume)
+  out.fill = fill;
   out.fill_std = 0.0;
-  out.run_s = r.steady.total_s;
-  out.steps = static_cast<double>(r.steps);
+  out.run_s = steady.total_s;
+  out.steps = static_cast<double>(steps);
   return out;
+}
+
+CaseResult row_of(const SweepSpec& spec, const SweepCase& sc, const ConveyorResult& r, double max_s) {
+  // Fill measured: mass present / (bulk density x free volume).
+  return row_of(spec, sc, r.steady, r.section_length_m, r.fill_measured, r.steps, max_s);
 }
 
 toml::table case_table(const SweepSpec& spec) {
@@ -176,23 +182,8 @@ CaseResult run_conveyor_case(const SweepSpec& spec, const SweepCase& sc, std::os
   ro.label = label.str();
   const SectionRunResult r = run_section_to_steady_state(*sys.system, ro, progress);
   progress << ro.label << r.steady.describe({"Q", "torque", "power"}) << "\n";
-  if (!r.steady.settled)
-    throw std::runtime_error("case n " + std::to_string(sc.n_rpm) + " rpm did not reach steady state in " +
-                             std::to_string(cc.steady.max_s) + " s (raise [case] max_s)");
-
-  const double scale = spec.length_m / Ref160::kPeriod_m;
-  const auto& ch = r.steady.channels;
-  CaseResult out;
-  out.Q_tph = kg_s_to_tph(ch[kFlow].mean);
-  out.Q_std_tph = kg_s_to_tph(ch[kFlow].stderr_);
-  out.P_kW = W_to_kW(ch[kPower].mean * scale);
-  out.P_std_kW = W_to_kW(ch[kPower].stderr_ * scale);
   // The closed tube stays as full as its settled start state: fill 1 by definition.
-  out.fill = 1.0;
-  out.fill_std = 0.0;
-  out.run_s = r.steady.total_s;
-  out.steps = static_cast<double>(r.steps);
-  return out;
+  return row_of(spec, sc, r.steady, Ref160::kPeriod_m, 1.0, r.steps, cc.steady.max_s);
 }
 
 }  // namespace auger::dem

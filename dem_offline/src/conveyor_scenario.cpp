@@ -184,11 +184,11 @@ PourReport pour_in_layers(System& sys, const Region& region, double mass_kg, con
     for (;;) {
       sys.step(chunk);
       const double t = sys.time_s() - ts;
-      if (t >= o.max_settle_s || (t >= o.min_settle_s && rms_speed_m_s(sys.particles()) < o.settle_speed_m_s)) break;
+      if (t >= o.max_settle_s || (t >= o.min_settle_s && sys.rms_speed_m_s() < o.settle_speed_m_s)) break;
     }
     progress << "  pour layer " << rep.layers << ": +" << r.inserted << " spheres, " << std::setprecision(4)
              << rep.mass_kg << " of " << mass_kg << " kg, settled at t = " << sys.time_s() << " s (rms speed "
-             << rms_speed_m_s(sys.particles()) << " m/s)\n"
+             << sys.rms_speed_m_s() << " m/s)\n"
              << std::flush;
     if (r.complete) break;
   }

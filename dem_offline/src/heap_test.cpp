@@ -60,16 +60,6 @@ void place(std::size_t n, double rc, double h, const HeapTestConfig& c, std::mt1
   }
 }
 
-double rms_speed(const System& sys) {
-  const Particles& p = sys.particles();
-  double mv2 = 0.0, m = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    mv2 += p.mass[i] * norm2(p.v[i]);
-    m += p.mass[i];
-  }
-  return std::sqrt(mv2 / m);
-}
-
 // Steps until the rms speed is below the threshold (checked every 5 ms), within [min, max] s.
 void settle(System& sys, const HeapTestConfig& c) {
   const double t0 = sys.time_s();
@@ -78,7 +68,7 @@ void settle(System& sys, const HeapTestConfig& c) {
     sys.step(chunk);
     const double t = sys.time_s() - t0;
     if (t >= c.max_settle_s) break;
-    if (t >= c.min_settle_s && rms_speed(sys) < c.settle_speed_m_s) break;
+    if (t >= c.min_settle_s && sys.rms_speed_m_s() < c.settle_speed_m_s) break;
   }
 }
 
@@ -148,6 +138,13 @@ HeapTestResult measure_heap(const std::vector<Vec3>& centres, const std::vector<
     r.angle_deg = std::atan(std::max(0.0, -slope)) * 180.0 / kPi;
   } else {
     r.angle_deg = r.angle_cone_deg;
+  }
+  // A bed one or two layers deep has no flank: its "cone" is the centre column over the first
+  // ring (atan(1.3 d / d) = 52 deg for a monolayer), so it counts as no heap.
+  if (r.height_m < 2.0 * mean_d || r.base_radius_m < 3.0 * mean_d) {
+    r.spread_flat = true;
+    r.angle_deg = 0.0;
+    r.angle_cone_deg = 0.0;
   }
   return r;
 }
@@ -238,7 +235,7 @@ HeapTestResult run_heap_test(const HeapTestConfig& c) {
   res.steps = sys.steps();
   {
     std::ostringstream os;
-    os << "heap: settled at t = " << sys.time_s() << " s (rms speed " << rms_speed(sys) << " m/s): angle "
+    os << "heap: settled at t = " << sys.time_s() << " s (rms speed " << sys.rms_speed_m_s() << " m/s): angle "
        << res.angle_deg << " deg (" << res.fit_points << " rings), cone " << res.angle_cone_deg << " deg, height "
        << res.height_m << " m, base radius " << res.base_radius_m << " m";
     log(os.str());

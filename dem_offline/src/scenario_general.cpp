@@ -55,13 +55,6 @@ std::string column_name(const std::string& s) {
 
 }  // namespace
 
-double rms_speed_m_s(const Particles& p) {
-  if (p.size() == 0) return 0.0;
-  double s = 0.0;
-  for (const Vec3& v : p.v) s += norm2(v);
-  return std::sqrt(s / static_cast<double>(p.size()));
-}
-
 GeneralScenario load_general_scenario(const std::string& path) {
   const toml::table root = tomlkeys::parse_file(path);
   const Keys top(root, path, "top level");
@@ -365,7 +358,7 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
       }
     const double inv = 1.0 / static_cast<double>(k);
     const bool measuring = done > n_warm;
-    const double rms = rms_speed_m_s(sys.particles());
+    const double rms = sys.rms_speed_m_s();
     if (csv.is_open())
       csv << sys.time_s() << "," << (measuring ? "measure" : "warmup") << "," << sys.particles().size() << ","
           << sys.kinetic_energy_J() << "," << rms << "," << sys.contact_count();
@@ -400,7 +393,7 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
   s.steps = sys.steps();
   s.simulated_s = sys.time_s();
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  s.rms_speed_end_m_s = rms_speed_m_s(sys.particles());
+  s.rms_speed_end_m_s = sys.rms_speed_m_s();
   s.ledger = sys.mass_ledger();
   for (std::size_t w = 0; w < nw; ++w)
     if (!torque[w].empty()) {

@@ -891,6 +891,12 @@ double System::kinetic_energy_J() const {
   return e;
 }
 
+double System::rms_speed_m_s() const {
+  double m = 0.0;
+  for (double mi : p_.mass) m += mi;
+  return m > 0.0 ? std::sqrt(2.0 * kinetic_energy_J() / m) : 0.0;
+}
+
 double System::potential_energy_J() const {
   double e = 0.0;
   for (std::size_t i = 0; i < p_.size(); ++i) e -= p_.mass[i] * dot(cfg_.gravity_m_s2, p_.x[i]);

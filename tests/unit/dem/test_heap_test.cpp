@@ -31,3 +31,22 @@ TEST_CASE("measure_heap: a cone of spheres gives its angle, height and base radi
     CHECK(h.fit_points >= 5);
   }
 }
+
+TEST_CASE("measure_heap: a bed spread flat is no heap, not a steep cone") {
+  // A monolayer with one sphere on top in the middle: its centre column over the first ring
+  // would read as a 45-52 deg "cone".
+  const double R = 0.003, d = 2 * R;
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  for (double px = -0.1; px <= 0.1; px += d)
+    for (double py = -0.1; py <= 0.1; py += d) {
+      x.push_back({px, py, R});
+      r.push_back(R);
+    }
+  x.push_back({0, 0, 3 * R});
+  r.push_back(R);
+  const HeapTestResult h = measure_heap(x, r, d);
+  CHECK(h.spread_flat);
+  CHECK(h.angle_deg == 0.0);
+  CHECK(h.angle_cone_deg == 0.0);
+}

@@ -50,6 +50,8 @@ struct HeapTestResult {
   double simulated_s = 0.0;
   std::uint64_t steps = 0;
   std::size_t fit_points = 0;                     ///< profile rings in the fit
+  /// No heap: the bed is lower than 2 mean diameters or its base narrower than 3; both angles 0.
+  bool spread_flat = false;
   std::vector<std::pair<double, double>> profile;  ///< (radius, surface height), m
 };
 

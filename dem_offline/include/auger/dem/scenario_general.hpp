@@ -87,7 +87,4 @@ struct GeneralRunSummary {
 /// state continues from that checkpoint (the statistics start afresh).
 GeneralRunSummary run_general_scenario(const GeneralScenario& sc, const ScenarioOverrides& o, std::ostream& progress);
 
-/// Root-mean-square particle speed, m/s (0 without particles).
-double rms_speed_m_s(const Particles& p);
-
 }  // namespace auger::dem

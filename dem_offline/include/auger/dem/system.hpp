@@ -145,6 +145,8 @@ class System {
   const RotatingMesh& mesh(std::size_t wall) const;
 
   double kinetic_energy_J() const;
+  /// Mass-weighted root-mean-square particle speed, m/s (0 without particles): how far from rest.
+  double rms_speed_m_s() const;
   /// -sum m g . x, J (zero at the origin).
   double potential_energy_J() const;
   const EnergyLedger& energy() const { return ledger_; }
