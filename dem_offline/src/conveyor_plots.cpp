@@ -51,4 +51,18 @@ std::vector<std::string> plot_conveyor_outputs(const std::string& prefix, int q_
   return out;
 }
 
+std::vector<std::string> write_conveyor_outputs(const std::string& prefix, bool png, const FillProfile& fill,
+                                                double free_area_m2, const std::string& fill_comment,
+                                                const VelocityField& vel, int q_col, int torque_col,
+                                                std::ostream& log) {
+  std::vector<std::string> files{prefix + ".csv", prefix + "_fill.csv", prefix + "_velocity.csv"};
+  write_fill_csv(fill, free_area_m2, files[1], fill_comment);
+  vel.write_csv(files[2], "mean axial velocity in a cross-section slice");
+  if (png) {
+    const auto pngs = plot_conveyor_outputs(prefix, q_col, torque_col, log);
+    files.insert(files.end(), pngs.begin(), pngs.end());
+  }
+  return files;
+}
+
 }  // namespace auger::dem

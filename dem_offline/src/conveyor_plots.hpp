@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "auger/dem/fill_profile.hpp"
+#include "auger/dem/velocity_field.hpp"
 
 namespace auger::dem {
 
@@ -17,5 +18,12 @@ void write_fill_csv(const FillProfile& fill, double free_area_m2, const std::str
 /// <prefix>_velocity.png. Returns the PNGs written; none, with a line to `log`, when gnuplot is
 /// missing or fails (the CSVs hold the numbers).
 std::vector<std::string> plot_conveyor_outputs(const std::string& prefix, int q_col, int torque_col, std::ostream& log);
+
+/// After a run whose time series <prefix>.csv is closed: the fill and velocity CSVs and, when
+/// `png`, the plots. Returns every file of the run, the time series first.
+std::vector<std::string> write_conveyor_outputs(const std::string& prefix, bool png, const FillProfile& fill,
+                                                double free_area_m2, const std::string& fill_comment,
+                                                const VelocityField& vel, int q_col, int torque_col,
+                                                std::ostream& log);
 
 }  // namespace auger::dem

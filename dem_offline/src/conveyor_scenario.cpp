@@ -254,15 +254,8 @@ ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostrea
   res.fill_measured = present_mass(sys) / (spec.material.bulk_density_kg_m3 * cs.free_volume_m3);
   if (!out.prefix.empty()) {
     csv.close();
-    res.files.push_back(out.prefix + ".csv");
-    write_fill_csv(fill, cs.free_volume_m3 / L, out.prefix + "_fill.csv", "periodic section fill over the period");
-    res.files.push_back(out.prefix + "_fill.csv");
-    vel.write_csv(out.prefix + "_velocity.csv", "mean axial velocity in a cross-section slice");
-    res.files.push_back(out.prefix + "_velocity.csv");
-    if (out.png) {
-      const auto pngs = plot_conveyor_outputs(out.prefix, 4, 5, progress);
-      res.files.insert(res.files.end(), pngs.begin(), pngs.end());
-    }
+    res.files = write_conveyor_outputs(out.prefix, out.png, fill, cs.free_volume_m3 / L,
+                                       "periodic section fill over the period", vel, 4, 5, progress);
   }
   return res;
 }
@@ -496,16 +489,9 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
     if (!sv.empty()) res.plane_flow_kg_s.push_back(batch_means(sv, so.batches));
   if (!out.prefix.empty()) {
     csv.close();
-    res.files.push_back(out.prefix + ".csv");
     const double area = free_area - (screw_volume / res.section_length_m);
-    write_fill_csv(fill, area, out.prefix + "_fill.csv", "fill along the trough (free area of the screw part)");
-    res.files.push_back(out.prefix + "_fill.csv");
-    vel.write_csv(out.prefix + "_velocity.csv", "mean axial velocity in a cross-section slice");
-    res.files.push_back(out.prefix + "_velocity.csv");
-    if (out.png) {
-      const auto pngs = plot_conveyor_outputs(out.prefix, 3, 4, progress);
-      res.files.insert(res.files.end(), pngs.begin(), pngs.end());
-    }
+    res.files = write_conveyor_outputs(out.prefix, out.png, fill, area,
+                                       "fill along the trough (free area of the screw part)", vel, 3, 4, progress);
   }
   return res;
 }
