@@ -38,7 +38,7 @@ Built materials_of(const ConveyorMaterial& m) {
 }
 
 SystemConfig config_of(const ConveyorGeometry& g, const ConveyorMaterial& m, int threads, double dt_s,
-                       double rayleigh_fraction) {
+                       double rayleigh_fraction, double max_overlap_fraction) {
   SystemConfig c;
   const double a = g.inclination_deg * kPi / 180.0;
   c.gravity_m_s2 = {-kGravity_m_s2 * std::sin(a), 0.0, -kGravity_m_s2 * std::cos(a)};
@@ -46,6 +46,7 @@ SystemConfig config_of(const ConveyorGeometry& g, const ConveyorMaterial& m, int
   c.rayleigh_fraction = rayleigh_fraction;
   c.threads = threads;
   c.max_radius_m = m.sizes.largest_m();
+  c.max_overlap_fraction = max_overlap_fraction;
   return c;
 }
 
@@ -121,7 +122,8 @@ ConveyorSystem make_periodic_section(const PeriodicSectionSpec& spec) {
   if (spec.pitches < 1) throw std::invalid_argument("periodic section: pitches must be >= 1");
   if (!(spec.fill > 0 && spec.fill <= 1.2)) throw std::invalid_argument("periodic section: fill must be in (0, 1.2]");
   Built b = materials_of(spec.material);
-  SystemConfig cfg = config_of(g, spec.material, spec.threads, spec.dt_s, spec.rayleigh_fraction);
+  SystemConfig cfg = config_of(g, spec.material, spec.threads, spec.dt_s, spec.rayleigh_fraction,
+                                   spec.max_overlap_fraction);
   ConveyorSystem cs;
   cs.section_length_m = spec.pitches * g.s_m;
   cfg.periodic = {0, 0.0, cs.section_length_m};
@@ -190,7 +192,7 @@ PourReport pour_in_layers(System& sys, const Region& region, double mass_kg, con
              << rep.mass_kg << " of " << mass_kg << " kg, settled at t = " << sys.time_s() << " s (rms speed "
              << sys.rms_speed_m_s() << " m/s)\n"
              << std::flush;
-    if (r.complete) break;
+    if (r.complete || r.mass_kg < o.min_layer_fraction * mass_kg) break;
   }
   rep.complete = mass_kg - rep.mass_kg < m_min;
   rep.simulated_s = sys.time_s() - t0;
@@ -265,8 +267,13 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   check_geometry(g);
   if (!(spec.turns >= 1)) throw std::invalid_argument("hopper conveyor: turns must be >= 1");
   if (!(spec.scale > 0 && spec.total_mass_kg > 0)) throw std::invalid_argument("hopper conveyor: mass and scale > 0");
+  for (const SpeedStep& st : spec.schedule)
+    if (!(st.duration_s > 0)) throw std::invalid_argument("hopper conveyor: every schedule step needs a duration > 0");
+  if (!spec.schedule.empty() && spec.outputs.prefix.empty())
+    throw std::invalid_argument("hopper conveyor: a speed schedule needs an output prefix (its record is the result)");
   Built b = materials_of(spec.material);
-  System sys(b.table, config_of(g, spec.material, spec.threads, spec.dt_s, spec.rayleigh_fraction));
+  System sys(b.table, config_of(g, spec.material, spec.threads, spec.dt_s, spec.rayleigh_fraction,
+                                   spec.max_overlap_fraction));
   const double R = g.trough_radius_m(), t = g.thickness_m;
   double h = g.side_height();
   const double rmax = spec.material.sizes.largest_m();
@@ -355,8 +362,10 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   progress << "hopper conveyor: trough " << L_trough << " m, hopper " << hop_x << " x " << hop_y << " -> " << top_x
            << " x " << top_y << " m, " << hop_h << " m high; pouring " << res.target_mass_kg << " kg\n";
   auto reject = pour_reject(g, x_flight - t, x_end + t);
+  PourOptions trough_pour = spec.pour;  // what the trough no longer takes goes into the hopper
+  trough_pour.min_layer_fraction = std::max(trough_pour.min_layer_fraction, 0.02);
   PourReport p1 = pour_in_layers(sys, Region::box({0, -R, -R}, {x_end, R, h}), res.target_mass_kg, spec.material.sizes,
-                                 b.particle, spec.pour, reject, progress);
+                                 b.particle, trough_pour, reject, progress);
   res.pour = p1;
   if (!p1.complete) {
     const double bx = std::min(hop_x, top_x);
@@ -425,9 +434,35 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   const double dt = sys.dt_s();
   const auto per_block = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(so.block_s / dt)));
   std::vector<std::vector<double>> plane_series(plane_x.size());
+  // A schedule replaces the steady-state run: its record is the plant's measured data.
+  const bool scheduled = !spec.schedule.empty();
+  const double t_start = sys.time_s();
+  double schedule_end = t_start;
+  for (const SpeedStep& st : spec.schedule) schedule_end += st.duration_s;
+  // Blocks are taken whole: each block runs at the speed of the step its middle falls in.
+  const double block_len = static_cast<double>(per_block) * dt;
+  auto scheduled_rpm = [&](double at_s) {
+    double end = t_start;
+    for (const SpeedStep& st : spec.schedule)
+      if (at_s < (end += st.duration_s)) return st.rpm;
+    return spec.schedule.back().rpm;
+  };
+  std::ofstream record;
+  if (scheduled) {
+    record.open(out.prefix + "_measured.csv");
+    if (!record) throw std::runtime_error(out.prefix + "_measured.csv: cannot open for writing");
+    record << "# plant record of a DEM hopper conveyor (auger-dem): D " << g.D_m * 1e3 << " d " << g.d_m * 1e3
+           << " s " << g.s_m * 1e3 << " mm, " << spec.turns << " turns; block means of "
+           << so.block_s << " s; Q at the discharge, P the screw's power on the material\n"
+           << "t_s,n_rpm,P_kW,Q_tph,hopper_level\n"
+           << std::setprecision(8);
+  }
+  auto finished = [&] { return scheduled ? sys.time_s() + 0.5 * block_len >= schedule_end : det.done(); };
   const auto t0 = std::chrono::steady_clock::now();
   double next_progress = 0.0;
-  while (!det.done()) {
+  while (!finished()) {
+    const double rpm = scheduled ? scheduled_rpm(sys.time_s() + 0.5 * block_len) : spec.speed_rpm;
+    if (scheduled) sys.set_mesh_omega(screw_wall, -rpm_to_rad_s(rpm));
     sys.begin_interval();
     double tq = 0, pw = 0;
     for (std::uint64_t k = 0; k < per_block; ++k) {
@@ -437,39 +472,43 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
       if ((k + 1) % spec.feed_every_steps == 0) take_and_feed();
     }
     take_and_feed();
-    const double span = static_cast<double>(per_block) * dt;
-    const double q = sys.outlet_tally(out_discharge).interval_mass_kg / span;
+    const double q = sys.outlet_tally(out_discharge).interval_mass_kg / block_len;
     const std::vector<double> means{q, tq / static_cast<double>(per_block), pw / static_cast<double>(per_block)};
-    det.add_block(sys.time_s(), means);
+    if (!scheduled) det.add_block(sys.time_s(), means);
+    const bool measuring = scheduled || det.settled();
     const double present = present_mass(sys), transit = in_transit();
     res.max_loop_error_kg = std::max(res.max_loop_error_kg, std::abs(present + transit - res.loop_mass_kg));
     const double level = hopper_level();
-    if (det.settled()) {
+    if (record.is_open())
+      record << sys.time_s() - t_start << "," << rpm << "," << means[2] * 1e-3 << "," << kg_s_to_tph(q) << ","
+             << level << "\n";
+    if (measuring) {
       fill.sample(sys.particles());
       vel.sample(sys.particles());
     }
     if (csv.is_open()) {
-      csv << sys.time_s() << "," << (det.settled() ? "measure" : "warmup") << "," << kg_s_to_tph(q) << "," << means[1]
+      csv << sys.time_s() << "," << (measuring ? "measure" : "warmup") << "," << kg_s_to_tph(q) << "," << means[1]
           << "," << means[2] << "," << present << "," << transit << "," << level;
     }
     for (std::size_t k = 0; k < plane_x.size(); ++k) {
-      const double qp = sys.flow_plane_tally(k).interval_mass_kg / span;
-      if (det.settled()) plane_series[k].push_back(qp);
+      const double qp = sys.flow_plane_tally(k).interval_mass_kg / block_len;
+      if (measuring) plane_series[k].push_back(qp);
       if (csv.is_open()) csv << "," << kg_s_to_tph(qp);
     }
     if (csv.is_open()) csv << "\n";
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (el >= next_progress || det.done()) {
+    if (el >= next_progress || finished()) {
       next_progress = el + 10.0;
       progress << "  [hopper conveyor] t = " << std::fixed << std::setprecision(2) << sys.time_s() << " s ("
-               << (det.settled() ? "measure" : "warm-up") << ") elapsed " << std::setprecision(0) << el
+               << (scheduled ? "n " + std::to_string(std::lround(rpm)) + " rpm" : measuring ? "measure" : "warm-up")
+               << ") elapsed " << std::setprecision(0) << el
                << " s  Q outlet " << tph(q) << " t/h  torque " << std::setprecision(3) << means[1]
                << " N m  hopper level " << level << "  loop error " << std::scientific << std::setprecision(2)
                << res.max_loop_error_kg << " kg\n"
                << std::defaultfloat << std::flush;
     }
   }
-  res.steady = det.result();
+  if (!scheduled) res.steady = det.result();
   res.steps = sys.steps();
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.particles = sys.particles().size();
@@ -492,6 +531,7 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
     const double area = free_area - (screw_volume / res.section_length_m);
     res.files = write_conveyor_outputs(out.prefix, out.png, fill, area,
                                        "fill along the trough (free area of the screw part)", vel, 3, 4, progress);
+    if (scheduled) res.files.push_back(out.prefix + "_measured.csv");
   }
   return res;
 }

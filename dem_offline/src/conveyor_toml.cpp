@@ -17,7 +17,7 @@ using Names = std::vector<const char*>;
 const Names kGeometry = {"D_mm", "d_mm", "s_mm", "thickness_mm", "hand", "trough", "clearance_mm", "side_height_mm",
                          "inclination_deg", "segments_per_turn", "radial_divisions"};
 const Names kSection = {"pitches", "fill", "speed_rpm"};
-const Names kHopper = {"turns", "total_mass_kg", "scale", "speed_rpm", "hopper_pitches", "hopper_top_mm",
+const Names kHopper = {"turns", "total_mass_kg", "scale", "speed_rpm", "schedule_rpm", "schedule_step_s", "hopper_pitches", "hopper_top_mm",
                        "hopper_height_mm", "discharge_mm", "planes", "feed_every_steps"};
 const Names kMaterial = {"density_kg_m3", "shear_modulus_Pa", "poisson", "wall_shear_modulus_Pa", "wall_poisson",
                          "restitution", "friction", "rolling_friction", "rolling_model", "rolling_damping",
@@ -25,7 +25,7 @@ const Names kMaterial = {"density_kg_m3", "shear_modulus_Pa", "poisson", "wall_s
                          "wall_rolling_friction", "bulk_density_kg_m3", "radius_m", "radius_min_m", "radius_max_m",
                          "radii_m", "mass_fractions"};
 const Names kPour = {"settle_speed_m_s", "min_settle_s", "max_settle_s", "max_layers", "seed", "drop_speed_m_s"};
-const Names kRun = {"threads", "dt_s", "rayleigh_fraction", "sample_every_steps", "block_s", "window_blocks",
+const Names kRun = {"threads", "dt_s", "rayleigh_fraction", "max_overlap_fraction", "sample_every_steps", "block_s", "window_blocks",
                     "rel_tol", "target_rel_se", "min_warmup_s", "min_measure_s", "max_s", "batches"};
 const Names kOutput = {"prefix", "png", "fill_bins", "velocity_ny", "velocity_nz", "velocity_x_lo_mm",
                        "velocity_x_hi_mm"};
@@ -96,6 +96,7 @@ void read_run(const Keys& k, Spec& s, double abs_flow_kg_s) {
   s.threads = static_cast<int>(k.integer("threads", 0));
   s.dt_s = k.number("dt_s", 0.0);
   s.rayleigh_fraction = k.positive("rayleigh_fraction", 0.2);
+  s.max_overlap_fraction = k.positive("max_overlap_fraction", 0.3);
   s.sample_every_steps = static_cast<std::uint64_t>(k.integer("sample_every_steps", 10, 1));
   SteadyStateOptions& o = s.steady;
   o.block_s = k.positive("block_s", 0.1);
@@ -149,6 +150,13 @@ void read_hopper(const Keys& k, HopperConveyorSpec& s) {
   s.discharge_m = k.has("discharge_mm") ? mm_to_m(k.number("discharge_mm")) : -1.0;
   s.planes = static_cast<std::size_t>(k.integer("planes", 3));
   s.feed_every_steps = static_cast<std::uint64_t>(k.integer("feed_every_steps", 100, 1));
+  if (k.has("schedule_rpm") != k.has("schedule_step_s"))
+    k.fail(k.has("schedule_rpm") ? "schedule_rpm" : "schedule_step_s", "needs schedule_rpm and schedule_step_s together");
+  if (k.has("schedule_rpm")) {
+    const double step = k.positive("schedule_step_s");
+    for (double rpm : k.numbers("schedule_rpm")) s.schedule.push_back({step, rpm});
+    if (s.schedule.empty()) k.fail("schedule_rpm", "must list at least one speed");
+  }
 }
 
 // The optional tables of a scenario file; an absent table reads as empty.
@@ -212,7 +220,8 @@ HopperConveyorSpec hopper_conveyor_from_case(const Keys& k) {
   Names geometry(kGeometry.begin() + 3, kGeometry.end());
   Names hopper;
   for (const char* n : kHopper)
-    if (std::string(n) != "speed_rpm") hopper.push_back(n);
+    if (std::string(n) != "speed_rpm" && std::string(n) != "schedule_rpm" && std::string(n) != "schedule_step_s")
+      hopper.push_back(n);
   allow(k, {&geometry, &hopper, &kMaterial, &kPour, &kRun}, {"kind"});
   HopperConveyorSpec s;
   read_geometry(k, s.geometry, "u_trough", false);

@@ -41,12 +41,16 @@ void apply(const ScenarioOverrides& o, Spec& s) {
     throw std::invalid_argument("checkpoint and restart are not available for the conveyor kinds yet");
 }
 
-void common_lines(const ConveyorResult& r, double length_m, std::vector<std::string>& out) {
+void common_lines(const ConveyorResult& r, double length_m, std::vector<std::string>& out, std::size_t schedule_steps = 0) {
   const auto& ch = r.steady.channels;
   out.push_back(fmt("free volume %.6g m3, poured %.6g kg of %.6g kg in %.0f layers", r.free_volume_m3, r.pour.mass_kg,
                     r.target_mass_kg, r.pour.layers));
   out.push_back(fmt("particles %.0f, steps %.0f, wall %.1f s, fill measured %.4f", static_cast<double>(r.particles),
                     static_cast<double>(r.steps), r.wall_s, r.fill_measured));
+  if (schedule_steps > 0) {  // a schedule's result is its record
+    out.push_back(fmt("ran a speed schedule of %.0f steps", static_cast<double>(schedule_steps)));
+    return;
+  }
   out.push_back(std::string(r.steady.settled ? "steady" : "NOT steady") +
                 fmt(" from t = %.3f s over %.3f s", r.steady.onset_s, r.steady.measure_s) +
                 (r.steady.precise ? "" : " (standard-error target not reached)"));
@@ -95,7 +99,7 @@ std::vector<std::string> run_scenario_file(const std::string& path, const Scenar
     HopperConveyorSpec s = hopper_conveyor_from_file(root, path);
     apply(o, s);
     const ConveyorResult r = run_hopper_conveyor(s, progress);
-    common_lines(r, r.section_length_m, out);
+    common_lines(r, r.section_length_m, out, s.schedule.size());
     out.push_back(fmt("loop: %.6g kg poured; at the end %.6g kg present + %.6g kg in transit; max error %.3g kg",
                       r.loop_mass_kg, r.present_kg, r.in_transit_kg, r.max_loop_error_kg));
     out.push_back(fmt("outlet took %.6g kg, the hopper got %.6g kg back; hopper level %.4f", r.outlet_mass_kg,

@@ -839,7 +839,9 @@ void System::compute_forces_with() {
   if (maxov > cfg_.max_overlap_fraction) {
     std::ostringstream os;
     os << "unstable at step " << steps_ << " (t = " << time_ << " s): an overlap reached " << maxov
-       << " of the effective radius (limit " << cfg_.max_overlap_fraction << "); reduce the timestep";
+       << " of the effective radius (limit " << cfg_.max_overlap_fraction
+       << "): the timestep is too long for the impacts, or spheres are squeezed in a jam (raise the limit "
+          "only for the latter)";
     throw std::runtime_error(os.str());
   }
 }

@@ -18,3 +18,16 @@ if(TARGET auger-dem)
     set_tests_properties(dem_cli_calibrate_bad_${id} PROPERTIES LABELS "unit" PASS_REGULAR_EXPRESSION "auger-dem: ${opt}")
   endforeach()
 endif()
+# auger-dem run refuses a half-given speed schedule, naming the file, the line and the key.
+if(TARGET auger-dem)
+  set(sched_dir ${CMAKE_CURRENT_BINARY_DIR}/schedule_bad)
+  file(MAKE_DIRECTORY ${sched_dir})
+  file(WRITE ${sched_dir}/no_step.toml "[case]\nkind = \"hopper_conveyor\"\nD_mm = 80\nd_mm = 30\ns_mm = 60\nschedule_rpm = [40, 60]\n")
+  file(WRITE ${sched_dir}/bad_step.toml "[case]\nkind = \"hopper_conveyor\"\nD_mm = 80\nd_mm = 30\ns_mm = 60\nschedule_rpm = [40]\nschedule_step_s = -1\n")
+  add_test(NAME dem_cli_schedule_no_step COMMAND auger-dem run ${sched_dir}/no_step.toml)
+  set_tests_properties(dem_cli_schedule_no_step PROPERTIES LABELS "unit"
+    PASS_REGULAR_EXPRESSION "no_step.toml:6: .*schedule_rpm.*together")
+  add_test(NAME dem_cli_schedule_bad_step COMMAND auger-dem run ${sched_dir}/bad_step.toml)
+  set_tests_properties(dem_cli_schedule_bad_step PROPERTIES LABELS "unit"
+    PASS_REGULAR_EXPRESSION "bad_step.toml:7: .*schedule_step_s")
+endif()

@@ -1,8 +1,12 @@
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "auger/dem/conveyor_scenario.hpp"
 #include "auger/dem/scenario_general.hpp"
@@ -56,6 +60,36 @@ void pour(ConveyorSystem& cs, const PeriodicSectionSpec& s, std::ostream& log) {
   MESSAGE("poured " << r.mass_kg << " of " << cs.target_mass_kg << " kg in " << r.layers << " layers, "
                     << r.particles << " spheres, " << r.simulated_s << " s");
   CHECK(r.complete);
+}
+
+// A small hopper conveyor: D 80, d 30, s 60 mm, 3 turns, 0.3 kg of 4 mm spheres, one thread.
+HopperConveyorSpec small_hopper() {
+  HopperConveyorSpec s;
+  s.geometry.D_m = 0.080;
+  s.geometry.d_m = 0.030;
+  s.geometry.s_m = 0.060;
+  s.geometry.thickness_m = 0.004;
+  // Wider than a sphere: in a U-trough a sphere that cannot pass the gap wedges between the
+  // descending rim and the side wall.
+  s.geometry.clearance_m = 0.010;
+  s.turns = 3;
+  s.total_mass_kg = 150;
+  s.scale = 0.002;  // 0.3 kg
+  s.material.sizes = SizeDistribution::fixed(0.004);
+  s.speed_rpm = 60;
+  s.hopper_pitches = 1.5;
+  s.hopper_height_m = 0.08;
+  s.threads = 1;
+  s.pour.max_settle_s = 0.3;
+  s.feed_every_steps = 50;
+  s.steady.block_s = 0.05;
+  s.steady.window_blocks = 4;
+  s.steady.min_warmup_s = 0.2;
+  s.steady.min_measure_s = 0.4;
+  s.steady.max_s = 0.65;
+  s.steady.abs_tol = {0.01, 0.05, 0.05};
+  s.steady.abs_se = {0.002, 0.01, 0.01};
+  return s;
 }
 
 }  // namespace
@@ -123,31 +157,7 @@ TEST_CASE("periodic section: the flow follows the hand and the sense of turning"
 }
 
 TEST_CASE("hopper conveyor: the loop keeps its mass, material leaves and comes back") {
-  HopperConveyorSpec s;
-  s.geometry.D_m = 0.080;
-  s.geometry.d_m = 0.030;
-  s.geometry.s_m = 0.060;
-  s.geometry.thickness_m = 0.004;
-  // Wider than a sphere: in a U-trough a sphere that cannot pass the gap wedges between the
-  // descending rim and the side wall.
-  s.geometry.clearance_m = 0.010;
-  s.turns = 3;
-  s.total_mass_kg = 150;
-  s.scale = 0.002;  // 0.3 kg
-  s.material.sizes = SizeDistribution::fixed(0.004);
-  s.speed_rpm = 60;
-  s.hopper_pitches = 1.5;
-  s.hopper_height_m = 0.08;
-  s.threads = 1;
-  s.pour.max_settle_s = 0.3;
-  s.feed_every_steps = 50;
-  s.steady.block_s = 0.05;
-  s.steady.window_blocks = 4;
-  s.steady.min_warmup_s = 0.2;
-  s.steady.min_measure_s = 0.4;
-  s.steady.max_s = 0.65;
-  s.steady.abs_tol = {0.01, 0.05, 0.05};
-  s.steady.abs_se = {0.002, 0.01, 0.01};
+  HopperConveyorSpec s = small_hopper();
   std::ostringstream log;
   ConveyorResult r;
   try {
@@ -165,4 +175,55 @@ TEST_CASE("hopper conveyor: the loop keeps its mass, material leaves and comes b
   CHECK(r.present_kg + r.in_transit_kg == doctest::Approx(r.loop_mass_kg).epsilon(1e-12));
   CHECK(r.outlet_mass_kg > 0.01);
   CHECK(r.returned_mass_kg > 0.005);
+}
+
+TEST_CASE("hopper conveyor: a speed schedule writes the plant's measured record") {
+  HopperConveyorSpec s = small_hopper();
+  s.schedule = {{0.3, 60.0}, {0.2, 0.0}};
+  s.outputs.prefix = "test_hopper_schedule";
+  s.outputs.png = false;
+  std::ostringstream log;
+  ConveyorResult r;
+  try {
+    r = run_hopper_conveyor(s, log);
+  } catch (const std::exception& e) {
+    const std::string what = std::string(e.what()) + "\n" + log.str();
+    FAIL(what);
+  }
+  std::ifstream in(s.outputs.prefix + "_measured.csv");
+  REQUIRE(in);
+  std::string line;
+  std::vector<std::array<double, 5>> rows;
+  bool header = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      CHECK(line == "t_s,n_rpm,P_kW,Q_tph,hopper_level");  // DESIGN.md's measured-data CSV
+      header = true;
+      continue;
+    }
+    std::array<double, 5> v{};
+    std::istringstream fields(line);
+    char comma = 0;
+    fields >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3] >> comma >> v[4];
+    REQUIRE(fields);
+    rows.push_back(v);
+  }
+  REQUIRE(rows.size() == 10);  // 0.5 s in blocks of 0.05 s
+  double outlet_kg = 0.0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    CHECK(rows[i][0] == doctest::Approx(0.05 * static_cast<double>(i + 1)).epsilon(1e-3));
+    CHECK(rows[i][1] == (i < 6 ? 60.0 : 0.0));
+    if (i < 6) CHECK(rows[i][2] > 0.0);
+    if (i >= 6) CHECK(rows[i][2] == 0.0);  // a screw at rest does no work
+    CHECK(rows[i][4] >= 0.0);
+    outlet_kg += auger::tph_to_kg_s(rows[i][3]) * 0.05;
+  }
+  // The weighed flow integrates to the mass that left at the discharge.
+  CHECK(outlet_kg == doctest::Approx(r.outlet_mass_kg).epsilon(1e-5));
+  CHECK(r.outlet_mass_kg > 0.005);
+  CHECK_FALSE(r.steady.settled);  // a schedule is not a steady-state run
+  HopperConveyorSpec no_prefix = small_hopper();
+  no_prefix.schedule = {{0.1, 30.0}};
+  CHECK_THROWS_AS(run_hopper_conveyor(no_prefix, log), std::invalid_argument);
 }

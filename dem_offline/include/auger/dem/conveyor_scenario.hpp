@@ -53,6 +53,9 @@ struct PourOptions {
   int max_layers = 40;
   std::uint64_t seed = 1;
   double drop_speed_m_s = 0.3;  ///< downward speed of inserted spheres
+  /// Stop once a layer adds less than this fraction of the mass asked for (the region is as
+  /// full as pouring gets; the rest can go elsewhere); 0: pour until max_layers.
+  double min_layer_fraction = 0.0;
 };
 
 /// What a run writes beside the numbers (empty prefix: nothing).
@@ -74,6 +77,7 @@ struct PeriodicSectionSpec {
   int threads = 0;
   double dt_s = 0.0;  ///< 0: rayleigh_fraction x the Rayleigh time
   double rayleigh_fraction = 0.2;
+  double max_overlap_fraction = 0.3;  ///< SystemConfig's: a deeper overlap stops the run
   std::uint64_t sample_every_steps = 10;
   SteadyStateOptions steady;  ///< channels flow, torque, power
   ConveyorOutputs outputs;
@@ -141,6 +145,12 @@ struct ConveyorResult {
 /// writing the outputs. Throws on a case it cannot build.
 ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostream& progress);
 
+/// One speed of a speed schedule.
+struct SpeedStep {
+  double duration_s = 0.0;
+  double rpm = 0.0;
+};
+
 struct HopperConveyorSpec {
   ConveyorGeometry geometry{0.160, 0.070, 0.075, 0.005, Hand::kRight, ConveyorGeometry::Trough::kUTrough};
   double turns = 10.0;              ///< screw length in pitches
@@ -148,6 +158,10 @@ struct HopperConveyorSpec {
   double scale = 1.0;               ///< ... times this
   ConveyorMaterial material;
   double speed_rpm = 50.0;
+  /// Speed steps run in order in place of the one speed run to steady state: the plant's
+  /// record (outputs.prefix + "_measured.csv", the measured-data CSV of the diagnosis). The
+  /// run begins at the first step's speed when the pour has settled.
+  std::vector<SpeedStep> schedule;
   // Hopper over the inlet end: bottom opening hopper_pitches x trough width, top opening and height.
   double hopper_pitches = 2.0;
   double hopper_top_x_m = 0.0, hopper_top_y_m = 0.0;  ///< 0: twice the bottom opening
@@ -159,6 +173,7 @@ struct HopperConveyorSpec {
   int threads = 0;
   double dt_s = 0.0;
   double rayleigh_fraction = 0.2;
+  double max_overlap_fraction = 0.3;  ///< SystemConfig's: a deeper overlap stops the run
   std::uint64_t sample_every_steps = 10;
   SteadyStateOptions steady;  ///< channels outlet flow, torque, power
   ConveyorOutputs outputs;
@@ -167,7 +182,8 @@ struct HopperConveyorSpec {
 /// The closed loop: pours total_mass x scale into trough and hopper, turns the screw, removes
 /// what passes the open discharge end (and anything that falls outside the trough), feeds
 /// that mass back into the hopper top, and runs to steady state on the outlet flow and the
-/// torque. ConveyorResult::steady's flow channel is the outlet flow.
+/// torque. ConveyorResult::steady's flow channel is the outlet flow. With a schedule it runs
+/// the schedule instead and ConveyorResult::steady stays empty.
 ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream& progress);
 
 }  // namespace auger::dem
