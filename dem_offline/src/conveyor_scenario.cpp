@@ -263,8 +263,12 @@ ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostrea
 }
 
 ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream& progress) {
-  const ConveyorGeometry& g = spec.geometry;
+  // The trough fits the screw's largest diameter (a tapered flight); g is the trough's view.
+  ConveyorGeometry g = spec.geometry;
+  g.D_m = std::max(g.D_m, spec.outer_diameter_end_m);
   check_geometry(g);
+  const double s0 = spec.geometry.s_m, s1 = spec.pitch_end_m > 0 ? spec.pitch_end_m : s0;
+  const double s_mean = 0.5 * (s0 + s1);  // the pitch runs linearly in the flight angle
   if (!(spec.turns >= 1)) throw std::invalid_argument("hopper conveyor: turns must be >= 1");
   if (!(spec.scale > 0 && spec.total_mass_kg > 0)) throw std::invalid_argument("hopper conveyor: mass and scale > 0");
   for (const SpeedStep& st : spec.schedule)
@@ -279,15 +283,17 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   const double rmax = spec.material.sizes.largest_m();
   // The flight starts two diameters off the inlet-end plate: a sphere in a narrower gap is crushed
   // between the plate and the turning flight end.
-  const double x_flight = 1.5 * t + 4.0 * rmax, x_end = x_flight + spec.turns * g.s_m;
-  const double L_trough = x_end + (spec.discharge_m < 0 ? 0.5 * g.s_m : spec.discharge_m);
-  const double hop_x = spec.hopper_pitches * g.s_m, hop_y = 2.0 * R;
+  const double x_flight = 1.5 * t + 4.0 * rmax, x_end = x_flight + spec.turns * s_mean;
+  const double L_trough = x_end + (spec.discharge_m < 0 ? 0.5 * s1 : spec.discharge_m);
+  const double hop_x = spec.hopper_pitches * s0, hop_y = 2.0 * R;
   const double top_x = spec.hopper_top_x_m > 0 ? spec.hopper_top_x_m : 2.0 * hop_x;
   const double top_y = spec.hopper_top_y_m > 0 ? spec.hopper_top_y_m : 2.0 * hop_y;
   const double hop_h = spec.hopper_height_m > 0 ? spec.hopper_height_m : 2.0 * R;
   sys.add_plane({{0, 0, 0}, {1, 0, 0}, b.wall, "inlet_end"});
-  ScrewParams sp = screw_params(g, spec.turns);
+  ScrewParams sp = screw_params(spec.geometry, spec.turns);
   sp.x_start_m = x_flight;
+  sp.outer_diameter_end_m = spec.outer_diameter_end_m;
+  sp.segments[0].pitch_end_m = spec.pitch_end_m;
   RotatingMesh screw;
   screw.mesh = make_screw(sp);
   screw.material = b.wall;
@@ -347,7 +353,7 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   const std::size_t inlet = sys.add_inlet(feed);
   std::vector<double> plane_x;
   for (std::size_t k = 0; k < spec.planes; ++k) {
-    plane_x.push_back(x_flight + (static_cast<double>(k) + 1.0) / (static_cast<double>(spec.planes) + 1.0) * spec.turns * g.s_m);
+    plane_x.push_back(x_flight + (static_cast<double>(k) + 1.0) / (static_cast<double>(spec.planes) + 1.0) * spec.turns * s_mean);
     sys.add_flow_plane({{plane_x.back(), 0, 0}, {1, 0, 0}, "x" + std::to_string(k)});
   }
 
@@ -414,14 +420,14 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
 
   const ConveyorOutputs& out = spec.outputs;
   FillProfile fill({0, 0, 0}, {1, 0, 0}, L_trough, std::max<std::size_t>(out.fill_bins, 1));
-  const double vx_lo = out.velocity_x_hi_m > out.velocity_x_lo_m ? out.velocity_x_lo_m : 0.5 * (x_flight + x_end - g.s_m);
-  const double vx_hi = out.velocity_x_hi_m > out.velocity_x_lo_m ? out.velocity_x_hi_m : vx_lo + g.s_m;
+  const double vx_lo = out.velocity_x_hi_m > out.velocity_x_lo_m ? out.velocity_x_lo_m : 0.5 * (x_flight + x_end - s_mean);
+  const double vx_hi = out.velocity_x_hi_m > out.velocity_x_lo_m ? out.velocity_x_hi_m : vx_lo + s_mean;
   VelocityField vel(vx_lo, vx_hi, -R, R, -R, h, out.velocity_ny, out.velocity_nz);
   std::ofstream csv;
   if (!out.prefix.empty()) {
     csv.open(out.prefix + ".csv");
     if (!csv) throw std::runtime_error(out.prefix + ".csv: cannot open for writing");
-    csv << "# hopper conveyor D " << g.D_m << " d " << g.d_m << " s " << g.s_m << " m, " << spec.turns
+    csv << "# hopper conveyor D " << spec.geometry.D_m << " d " << g.d_m << " s " << s0 << " m, " << spec.turns
         << " turns, speed " << spec.speed_rpm << " rpm, loop mass " << res.loop_mass_kg << " kg; block means\n"
         << "t_s,phase,Q_tph,torque_N_m,power_W,present_kg,in_transit_kg,hopper_level";
     for (std::size_t k = 0; k < plane_x.size(); ++k) csv << ",Q_plane_x" << plane_x[k] << "_tph";
@@ -451,8 +457,8 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   if (scheduled) {
     record.open(out.prefix + "_measured.csv");
     if (!record) throw std::runtime_error(out.prefix + "_measured.csv: cannot open for writing");
-    record << "# plant record of a DEM hopper conveyor (auger-dem): D " << g.D_m * 1e3 << " d " << g.d_m * 1e3
-           << " s " << g.s_m * 1e3 << " mm, " << spec.turns << " turns; block means of "
+    record << "# plant record of a DEM hopper conveyor (auger-dem): D " << spec.geometry.D_m * 1e3 << " d "
+           << g.d_m * 1e3 << " s " << s0 * 1e3 << " mm, " << spec.turns << " turns; block means of "
            << so.block_s << " s; Q at the discharge, P the screw's power on the material\n"
            << "t_s,n_rpm,P_kW,Q_tph,hopper_level\n"
            << std::setprecision(8);

@@ -17,7 +17,7 @@ using Names = std::vector<const char*>;
 const Names kGeometry = {"D_mm", "d_mm", "s_mm", "thickness_mm", "hand", "trough", "clearance_mm", "side_height_mm",
                          "inclination_deg", "segments_per_turn", "radial_divisions"};
 const Names kSection = {"pitches", "fill", "speed_rpm"};
-const Names kHopper = {"turns", "total_mass_kg", "scale", "speed_rpm", "schedule_rpm", "schedule_step_s", "hopper_pitches", "hopper_top_mm",
+const Names kHopper = {"turns", "s_end_mm", "D_end_mm", "total_mass_kg", "scale", "speed_rpm", "schedule_rpm", "schedule_step_s", "hopper_pitches", "hopper_top_mm",
                        "hopper_height_mm", "discharge_mm", "planes", "feed_every_steps"};
 const Names kMaterial = {"density_kg_m3", "shear_modulus_Pa", "poisson", "wall_shear_modulus_Pa", "wall_poisson",
                          "restitution", "friction", "rolling_friction", "rolling_model", "rolling_damping",
@@ -136,6 +136,8 @@ void read_section(const Keys& k, PeriodicSectionSpec& s, bool fill) {
 
 void read_hopper(const Keys& k, HopperConveyorSpec& s) {
   s.turns = k.positive("turns", 10.0);
+  s.pitch_end_m = k.has("s_end_mm") ? mm_to_m(k.positive("s_end_mm")) : 0.0;
+  s.outer_diameter_end_m = k.has("D_end_mm") ? mm_to_m(k.positive("D_end_mm")) : 0.0;
   s.total_mass_kg = k.positive("total_mass_kg", 150.0);
   s.scale = k.positive("scale", 1.0);
   s.speed_rpm = k.number("speed_rpm", s.speed_rpm);

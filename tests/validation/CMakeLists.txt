@@ -31,3 +31,5 @@ if(TARGET auger-dem)
   set_tests_properties(dem_cli_schedule_bad_step PROPERTIES LABELS "unit"
     PASS_REGULAR_EXPRESSION "bad_step.toml:7: .*schedule_step_s")
 endif()
+# The shipped DEM tables against the trends of the paper's Figs. 12-13.
+auger_add_test(shipped_tables SOURCES test_shipped_tables.cpp LIBS auger::estimator LABELS "validation")

@@ -227,3 +227,27 @@ TEST_CASE("hopper conveyor: a speed schedule writes the plant's measured record"
   no_prefix.schedule = {{0.1, 30.0}};
   CHECK_THROWS_AS(run_hopper_conveyor(no_prefix, log), std::invalid_argument);
 }
+
+TEST_CASE("hopper conveyor: a screw with pitch growing and flight widening toward the discharge conveys") {
+  HopperConveyorSpec s = small_hopper();
+  s.pitch_end_m = 0.090;           // 60 -> 90 mm over the 3 turns
+  s.outer_diameter_end_m = 0.090;  // 80 -> 90 mm: the trough fits the larger end
+  s.schedule = {{0.4, 60.0}};
+  s.outputs.prefix = "test_hopper_variable_pitch";
+  s.outputs.png = false;
+  std::ostringstream log;
+  ConveyorResult r;
+  try {
+    r = run_hopper_conveyor(s, log);
+  } catch (const std::exception& e) {
+    const std::string what = std::string(e.what()) + "\n" + log.str();
+    FAIL(what);
+  }
+  MESSAGE("outlet " << r.outlet_mass_kg << " kg, loop error " << r.max_loop_error_kg << " kg");
+  CHECK(r.section_length_m == doctest::Approx(3 * 0.5 * (0.060 + 0.090)).epsilon(1e-12));
+  CHECK(r.max_loop_error_kg < 1e-9);
+  CHECK(r.outlet_mass_kg > 0.002);
+  HopperConveyorSpec bad = small_hopper();
+  bad.pitch_end_m = 0.003;  // thinner than the flight
+  CHECK_THROWS(run_hopper_conveyor(bad, log));
+}
