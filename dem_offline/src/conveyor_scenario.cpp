@@ -5,9 +5,10 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
-#include <sstream>
 #include <iomanip>
+#include <optional>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "auger/dem/fill_profile.hpp"
@@ -216,6 +217,11 @@ ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostrea
   if (!res.pour.complete)
     progress << "periodic section: only " << res.pour.mass_kg << " of " << cs.target_mass_kg << " kg went in\n";
   sys.set_mesh_omega(cs.screw_wall, cs.omega_rad_s);
+  // A U-trough is open on top: a sphere the screw throws over a side wall falls past the bottom
+  // and is taken out (a stray would otherwise fall for ever and coarsen the contact grid).
+  std::optional<std::size_t> spill;
+  if (g.trough == ConveyorGeometry::Trough::kUTrough)
+    spill = sys.add_outlet({Region::box({-10, -10, -20}, {10, 10, -R - 0.05}), 1, false, "spill"});
 
   const ConveyorOutputs& out = spec.outputs;
   FillProfile fill({0, 0, 0}, {1, 0, 0}, L, std::max<std::size_t>(out.fill_bins, 1), L);
@@ -254,6 +260,9 @@ ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostrea
   res.wall_s = r.wall_s;
   res.particles = sys.particles().size();
   res.fill_measured = present_mass(sys) / (spec.material.bulk_density_kg_m3 * cs.free_volume_m3);
+  if (spill && sys.outlet_tally(*spill).count > 0)
+    progress << "periodic section: " << sys.outlet_tally(*spill).count << " spheres ("
+             << sys.outlet_tally(*spill).mass_kg << " kg) were thrown out of the trough\n";
   if (!out.prefix.empty()) {
     csv.close();
     res.files = write_conveyor_outputs(out.prefix, out.png, fill, cs.free_volume_m3 / L,

@@ -369,8 +369,9 @@ void System::rebuild() {
     double total = 1.0;
     for (int k = 0; k < 3; ++k) {
       if (k == pb.axis) {
+        // A far-flung particle coarsens the grid; the period keeps the 3 cells it needs.
         lo.at(k) = pb.lo_m;
-        nc[k] = std::max(1, static_cast<int>(std::floor(L / csize)));
+        nc[k] = std::max({1, std::min(3, static_cast<int>(std::floor(L / cut))), static_cast<int>(std::floor(L / csize))});
         cell[k] = L / nc[k];
       } else {
         nc[k] = std::max(1, static_cast<int>(std::floor((hi[k] - lo[k]) / csize)) + 1);

@@ -127,3 +127,26 @@ TEST_CASE("a run that goes unstable stops with an error") {
   sys.add_particle({0, 0, 0.0031}, {0, 0, -20.0}, 0.003, 0);
   CHECK_THROWS_AS(sys.step(200), std::runtime_error);
 }
+
+TEST_CASE("a far-flung sphere in a periodic system leaves the contacts across the period as they were") {
+  // Two spheres colliding across the period, with and without a stray 50 m away: the stray
+  // makes the contact grid coarse, but the period keeps its 3 cells and the bounce is the same.
+  auto run = [](bool stray) {
+    SystemConfig cfg;
+    cfg.gravity_m_s2 = {0, 0, 0};
+    cfg.periodic = {0, 0.0, 0.05};
+    cfg.dt_s = 1e-6;
+    System sys(mats(), cfg);
+    sys.add_particle({0.0469, 0, 0}, {0.3, 0, 0}, 0.003, 0);
+    sys.add_particle({std::fmod(0.0469 + 0.0061, 0.05), 0, 0}, {-0.3, 0, 0}, 0.003, 0);
+    if (stray) sys.add_particle({0.01, 0, -50.0}, {0, 0, -1}, 0.003, 0);
+    sys.step(2000);
+    const auto& p = sys.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.id[i] == 0) return p.v[i].x;
+    return 0.0;
+  };
+  const double clean = run(false);
+  CHECK(clean < 0.0);  // bounced
+  CHECK(run(true) == doctest::Approx(clean).epsilon(1e-12));
+}
