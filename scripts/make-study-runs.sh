@@ -36,4 +36,19 @@ for name in "${names[@]}"; do
   if [ "$running" -ge "$jobs" ]; then wait -n || failed=$((failed + 1)); running=$((running - 1)); fi
 done
 while [ "$running" -gt 0 ]; do wait -n || failed=$((failed + 1)); running=$((running - 1)); done
+# Every finished run in one table (docs/study/runs/summary.md), P for the sweep's L_m.
+{
+  echo "| run | D d s mm | n rpm | fill set | Q t/h | se | P kW | se | fill | simulated s |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+  for f in "$out"/*.csv; do
+    awk -F, -v run="$(basename "$f" .csv)" '
+      /^#/ { next }
+      !header { for (i = 1; i <= NF; ++i) col[$i] = i; header = 1; next }
+      { fs = ("fill_set" in col) ? $col["fill_set"] : "-"
+        printf "| %s | %s %s %s | %s | %s | %.3f | %.3f | %.4f | %.4f | %.3f | %.1f |\n", run, $col["D_mm"], $col["d_mm"],
+               $col["s_mm"], $col["n_rpm"], fs, $col["Q_tph"], $col["Q_std_tph"], $col["P_kW"], $col["P_std_kW"],
+               $col["fill"], $col["run_s"] }' "$f"
+  done
+} >"$out/summary.md"
+echo "== summary: $out/summary.md"
 [ "$failed" -eq 0 ] || { echo "make-study-runs: $failed run(s) failed; see their logs in $work" >&2; exit 1; }
