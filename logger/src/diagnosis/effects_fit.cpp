@@ -59,9 +59,10 @@ void bounds(const FitData& d, const Ranges& r, EffectKind kind, std::size_t i, d
       else { *lo = 0.05; *hi = 20.0; }
       break;
     case EffectKind::kDriveLosses:
-      if (i == 0) { *lo = 0.05; *hi = 20.0; }
-      else if (i == 1) { *lo = -10.0 * P; *hi = 10.0 * P; *typical = P; }
-      else { *lo = -10.0 * P / r.n_max; *hi = 10.0 * P / r.n_max; *typical = P / r.n_max; }
+      // Losses: an efficiency above 1 or a negative loss would be a drive that makes power.
+      if (i == 0) { *lo = 0.05; *hi = 1.0; }
+      else if (i == 1) { *lo = 0.0; *hi = 10.0 * P; *typical = P; }
+      else { *lo = 0.0; *hi = 10.0 * P / r.n_max; *typical = P / r.n_max; }
       break;
     case EffectKind::kScaleGain:
       // A weighing unit off by more than about 20 % is noticed at commissioning; larger gains
