@@ -73,6 +73,7 @@ struct ThreadAcc {
   double dissipated = 0.0, elastic = 0.0;
   std::size_t contacts = 0;
   double max_overlap_ratio = 0.0;
+  std::int64_t max_overlap_wall = -1;  ///< the wall of the deepest overlap; -1: a pair
 };
 
 inline double wrap_delta(double d, double L, double half) {
@@ -548,6 +549,7 @@ void System::compute_forces_with() {
     acc.dissipated = acc.elastic = 0.0;
     acc.contacts = 0;
     acc.max_overlap_ratio = 0.0;
+    acc.max_overlap_wall = -1;
     // The other threads' buffers are zero here: the sum below clears what it reads, spread over
     // the threads like the rest of the loop instead of a whole-array fill by each helper.
     Vec3* F = tid == 0 ? p_.f.data() : acc.f.data();
@@ -603,7 +605,10 @@ void System::compute_forces_with() {
         T[j] += cross(cj * s.n, res.tangential) - res.rolling_torque;
         ++acc.contacts;
         // Divide only for a new maximum: a division per contact is slow, and only the largest counts.
-        if (s.overlap > acc.max_overlap_ratio * s.R_star) acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, s.overlap / s.R_star);
+        if (s.overlap > acc.max_overlap_ratio * s.R_star) {
+          acc.max_overlap_ratio = s.overlap / s.R_star;
+          acc.max_overlap_wall = -1;
+        }
         if constexpr (kEnergy) {
           acc.dissipated += res.dissipated_J;
           acc.elastic += res.elastic_J;
@@ -794,7 +799,10 @@ void System::compute_forces_with() {
         ld.power_W += dot(res.force, k.v_wall) + dot(res.rolling_torque, k.w_wall);
         ++ld.contacts;
         ++acc.contacts;
-        if (k.overlap > acc.max_overlap_ratio * Ri) acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, k.overlap / Ri);
+        if (k.overlap > acc.max_overlap_ratio * Ri) {
+          acc.max_overlap_ratio = k.overlap / Ri;
+          acc.max_overlap_wall = static_cast<std::int64_t>(k.wall);
+        }
         if constexpr (kEnergy) {
           acc.dissipated += res.dissipated_J;
           acc.elastic += res.elastic_J;
@@ -814,6 +822,7 @@ void System::compute_forces_with() {
   // Reduce the per-thread sums in thread order.
   contacts_ = 0;
   double maxov = 0.0, diss = 0.0, el = 0.0;
+  std::int64_t maxov_wall = -1;
   for (std::size_t w = 0; w < nwalls; ++w) {
     const double work = m.loads[w].work_J;
     m.loads[w] = WallLoad{};
@@ -821,7 +830,10 @@ void System::compute_forces_with() {
   }
   for (auto& a : m.acc) {
     contacts_ += a.contacts;
-    maxov = std::max(maxov, a.max_overlap_ratio);
+    if (a.max_overlap_ratio > maxov) {
+      maxov = a.max_overlap_ratio;
+      maxov_wall = a.max_overlap_wall;
+    }
     diss += a.dissipated;
     el += a.elastic;
     for (std::size_t w = 0; w < nwalls; ++w) {
@@ -839,8 +851,10 @@ void System::compute_forces_with() {
   }
   if (maxov > cfg_.max_overlap_fraction) {
     std::ostringstream os;
-    os << "unstable at step " << steps_ << " (t = " << time_ << " s): an overlap reached " << maxov
-       << " of the effective radius (limit " << cfg_.max_overlap_fraction
+    os << "unstable at step " << steps_ << " (t = " << time_ << " s): an overlap "
+       << (maxov_wall < 0 ? std::string("between two spheres")
+                          : "of a sphere on wall '" + wall_name(static_cast<std::size_t>(maxov_wall)) + "'")
+       << " reached " << maxov << " of the effective radius (limit " << cfg_.max_overlap_fraction
        << "): the timestep is too long for the impacts, or spheres are squeezed in a jam (raise the limit "
           "only for the latter)";
     throw std::runtime_error(os.str());

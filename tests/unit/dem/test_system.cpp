@@ -125,7 +125,12 @@ TEST_CASE("a run that goes unstable stops with an error") {
   System sys(mats(), cfg);
   sys.add_plane({{0, 0, 0}, {0, 0, 1}, 1, "floor"});
   sys.add_particle({0, 0, 0.0031}, {0, 0, -20.0}, 0.003, 0);
-  CHECK_THROWS_AS(sys.step(200), std::runtime_error);
+  CHECK_THROWS_WITH_AS(sys.step(200), doctest::Contains("of a sphere on wall 'floor'"), std::runtime_error);
+  // Two spheres: the message names the pair.
+  System pair(mats(), cfg);
+  pair.add_particle({0, 0, 0}, {10.0, 0, 0}, 0.003, 0);
+  pair.add_particle({0.0061, 0, 0}, {-10.0, 0, 0}, 0.003, 0);
+  CHECK_THROWS_WITH_AS(pair.step(200), doctest::Contains("between two spheres"), std::runtime_error);
 }
 
 TEST_CASE("a far-flung sphere in a periodic system leaves the contacts across the period as they were") {
