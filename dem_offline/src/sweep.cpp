@@ -211,7 +211,20 @@ std::map<std::size_t, CaseResult> read_journal(const SweepSpec& spec, const std:
   std::ifstream in(path, std::ios::binary);
   if (!in) return done;
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) return done;
+  // No finished case (empty, or its header only: the first case stopped): start it afresh.
+  std::size_t data_lines = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string line = text.substr(at, end - at);
+    if (line.find_first_not_of(" \t\r") != std::string::npos && line[line.find_first_not_of(" \t\r")] != '#')
+      ++data_lines;
+    at = end + 1;
+  }
+  if (data_lines <= 1) {
+    in.close();
+    std::remove(path.c_str());
+    return done;
+  }
   const TableRows rows = parse_table_rows(text, path);
   std::string crc;
   for (const auto& kv : rows.metadata)

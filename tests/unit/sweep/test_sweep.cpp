@@ -120,6 +120,25 @@ TEST_CASE("a stopped sweep goes on where it stopped; finished cases are not run 
   CHECK(ran.empty());
 }
 
+TEST_CASE("a sweep whose first case stopped starts afresh, even from an edited sweep file") {
+  const SweepSpec a = load_sweep(write_file("first.toml", kSpec));
+  std::string edited = kSpec;
+  edited.replace(edited.find("[20, 50, 80]"), 12, "[20, 50, 90]");
+  const SweepSpec b = load_sweep(write_file("first_edited.toml", edited));
+  SweepOptions o;
+  o.output = kDir + "first.augtab";
+  clean(o.output);
+  std::ostringstream progress;
+  const CaseRunner fails = [](const SweepSpec&, const SweepCase&, std::ostream&) -> CaseResult {
+    throw std::runtime_error("unstable");
+  };
+  CHECK_THROWS_WITH(run_sweep(a, fails, o, progress), "unstable");  // leaves a journal of its header only
+  const SweepReport r = run_sweep(b, test::analytic_case, o, progress);
+  CHECK(r.resumed == 0);
+  CHECK(r.run == 12);
+  CHECK(load_table(o.output).axes[3].values.back() == 90.0);
+}
+
 TEST_CASE("shards deal the cases out; merge joins them into the full table") {
   const SweepSpec spec = load_sweep(write_file("shard.toml", kSpec));
   std::ostringstream progress;
