@@ -9,23 +9,24 @@
 # Usage: scripts/make-diagnosis-study.sh
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=$root/build/apps
+cd "$root"  # paths in what is written are relative to the project
+bin=build/apps
 [ -x "$bin/auger-dem" ] && [ -x "$bin/auger" ] ||
   { echo "make-diagnosis-study: build first (cmake -S . -B build && cmake --build build)" >&2; exit 1; }
-work=$root/build/study
-out=$root/docs/study/dem-diagnosis
+work=build/study
+out=docs/study/dem-diagnosis
 mkdir -p "$work" "$out"
 export OMP_WAIT_POLICY=passive
 
 plant() {  # the record: skipped when a complete one is there
   if [ ! -s "$work/plant_hopper_D100_measured.csv" ] || [ ! -s "$work/plant.out" ]; then
     echo "== plant: hopper conveyor through its speed schedule (log: $work/plant.log)"
-    (cd "$work" && "$bin/auger-dem" run "$root/dem_offline/scenarios/plant_hopper_D100.toml" >plant.out 2>plant.log)
+    (cd "$work" && "$root/$bin/auger-dem" run "$root/dem_offline/scenarios/plant_hopper_D100.toml" >plant.out 2>plant.log)
   fi
 }
 sweep() {
   echo "== $1 (log: $work/$1.log)"
-  "$bin/auger-dem" sweep "$root/dem_offline/sweeps/study/$1.toml" -o "$work/$1.csv" >"$work/$1.out" 2>"$work/$1.log"
+  "$bin/auger-dem" sweep "dem_offline/sweeps/study/$1.toml" -o "$work/$1.csv" >"$work/$1.out" 2>"$work/$1.log"
 }
 plant &
 p1=$!

@@ -6,8 +6,9 @@
 # Usage: scripts/make-study.sh
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-auger=$root/build/apps/auger
-out=$root/docs/study
+cd "$root"  # paths in what is written are relative to the project
+auger=build/apps/auger
+out=docs/study
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"
@@ -18,7 +19,7 @@ geometry=(--rho 1050 --L 4 --D 160 --d 70 --s 75 --n 20:70:10)
 "$auger" theory --method cema --K 1.0 --Fm 3.1 --cema-power material "${geometry[@]}" -o "$work/cema-corrected.csv" >/dev/null
 "$auger" compare \
   "$work/basic-corrected.csv=paper: experiment = corrected basic (psi 0.9, c0 5.5)" \
-  "$root/tables/ref160-periodic.augtab=auger-dem: REF-160 periodic closed tube" \
+  "tables/ref160-periodic.augtab=auger-dem: REF-160 periodic closed tube" \
   "$work/basic-typical.csv=basic, typical (psi 0.25, c0 4.0)" \
   "$work/cema-typical.csv=CEMA material power, typical (K 0.3, Fm 1.4)" \
   "$work/cema-corrected.csv=CEMA material power, corrected (K 1.0, Fm 3.1)" \
