@@ -51,6 +51,7 @@ echo "== diagnosis against the hopper table"
   --png "$out/models.png" --csv "$out/models.csv" >"$out/models.txt"
 echo "== held-out last 30 % of the record (RMSE): model before -> after the named effects"
 for m in periodic hopper; do
-  jq -r --arg m "$m" '"\($m) table: cause \(.cause); Q \(.holdout.Q_rmse_before_tph) -> \(.holdout.Q_rmse_after_tph) t/h, P \(.holdout.P_rmse_before_kW) -> \(.holdout.P_rmse_after_kW) kW"' \
+  jq -r --arg m "$m" 'def r(x; k): (x * k | round) / k;
+    "\($m) table: cause \(.cause); Q \(r(.holdout.Q_rmse_before_tph; 1000)) -> \(r(.holdout.Q_rmse_after_tph; 1000)) t/h, P \(r(.holdout.P_rmse_before_kW * 1000; 1000)) -> \(r(.holdout.P_rmse_after_kW * 1000; 1000)) W"' \
     "$out/vs-$m.json"
 done | tee "$out/summary.txt"
