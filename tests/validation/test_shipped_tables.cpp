@@ -62,3 +62,8 @@ TEST_CASE("ref160-periodic: flow and power rise with speed") {
   const auger::Table t = shipped("ref160-periodic.augtab");
   CHECK(check_rises_along(t, "n_rpm") == 5);
 }
+
+TEST_CASE("ref160-extended: flow and power rise with speed") {
+  const auger::Table t = shipped("ref160-extended.augtab");
+  CHECK(check_rises_along(t, "n_rpm") == 5);
+}
