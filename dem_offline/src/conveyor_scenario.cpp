@@ -362,7 +362,8 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   const std::size_t inlet = sys.add_inlet(feed);
   std::vector<double> plane_x;
   for (std::size_t k = 0; k < spec.planes; ++k) {
-    plane_x.push_back(x_flight + (static_cast<double>(k) + 1.0) / (static_cast<double>(spec.planes) + 1.0) * spec.turns * s_mean);
+    plane_x.push_back(x_flight +
+                      (static_cast<double>(k) + 1.0) / (static_cast<double>(spec.planes) + 1.0) * spec.turns * s_mean);
     sys.add_flow_plane({{plane_x.back(), 0, 0}, {1, 0, 0}, "x" + std::to_string(k)});
   }
 
@@ -429,7 +430,8 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
 
   const ConveyorOutputs& out = spec.outputs;
   FillProfile fill({0, 0, 0}, {1, 0, 0}, L_trough, std::max<std::size_t>(out.fill_bins, 1));
-  const double vx_lo = out.velocity_x_hi_m > out.velocity_x_lo_m ? out.velocity_x_lo_m : 0.5 * (x_flight + x_end - s_mean);
+  const double vx_lo =
+      out.velocity_x_hi_m > out.velocity_x_lo_m ? out.velocity_x_lo_m : 0.5 * (x_flight + x_end - s_mean);
   const double vx_hi = out.velocity_x_hi_m > out.velocity_x_lo_m ? out.velocity_x_hi_m : vx_lo + s_mean;
   VelocityField vel(vx_lo, vx_hi, -R, R, -R, h, out.velocity_ny, out.velocity_nz);
   std::ofstream csv;

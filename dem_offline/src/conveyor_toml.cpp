@@ -17,16 +17,17 @@ using Names = std::vector<const char*>;
 const Names kGeometry = {"D_mm", "d_mm", "s_mm", "thickness_mm", "hand", "trough", "clearance_mm", "side_height_mm",
                          "inclination_deg", "segments_per_turn", "radial_divisions"};
 const Names kSection = {"pitches", "fill", "speed_rpm"};
-const Names kHopper = {"turns", "s_end_mm", "D_end_mm", "total_mass_kg", "scale", "speed_rpm", "schedule_rpm", "schedule_step_s", "hopper_pitches", "hopper_top_mm",
-                       "hopper_height_mm", "discharge_mm", "planes", "feed_every_steps"};
+const Names kHopper = {"turns", "s_end_mm", "D_end_mm", "total_mass_kg", "scale", "speed_rpm", "schedule_rpm",
+                       "schedule_step_s", "hopper_pitches", "hopper_top_mm", "hopper_height_mm", "discharge_mm",
+                       "planes", "feed_every_steps"};
 const Names kMaterial = {"density_kg_m3", "shear_modulus_Pa", "poisson", "wall_shear_modulus_Pa", "wall_poisson",
                          "restitution", "friction", "rolling_friction", "rolling_model", "rolling_damping",
                          "cohesion_model", "cohesion_energy_density_J_m3", "wall_restitution", "wall_friction",
                          "wall_rolling_friction", "bulk_density_kg_m3", "radius_m", "radius_min_m", "radius_max_m",
                          "radii_m", "mass_fractions"};
 const Names kPour = {"settle_speed_m_s", "min_settle_s", "max_settle_s", "max_layers", "seed", "drop_speed_m_s"};
-const Names kRun = {"threads", "dt_s", "rayleigh_fraction", "max_overlap_fraction", "sample_every_steps", "block_s", "window_blocks",
-                    "rel_tol", "target_rel_se", "min_warmup_s", "min_measure_s", "max_s", "batches"};
+const Names kRun = {"threads", "dt_s", "rayleigh_fraction", "max_overlap_fraction", "sample_every_steps", "block_s",
+                    "window_blocks", "rel_tol", "target_rel_se", "min_warmup_s", "min_measure_s", "max_s", "batches"};
 const Names kOutput = {"prefix", "png", "fill_bins", "velocity_ny", "velocity_nz", "velocity_x_lo_mm",
                        "velocity_x_hi_mm"};
 
@@ -153,7 +154,8 @@ void read_hopper(const Keys& k, HopperConveyorSpec& s) {
   s.planes = static_cast<std::size_t>(k.integer("planes", 3));
   s.feed_every_steps = static_cast<std::uint64_t>(k.integer("feed_every_steps", 100, 1));
   if (k.has("schedule_rpm") != k.has("schedule_step_s"))
-    k.fail(k.has("schedule_rpm") ? "schedule_rpm" : "schedule_step_s", "needs schedule_rpm and schedule_step_s together");
+    k.fail(k.has("schedule_rpm") ? "schedule_rpm" : "schedule_step_s",
+           "needs schedule_rpm and schedule_step_s together");
   if (k.has("schedule_rpm")) {
     const double step = k.positive("schedule_step_s");
     for (double rpm : k.numbers("schedule_rpm")) s.schedule.push_back({step, rpm});

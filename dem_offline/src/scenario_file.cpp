@@ -41,7 +41,8 @@ void apply(const ScenarioOverrides& o, Spec& s) {
     throw std::invalid_argument("checkpoint and restart are not available for the conveyor kinds yet");
 }
 
-void common_lines(const ConveyorResult& r, double length_m, std::vector<std::string>& out, std::size_t schedule_steps = 0) {
+void common_lines(const ConveyorResult& r, double length_m, std::vector<std::string>& out,
+                  std::size_t schedule_steps = 0) {
   const auto& ch = r.steady.channels;
   out.push_back(fmt("free volume %.6g m3, poured %.6g kg of %.6g kg in %.0f layers", r.free_volume_m3, r.pour.mass_kg,
                     r.target_mass_kg, r.pour.layers));

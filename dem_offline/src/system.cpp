@@ -372,7 +372,8 @@ void System::rebuild() {
       if (k == pb.axis) {
         // A far-flung particle coarsens the grid; the period keeps the 3 cells it needs.
         lo.at(k) = pb.lo_m;
-        nc[k] = std::max({1, std::min(3, static_cast<int>(std::floor(L / cut))), static_cast<int>(std::floor(L / csize))});
+        nc[k] = std::max(
+            {1, std::min(3, static_cast<int>(std::floor(L / cut))), static_cast<int>(std::floor(L / csize))});
         cell[k] = L / nc[k];
       } else {
         nc[k] = std::max(1, static_cast<int>(std::floor((hi[k] - lo[k]) / csize)) + 1);
