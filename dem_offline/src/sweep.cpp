@@ -212,13 +212,11 @@ std::map<std::size_t, CaseResult> read_journal(const SweepSpec& spec, const std:
   if (!in) return done;
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   // No finished case (empty, or its header only: the first case stopped): start it afresh.
-  std::size_t data_lines = 0;
-  for (std::size_t at = 0; at < text.size();) {
-    const std::size_t end = std::min(text.find('\n', at), text.size());
-    const std::string line = text.substr(at, end - at);
-    if (line.find_first_not_of(" \t\r") != std::string::npos && line[line.find_first_not_of(" \t\r")] != '#')
-      ++data_lines;
-    at = end + 1;
+  std::size_t data_lines = 0;  // the header and the rows
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first != std::string::npos && line[first] != '#') ++data_lines;
   }
   if (data_lines <= 1) {
     in.close();

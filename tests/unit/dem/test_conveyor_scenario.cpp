@@ -92,6 +92,17 @@ HopperConveyorSpec small_hopper() {
   return s;
 }
 
+// Runs the hopper conveyor; a throw fails the test with the run's progress log.
+ConveyorResult run_hopper_or_fail(const HopperConveyorSpec& s, std::ostringstream& log) {
+  try {
+    return run_hopper_conveyor(s, log);
+  } catch (const std::exception& e) {
+    const std::string what = std::string(e.what()) + "\n" + log.str();
+    FAIL(what);
+  }
+  return {};
+}
+
 }  // namespace
 
 TEST_CASE("periodic section: the REF-160 geometry has REF-160's free volume and particle count") {
@@ -159,13 +170,7 @@ TEST_CASE("periodic section: the flow follows the hand and the sense of turning"
 TEST_CASE("hopper conveyor: the loop keeps its mass, material leaves and comes back") {
   HopperConveyorSpec s = small_hopper();
   std::ostringstream log;
-  ConveyorResult r;
-  try {
-    r = run_hopper_conveyor(s, log);
-  } catch (const std::exception& e) {
-    const std::string what = std::string(e.what()) + "\n" + log.str();
-    FAIL(what);
-  }
+  const ConveyorResult r = run_hopper_or_fail(s, log);
   MESSAGE("loop " << r.loop_mass_kg << " kg: present " << r.present_kg << " + in transit " << r.in_transit_kg
                   << ", max error " << r.max_loop_error_kg << " kg; outlet " << r.outlet_mass_kg << " kg, back "
                   << r.returned_mass_kg << " kg; particles " << r.particles << ", hopper level " << r.hopper_level);
@@ -183,13 +188,7 @@ TEST_CASE("hopper conveyor: a speed schedule writes the plant's measured record"
   s.outputs.prefix = "test_hopper_schedule";
   s.outputs.png = false;
   std::ostringstream log;
-  ConveyorResult r;
-  try {
-    r = run_hopper_conveyor(s, log);
-  } catch (const std::exception& e) {
-    const std::string what = std::string(e.what()) + "\n" + log.str();
-    FAIL(what);
-  }
+  const ConveyorResult r = run_hopper_or_fail(s, log);
   std::ifstream in(s.outputs.prefix + "_measured.csv");
   REQUIRE(in);
   std::string line;
@@ -236,13 +235,7 @@ TEST_CASE("hopper conveyor: a screw with pitch growing and flight widening towar
   s.outputs.prefix = "test_hopper_variable_pitch";
   s.outputs.png = false;
   std::ostringstream log;
-  ConveyorResult r;
-  try {
-    r = run_hopper_conveyor(s, log);
-  } catch (const std::exception& e) {
-    const std::string what = std::string(e.what()) + "\n" + log.str();
-    FAIL(what);
-  }
+  const ConveyorResult r = run_hopper_or_fail(s, log);
   MESSAGE("outlet " << r.outlet_mass_kg << " kg, loop error " << r.max_loop_error_kg << " kg");
   CHECK(r.section_length_m == doctest::Approx(3 * 0.5 * (0.060 + 0.090)).epsilon(1e-12));
   CHECK(r.max_loop_error_kg < 1e-9);
