@@ -1,8 +1,10 @@
-// auger table info | convert | header: look at, convert and embed lookup tables.
+// auger table info | convert | merge | header | plot: look at, convert, join, embed and plot
+// lookup tables.
 #include <cstring>
 #include <fstream>
 #include <iostream>
 
+#include "auger/estimator/plot.hpp"
 #include "auger/estimator/table.hpp"
 #include "commands.hpp"
 
@@ -79,6 +81,18 @@ void register_table_commands(CLI::App& app) {
     out << text;
     if (!out.flush()) throw TableError(header_out + ": cannot write");
     std::cout << "wrote " << header_out << ": " << name << "[" << blob.size() << "]\n";
+  });
+
+  auto* plot = table->add_subcommand("plot", "Plot Q and P against speed, one line per construction of the grid");
+  static std::string plot_in, plot_png, plot_title;
+  plot->add_option("FILE", plot_in, "table (.augtab or .csv) with the axis n_rpm")->required();
+  plot->add_option("--png", plot_png, "PNG to write")->required();
+  plot->add_option("--title", plot_title, "plot title (default: the file name)");
+  plot->callback([] {
+    const std::vector<SpeedCurve> curves = speed_curves_from_table(load_table(plot_in));
+    plot_speed_curves(curves, plot_png, plot_title.empty() ? plot_in : plot_title);
+    std::cout << "plot: " << plot_png << " (" << curves.size() << " construction" << (curves.size() == 1 ? "" : "s")
+              << ")\n";
   });
 }
 

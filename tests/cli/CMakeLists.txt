@@ -50,6 +50,13 @@ auger_cli_test(predict_outside_says_why ARGS predict --table speed.csv --D 160 -
 auger_cli_test(predict_clamp ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 80 --clamp
                PASS "7.0000 +0.3500 +\\(clamped\\)")
 auger_cli_test(table_gap ARGS table info gap.csv PASS "missing D_mm=200, d_mm=60, s_mm=100, n_rpm=50")
+# table plot: one line per construction of the grid; a table without speeds is refused.
+file(WRITE ${cli_dir}/two.csv
+  "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n"
+  "150,60,100,20,1,0.1\n150,60,100,50,2,0.2\n200,60,100,20,3,0.3\n200,60,100,50,6,0.5\n")
+file(WRITE ${cli_dir}/nospeed.csv "D_mm,d_mm,s_mm,Q_tph,P_kW\n150,60,100,1,0.1\n200,60,100,3,0.3\n")
+auger_cli_test(table_plot ARGS table plot two.csv --png two.png PASS "plot: two.png \\(2 constructions\\)")
+auger_cli_test(table_plot_no_speed ARGS table plot nospeed.csv --png nospeed.png PASS "nospeed.csv:1: missing column n_rpm")
 add_test(NAME cli_table_roundtrip
          COMMAND ${CMAKE_COMMAND} -DAUGER=$<TARGET_FILE:auger> -DDIR=${cli_dir}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/table_roundtrip.cmake)
