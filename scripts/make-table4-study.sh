@@ -27,13 +27,14 @@ awk -F, '
   /^#/ || $1 == "D_mm" { next }
   $4 == 40 || $4 == 50 || $4 == 60 { k = $1 "," $3; sum[k] += $5 / ($6 * 1000); cnt[k]++ }
   END {
+    split("150,100 150,150 150,200 200,100 200,150 200,200", order, " ")
+    for (i = 1; i <= 6; i++)
+      if (!(order[i] in cnt)) { print "make-table4-study: no 40-60 rpm rows for D,s = " order[i] > "/dev/stderr"; exit 1 }
     base_p = paper["150,100"]; base_o = sum["150,100"] / cnt["150,100"]
     print "| construction | paper Table 6 | auger-dem, t/h per W (40-60 rpm) | paper / D150-s100 | auger-dem / D150-s100 |"
     print "| --- | --- | --- | --- | --- |"
-    split("150,100 150,150 150,200 200,100 200,150 200,200", order, " ")
     for (i = 1; i <= 6; i++) {
       k = order[i]
-      if (!(k in cnt)) { print "make-table4-study: no 40-60 rpm rows for D,s = " k > "/dev/stderr"; exit 1 }
       split(k, ds, ",")
       o = sum[k] / cnt[k]
       printf "| D%s-d60-s%s | %.4f | %.4f | %.2f | %.2f |\n", ds[1], ds[2], paper[k], o, paper[k] / base_p, o / base_o
