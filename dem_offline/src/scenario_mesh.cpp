@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "auger/dem/screw_geometry.hpp"
 #include "auger/units.hpp"
@@ -26,12 +28,8 @@ TriangleMesh generate(const tomlkeys::Keys& k, F&& make) {
   }
 }
 
-TriangleMesh screw_from(const tomlkeys::Keys& k) {
-  ScrewParams p;
-  p.outer_diameter_m = mm_to_m(k.positive("outer_diameter_mm", 160.0));
-  p.outer_diameter_end_m = mm_to_m(k.number("outer_diameter_end_mm", 0.0));
-  p.shaft_diameter_m = mm_to_m(k.positive("shaft_diameter_mm", 70.0));
-  p.thickness_m = mm_to_m(k.positive("thickness_mm", 5.0));
+// One stretch of flight from pitch_mm, pitch_end_mm, turns or length_mm, and hand.
+ScrewSegment segment_from(const tomlkeys::Keys& k) {
   ScrewSegment seg;
   seg.pitch_m = mm_to_m(k.positive("pitch_mm", 75.0));
   seg.pitch_end_m = mm_to_m(k.number("pitch_end_mm", 0.0));
@@ -39,7 +37,39 @@ TriangleMesh screw_from(const tomlkeys::Keys& k) {
   seg.turns = k.positive("turns", 3.0);
   seg.length_m = mm_to_m(k.number("length_mm", 0.0));
   seg.hand = k.choice("hand", "right", {"right", "left"}) == "right" ? Hand::kRight : Hand::kLeft;
-  p.segments = {seg};
+  return seg;
+}
+
+// `segments` (an array of tables, each with the keys of one stretch and gap_mm) replaces the
+// single stretch's keys: flights one after another on one shaft, a gap wider than the flight
+// starting a new one (flights of both hands: a reversible or centre-discharge screw).
+std::vector<ScrewSegment> segments_from(const tomlkeys::Keys& k) {
+  static constexpr const char* kStretch[] = {"pitch_mm", "pitch_end_mm", "turns", "length_mm", "hand"};
+  const std::vector<const toml::table*> tables = k.tables("segments");
+  if (tables.empty()) {
+    if (k.has("segments")) k.fail("segments", "is empty: give at least one segment");
+    return {segment_from(k)};
+  }
+  for (const char* key : kStretch)
+    if (k.has(key)) k.fail(key, "and segments: give one of them (segments replaces pitch_mm, turns, hand)");
+  std::vector<ScrewSegment> segments;
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    const tomlkeys::Keys s(*tables[i], k.file(), k.section() + " segments[" + std::to_string(i + 1) + "]");
+    s.allow({"pitch_mm", "pitch_end_mm", "turns", "length_mm", "hand", "gap_mm"});
+    segments.push_back(segment_from(s));
+    segments.back().gap_before_m = mm_to_m(s.number("gap_mm", 0.0));
+    if (segments.back().gap_before_m < 0.0) s.fail("gap_mm", "must be >= 0");
+  }
+  return segments;
+}
+
+TriangleMesh screw_from(const tomlkeys::Keys& k) {
+  ScrewParams p;
+  p.outer_diameter_m = mm_to_m(k.positive("outer_diameter_mm", 160.0));
+  p.outer_diameter_end_m = mm_to_m(k.number("outer_diameter_end_mm", 0.0));
+  p.shaft_diameter_m = mm_to_m(k.positive("shaft_diameter_mm", 70.0));
+  p.thickness_m = mm_to_m(k.positive("thickness_mm", 5.0));
+  p.segments = segments_from(k);
   p.start_angle_rad = k.number("start_angle_deg", 0.0) * kDeg;
   p.x_start_m = mm_to_m(k.number("x_start_mm", 0.0));
   p.segments_per_turn = whole(k, "segments_per_turn", 90);
@@ -122,8 +152,8 @@ RotatingMesh mesh_from_toml(const tomlkeys::Keys& k, const std::string& dir, Mat
     auto add = [&](std::initializer_list<const char*> more) { known.insert(known.end(), more.begin(), more.end()); };
     if (g == "screw") {
       add({"outer_diameter_mm", "outer_diameter_end_mm", "shaft_diameter_mm", "thickness_mm", "pitch_mm",
-           "pitch_end_mm", "turns", "length_mm", "hand", "start_angle_deg", "x_start_mm", "segments_per_turn",
-           "radial_divisions", "rim_divisions", "axial_spacing_mm", "overhang_mm", "periodic"});
+           "pitch_end_mm", "turns", "length_mm", "hand", "segments", "start_angle_deg", "x_start_mm",
+           "segments_per_turn", "radial_divisions", "rim_divisions", "axial_spacing_mm", "overhang_mm", "periodic"});
     } else if (g == "trough") {
       add({"radius_mm", "side_height_mm", "length_mm", "x_start_mm", "end_plates", "segments_per_turn",
            "axial_spacing_mm"});

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +10,8 @@
 
 #include "auger/dem/scenario_file.hpp"
 #include "auger/dem/scenario_general.hpp"
+#include "auger/dem/screw_geometry.hpp"
+#include "auger/dem/system.hpp"
 
 using namespace auger::dem;
 
@@ -90,6 +93,16 @@ TEST_CASE("general scenario: errors name file, line and key") {
   CHECK(e.find("spring") != std::string::npos);
   e = error_of("dem_gen_top.toml", base + "[walls]\nx = 1\n");
   CHECK(e.find("walls") != std::string::npos);
+  const std::string screw = base + "[[mesh]]\ngenerator = \"screw\"\nmaterial = \"steel\"\n";
+  e = error_of("dem_gen_seg_both.toml", screw + "pitch_mm = 60\nsegments = [{ turns = 1 }]\n");
+  CHECK(e.find("dem_gen_seg_both.toml:26") != std::string::npos);  // pitch_mm's line
+  CHECK(e.find("segments") != std::string::npos);
+  e = error_of("dem_gen_seg_key.toml", screw + "segments = [\n{ turns = 1 },\n{ turns = 1, hnad = \"left\" },\n]\n");
+  CHECK(e.find("dem_gen_seg_key.toml:28") != std::string::npos);
+  CHECK(e.find("hnad") != std::string::npos);
+  CHECK(e.find("segments[2]") != std::string::npos);
+  e = error_of("dem_gen_seg_gap.toml", screw + "segments = [{ turns = 1 }, { turns = 1, hand = \"left\", gap_mm = -3 }]\n");
+  CHECK(e.find("gap_mm") != std::string::npos);
   CHECK(error_of("dem_gen_ok.toml", base + "[[mesh]]\ngenerator = \"screw\"\nmaterial = \"steel\"\nturns = 1\n"
                                            "pitch_mm = 60\nouter_diameter_mm = 80\nshaft_diameter_mm = 30\n"
                                            "speed_rpm = 20\nrotate_y_deg = 10\n") == "");
@@ -146,4 +159,42 @@ progress_every_s = 100
   CHECK(s.ledger.removed == 0);
   CHECK(s.rms_speed_end_m_s < 0.02);
   std::remove(path.c_str());
+}
+
+TEST_CASE("general scenario: screw segments of both hands convey both halves to the middle") {
+  const GeneralScenario sc =
+      load_general_scenario(std::string(AUGER_SOURCE_DIR) + "/dem_offline/scenarios/reversible_screw.toml");
+  REQUIRE(sc.meshes.size() == 2);
+  // The file's segments give the generator's screw: two right-hand turns, a 20 mm gap, two
+  // left-hand turns.
+  ScrewParams p;
+  p.outer_diameter_m = 0.100;
+  p.shaft_diameter_m = 0.040;
+  p.segments = {ScrewSegment{0.060, 0.0, 2.0, 0.0, Hand::kRight, 0.0},
+                ScrewSegment{0.060, 0.0, 2.0, 0.0, Hand::kLeft, 0.020}};
+  p.segments_per_turn = 48;
+  const TriangleMesh expected = make_screw(p);
+  const TriangleMesh& screw = sc.meshes[0].mesh;
+  REQUIRE(screw.vertices.size() == expected.vertices.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < screw.vertices.size(); ++i) worst = std::max(worst, norm(screw.vertices[i] - expected.vertices[i]));
+  CHECK(worst < 1e-12);
+
+  // Turning, the right-hand half carries its spheres toward +x and the left-hand half toward -x:
+  // their mean distance from the middle of the gap shrinks.
+  GeneralSystem g = build_general_system(sc);
+  System& s = *g.system;
+  const double middle = 0.130;  // the gap between the flights: 120-140 mm
+  auto spread = [&] {
+    double sum = 0.0;
+    for (const Vec3& x : s.particles().x) sum += std::fabs(x.x - middle);
+    return sum / static_cast<double>(s.particles().size());
+  };
+  s.initialize();
+  s.step(static_cast<std::uint64_t>(0.2 / s.dt_s()));  // fallen into the trough
+  const double before = spread();
+  s.step(static_cast<std::uint64_t>(0.8 / s.dt_s()));  // 0.8 turns
+  const double after = spread();
+  MESSAGE("mean distance from the middle: " << before * 1e3 << " mm -> " << after * 1e3 << " mm");
+  CHECK(after < before - 0.005);
 }
