@@ -101,7 +101,8 @@ TEST_CASE("general scenario: errors name file, line and key") {
   CHECK(e.find("dem_gen_seg_key.toml:28") != std::string::npos);
   CHECK(e.find("hnad") != std::string::npos);
   CHECK(e.find("segments[2]") != std::string::npos);
-  e = error_of("dem_gen_seg_gap.toml", screw + "segments = [{ turns = 1 }, { turns = 1, hand = \"left\", gap_mm = -3 }]\n");
+  e = error_of("dem_gen_seg_gap.toml",
+               screw + "segments = [{ turns = 1 }, { turns = 1, hand = \"left\", gap_mm = -3 }]\n");
   CHECK(e.find("gap_mm") != std::string::npos);
   CHECK(error_of("dem_gen_ok.toml", base + "[[mesh]]\ngenerator = \"screw\"\nmaterial = \"steel\"\nturns = 1\n"
                                            "pitch_mm = 60\nouter_diameter_mm = 80\nshaft_diameter_mm = 30\n"
@@ -177,7 +178,8 @@ TEST_CASE("general scenario: screw segments of both hands convey both halves to 
   const TriangleMesh& screw = sc.meshes[0].mesh;
   REQUIRE(screw.vertices.size() == expected.vertices.size());
   double worst = 0.0;
-  for (std::size_t i = 0; i < screw.vertices.size(); ++i) worst = std::max(worst, norm(screw.vertices[i] - expected.vertices[i]));
+  for (std::size_t i = 0; i < screw.vertices.size(); ++i)
+    worst = std::max(worst, norm(screw.vertices[i] - expected.vertices[i]));
   CHECK(worst < 1e-12);
 
   // Turning, the right-hand half carries its spheres toward +x and the left-hand half toward -x:
