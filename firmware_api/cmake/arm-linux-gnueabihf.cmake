@@ -8,6 +8,9 @@ set(CMAKE_SYSTEM_PROCESSOR arm)
 
 set(CMAKE_C_COMPILER arm-linux-gnueabihf-gcc)
 set(CMAKE_CXX_COMPILER arm-linux-gnueabihf-g++)
+# GCC notes that passing some iterators changed ABI in GCC 7.1; everything here is built by one
+# compiler, so the note says nothing about this build.
+set(CMAKE_CXX_FLAGS_INIT "-Wno-psabi")
 
 set(AUGER_ARM32_SYSROOT /usr/arm-linux-gnueabihf CACHE PATH "armhf libraries for qemu -L")
 find_program(AUGER_QEMU_ARM qemu-arm)
