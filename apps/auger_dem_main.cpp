@@ -1,5 +1,6 @@
 // auger-dem: the workstation DEM simulator. Parses, calls auger::dem, prints.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include <ctime>
+#include <fstream>
 
 #ifdef AUGER_HAVE_MPI
 #include <mpi.h>
@@ -19,6 +21,7 @@
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/scenario.hpp"
 #include "auger/dem/scenario_file.hpp"
+#include "auger/dem/series_file.hpp"
 #include "auger/dem/sweep.hpp"
 #include "auger/units.hpp"
 #include "dem_calibrate_cmd.hpp"
@@ -113,6 +116,28 @@ int main(int argc, char** argv) {
   sweep->add_option("-o,--output", sweep_out, "table to write (.augtab; its .csv beside it)")->required();
   sweep->add_option("--shard", sweep_shard, "run part i/N of the cases into a partial CSV");
   sweep->add_flag("--mpi", sweep_mpi, "spread the cases over MPI ranks (mpirun -np N auger-dem sweep ...)");
+  auto* export_cmd = app.add_subcommand("export", "write a scenario for another DEM code");
+  export_cmd->require_subcommand(1);
+  auto* export_liggghts =
+      export_cmd->add_subcommand("liggghts", "a LIGGGHTS 3.8 deck of the same case, from the state where the screw starts");
+  std::string export_path, export_dir;
+  double export_warmup = -1.0, export_measure = -1.0, export_rpm = -1.0;
+  export_liggghts->add_option("scenario", export_path, "scenario .toml (ref160 or periodic_section)")->required();
+  export_liggghts->add_option("-o,--output", export_dir, "folder for the deck, data file, meshes and case.json")->required();
+  export_liggghts->add_option("--warmup-s", export_warmup, "warm-up time, s");
+  export_liggghts->add_option("--measure-s", export_measure, "measurement time, s");
+  export_liggghts->add_option("--speed-rpm", export_rpm, "screw speed, rpm");
+
+  auto* series = app.add_subcommand("series", "statistics of a time-series CSV of either code (block and batch means)");
+  std::string series_path;
+  double series_from = 0.0, series_block = 0.1;
+  std::size_t series_batches = 8;
+  bool series_json = false;
+  series->add_option("csv", series_path, "CSV with a t_s column")->required();
+  series->add_option("--from-s", series_from, "start of the window (simulated time), s");
+  series->add_option("--block-s", series_block, "block length, s")->check(CLI::PositiveNumber);
+  series->add_option("--batches", series_batches, "batch means for the standard errors")->check(CLI::Range(2, 1000));
+  series->add_flag("--json", series_json, "print JSON");
   auger::dem_cli::MeshCommand mesh(app);
   auger::dem_cli::CalibrateCommand calibrate(app);
 
@@ -155,6 +180,42 @@ int main(int argc, char** argv) {
         if (results.size() >= 2)
           std::printf("speed-up %d -> %d threads: %.2fx\n", results[0].threads, results[1].threads,
                       results[1].particle_steps_per_s / results[0].particle_steps_per_s);
+      }
+    } else if (*export_liggghts) {
+      auger::dem::ScenarioOverrides o;
+      o.warmup_s = export_warmup;
+      o.measure_s = export_measure;
+      if (export_rpm >= 0) o.speed_rpm = export_rpm;
+      const auto ex = auger::dem::export_scenario_liggghts(export_path, o, export_dir, std::cerr);
+      const nlohmann::json j = {{"scenario", export_path}, {"kind", ex.kind},
+                                {"start_s", ex.start_s}, {"run_s", ex.run_s},
+                                {"warmup_s", ex.warmup_s}, {"n_rpm", ex.speed_rpm},
+                                {"dt_s", ex.dt_s}, {"steps", ex.deck.steps},
+                                {"particles", ex.particles}, {"section_length_m", ex.section_length_m},
+                                {"differences", ex.deck.differences}, {"engine_version", AUGER_VERSION}};
+      const std::string info = export_dir + "/case.json";
+      std::ofstream f(info);
+      if (!(f << j.dump(2) << "\n")) throw std::runtime_error(info + ": cannot write");
+      for (const auto& file : ex.deck.files) std::printf("wrote %s\n", file.c_str());
+      std::printf("wrote %s\n", info.c_str());
+      for (const auto& d : ex.deck.differences) std::printf("differs: %s\n", d.c_str());
+      std::printf("%zu particles, %llu steps of %.6g s from t = %.6g s; run it: (cd %s && liggghts -in in.auger)\n",
+                  ex.particles, static_cast<unsigned long long>(ex.deck.steps), ex.dt_s, ex.start_s, export_dir.c_str());
+    } else if (*series) {
+      const auto st = auger::dem::analyse_series_csv(series_path, series_from, series_block, series_batches);
+      if (series_json) {
+        nlohmann::json cols = nlohmann::json::object();
+        for (const auto& c : st.columns)
+          cols[c.name] = {{"mean", c.stats.mean}, {"se", c.stats.stderr_}, {"sd", c.stats.stddev}, {"drift_z", c.drift_z}};
+        std::cout << nlohmann::json{{"file", series_path}, {"from_s", st.from_s}, {"to_s", st.to_s},
+                                    {"rows", st.rows}, {"blocks", st.blocks}, {"columns", cols}}.dump(2)
+                  << "\n";
+      } else {
+        std::printf("%s: %zu rows in %zu blocks, t = %.4f .. %.4f s\n", series_path.c_str(), st.rows, st.blocks, st.from_s,
+                    st.to_s);
+        for (const auto& c : st.columns)
+          std::printf("  %-22s %14.6g +- %-12.4g (sd %.4g, drift %+.1f se)\n", c.name.c_str(), c.stats.mean,
+                      c.stats.stderr_, c.stats.stddev, c.drift_z);
       }
     } else if (*sweep) {
       return run_sweep_command(sweep_path, sweep_out, sweep_shard, sweep_mpi, argc, argv);

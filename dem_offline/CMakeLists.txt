@@ -34,6 +34,8 @@ add_library(auger_dem
   src/conveyor_case.cpp
   src/screw_geometry.cpp
   src/mesh_properties.cpp
+  src/liggghts_export.cpp
+  src/series_file.cpp
 )
 add_library(auger::dem ALIAS auger_dem)
 target_include_directories(auger_dem PUBLIC

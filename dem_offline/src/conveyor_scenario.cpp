@@ -200,23 +200,31 @@ PourReport pour_in_layers(System& sys, const Region& region, double mass_kg, con
   return rep;
 }
 
-ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostream& progress) {
+ConveyorSystem prepare_periodic_section(const PeriodicSectionSpec& spec, PourReport& pour, std::ostream& progress) {
   ConveyorSystem cs = make_periodic_section(spec);
+  const ConveyorGeometry& g = spec.geometry;
+  const double L = cs.section_length_m, R = g.trough_radius_m();
+  const double top = g.trough == ConveyorGeometry::Trough::kTube ? R : g.side_height();
+  warn_wedge(g, spec.material.sizes, progress);
+  progress << "periodic section: free volume " << cs.free_volume_m3 << " m3, pouring " << cs.target_mass_kg << " kg\n";
+  pour = pour_in_layers(*cs.system, Region::box({0, -R, -R}, {L, R, top}), cs.target_mass_kg, spec.material.sizes, 0,
+                        spec.pour, pour_reject(g, -1.0, L + 1.0), progress);
+  if (!pour.complete)
+    progress << "periodic section: only " << pour.mass_kg << " of " << cs.target_mass_kg << " kg went in\n";
+  cs.system->set_mesh_omega(cs.screw_wall, cs.omega_rad_s);
+  return cs;
+}
+
+ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostream& progress) {
+  ConveyorResult res;
+  ConveyorSystem cs = prepare_periodic_section(spec, res.pour, progress);
   System& sys = *cs.system;
   const ConveyorGeometry& g = spec.geometry;
   const double L = cs.section_length_m, R = g.trough_radius_m();
   const double top = g.trough == ConveyorGeometry::Trough::kTube ? R : g.side_height();
-  ConveyorResult res;
   res.free_volume_m3 = cs.free_volume_m3;
   res.target_mass_kg = cs.target_mass_kg;
   res.section_length_m = L;
-  warn_wedge(g, spec.material.sizes, progress);
-  progress << "periodic section: free volume " << cs.free_volume_m3 << " m3, pouring " << cs.target_mass_kg << " kg\n";
-  res.pour = pour_in_layers(sys, Region::box({0, -R, -R}, {L, R, top}), cs.target_mass_kg, spec.material.sizes, 0,
-                            spec.pour, pour_reject(g, -1.0, L + 1.0), progress);
-  if (!res.pour.complete)
-    progress << "periodic section: only " << res.pour.mass_kg << " of " << cs.target_mass_kg << " kg went in\n";
-  sys.set_mesh_omega(cs.screw_wall, cs.omega_rad_s);
   // A U-trough is open on top: a sphere the screw throws over a side wall falls past the bottom
   // and is taken out (a stray would otherwise fall for ever and coarsen the contact grid).
   std::optional<std::size_t> spill;

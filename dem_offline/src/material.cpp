@@ -35,13 +35,16 @@ MaterialIndex MaterialTable::add(const Material& m) {
 void MaterialTable::grow() {
   const std::size_t n = materials_.size();
   std::vector<PairCoefficients> p(n * n);
+  std::vector<PairProperties> q(n * n);
   std::vector<char> s(n * n, 0);
   for (std::size_t a = 0; a + 1 < n; ++a)
     for (std::size_t b = 0; b + 1 < n; ++b) {
       p[a * n + b] = pairs_[a * (n - 1) + b];
+      q[a * n + b] = properties_[a * (n - 1) + b];
       s[a * n + b] = set_[a * (n - 1) + b];
     }
   pairs_ = std::move(p);
+  properties_ = std::move(q);
   set_ = std::move(s);
 }
 
@@ -57,6 +60,7 @@ void MaterialTable::set_pair(MaterialIndex a, MaterialIndex b, const PairPropert
   contact::configure_laws(p, c);
   pairs_[a * n + b] = c;
   pairs_[b * n + a] = c;
+  properties_[a * n + b] = properties_[b * n + a] = p;
   set_[a * n + b] = set_[b * n + a] = 1;
 }
 
@@ -75,6 +79,11 @@ const PairCoefficients& MaterialTable::pair(MaterialIndex a, MaterialIndex b) co
   if (!has_pair(a, b))
     throw std::logic_error("material pair (" + std::to_string(a) + ", " + std::to_string(b) + ") was never set");
   return pairs_[a * materials_.size() + b];
+}
+
+const PairProperties& MaterialTable::properties(MaterialIndex a, MaterialIndex b) const {
+  pair(a, b);  // the same check
+  return properties_[a * materials_.size() + b];
 }
 
 }  // namespace auger::dem

@@ -50,9 +50,11 @@ Ref160System make_ref160(const Ref160Options& o) {
   MaterialTable mt;
   const MaterialIndex cement = mt.add({"cement", 1675.0, 1.0e7, 0.25});
   const MaterialIndex steel = mt.add({"wall", 7800.0, 1.0e7, 0.25});
-  mt.set_pair(cement, cement, {0.5, 0.25, 0.1});
-  mt.set_pair(cement, steel, {0.5, 0.52, 0.01});
-  mt.set_pair(steel, steel, {0.5, 0.52, 0.01});
+  PairProperties pp{0.5, 0.25, 0.1}, pw{0.5, 0.52, 0.01};
+  pp.rolling_model = pw.rolling_model = o.rolling_model;
+  mt.set_pair(cement, cement, pp);
+  mt.set_pair(cement, steel, pw);
+  mt.set_pair(steel, steel, pw);
   SystemConfig cfg;
   cfg.gravity_m_s2 = {0, 0, -9.81};
   cfg.dt_s = o.dt_s;

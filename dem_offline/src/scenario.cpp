@@ -139,9 +139,10 @@ Scenario load_scenario(const std::string& path) {
   sc.source = path;
   check_keys(root, path, "top level", {"case", "run", "output", "measure"});
   if (const toml::table* c = root["case"].as_table()) {
-    check_keys(*c, path, "case", {"kind", "case_dir"});
+    check_keys(*c, path, "case", {"kind", "case_dir", "rolling_model"});
     read_key(*c, path, "case", "kind", sc.kind);
     read_key(*c, path, "case", "case_dir", sc.case_dir);
+    read_key(*c, path, "case", "rolling_model", sc.rolling_model);
     if (sc.kind != "ref160")
       throw std::runtime_error(where(path, *c->get("kind")) + ": [case] kind '" + sc.kind + "' is not known (ref160)");
   }
@@ -179,12 +180,18 @@ Scenario load_scenario(const std::string& path) {
   return sc;
 }
 
-RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
+Ref160Options ref160_options(const Scenario& sc) {
   Ref160Options o;
   o.case_dir = sc.case_dir.empty() ? find_ref160_dir() : sc.case_dir;
   o.omega_rad_s = -rpm_to_rad_s(sc.speed_rpm);  // REF-160 conveys toward +x turning about -x
   if (sc.dt_s > 0.0) o.dt_s = sc.dt_s;
   o.threads = sc.threads;
+  o.rolling_model = sc.rolling_model;
+  return o;
+}
+
+RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
+  const Ref160Options o = ref160_options(sc);
   Ref160System c = make_ref160(o);
   System& sys = *c.system;
   const double L = Ref160::kPeriod_m;

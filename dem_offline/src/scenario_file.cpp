@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "auger/dem/conveyor_scenario.hpp"
+#include "auger/dem/scenario.hpp"
 #include "auger/units.hpp"
 #include "conveyor_toml.hpp"
 #include "toml_keys.hpp"
@@ -116,6 +117,56 @@ std::vector<std::string> run_scenario_file(const std::string& path, const Scenar
                              "' is not known (ref160, general, periodic_section, hopper_conveyor)");
   }
   return out;
+}
+
+ExportedCase export_scenario_liggghts(const std::string& path, const ScenarioOverrides& o, const std::string& dir,
+                                      std::ostream& progress) {
+  const toml::table root = tomlkeys::parse_file(path);
+  ExportedCase ex;
+  ex.kind = tomlkeys::case_kind(root, path);
+  LiggghtsDeckOptions d;
+  d.dir = dir;
+  d.title = ex.kind + " case of " + path;
+  std::unique_ptr<System> sys;
+  if (ex.kind == "ref160") {
+    Scenario sc = load_scenario(path);
+    if (o.speed_rpm > -1e299) sc.speed_rpm = o.speed_rpm;
+    if (o.warmup_s >= 0) sc.warmup_s = o.warmup_s;
+    if (o.measure_s > 0) sc.measure_s = o.measure_s;
+    Ref160System c = make_ref160(ref160_options(sc));
+    sys = std::move(c.system);
+    d.screw_wall = c.screw_wall;
+    d.flow_length_m = Ref160::kPeriod_m;
+    d.sample_every_steps = sc.sample_every_steps;
+    ex.speed_rpm = sc.speed_rpm;
+    ex.warmup_s = sc.warmup_s;
+    ex.run_s = sc.warmup_s + sc.measure_s;
+  } else if (ex.kind == "periodic_section") {
+    PeriodicSectionSpec s = periodic_section_from_file(root, path);
+    apply(o, s);
+    PourReport pour;
+    ConveyorSystem cs = prepare_periodic_section(s, pour, progress);
+    sys = std::move(cs.system);
+    d.screw_wall = cs.screw_wall;
+    d.flow_length_m = cs.section_length_m;
+    d.sample_every_steps = s.sample_every_steps;
+    ex.speed_rpm = s.speed_rpm;
+    ex.warmup_s = s.steady.min_warmup_s;
+    ex.run_s = s.steady.max_s;
+  } else if (ex.kind == "hopper_conveyor") {
+    throw std::invalid_argument(path + ": export liggghts: a hopper conveyor's closed loop (an outlet whose mass an inlet "
+                                       "inserts again) cannot be said in LIGGGHTS 3.8; not exported");
+  } else {
+    throw std::invalid_argument(path + ": export liggghts: kind '" + ex.kind +
+                                "' is not exported (ref160, periodic_section)");
+  }
+  d.run_s = ex.run_s;
+  ex.start_s = sys->time_s();
+  ex.deck = write_liggghts_deck(*sys, d);
+  ex.dt_s = sys->dt_s();
+  ex.section_length_m = d.flow_length_m;
+  ex.particles = sys->particles().size();
+  return ex;
 }
 
 }  // namespace auger::dem

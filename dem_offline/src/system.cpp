@@ -239,6 +239,21 @@ double System::mesh_angle_rad(std::size_t wall) const {
   return impl_->meshes[w.index]->angle;
 }
 
+System::WallView System::wall_view(std::size_t wall) const {
+  const WallDef& w = impl_->walls.at(wall);
+  WallView v;
+  v.enabled = w.enabled;
+  switch (w.kind) {
+    case WallKind::kPlane: v.plane = &impl_->planes[w.index]; break;
+    case WallKind::kCylinder:
+      v.cylinder = &impl_->cylinders[w.index];
+      v.cylinder_start_m = impl_->cylinder_start[w.index];
+      break;
+    case WallKind::kMesh: v.mesh = &impl_->meshes[w.index]->def; break;
+  }
+  return v;
+}
+
 int System::threads() const { return impl_->nthreads; }
 
 double System::rayleigh_time_s() const {

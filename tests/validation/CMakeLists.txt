@@ -33,3 +33,9 @@ if(TARGET auger-dem)
 endif()
 # The shipped DEM tables against the trends of the paper's Figs. 12-13.
 auger_add_test(shipped_tables SOURCES test_shipped_tables.cpp LIBS auger::estimator LABELS "validation")
+# auger-dem against LIGGGHTS 3.8 on a small turning screw (seconds); skipped without LIGGGHTS.
+if(TARGET auger-dem)
+  add_test(NAME dem_crosscheck_small
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck_small.sh $<TARGET_FILE:auger-dem> ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_small)
+  set_tests_properties(dem_crosscheck_small PROPERTIES LABELS "validation;crosscheck" SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

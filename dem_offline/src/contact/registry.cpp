@@ -23,6 +23,11 @@ void configure_cdt(const PairProperties& p, PairCoefficients& c) {
   c.rolling_friction = p.rolling_friction;
 }
 
+void configure_cdt_elastic(const PairProperties& p, PairCoefficients& c) {
+  configure_cdt(p, c);
+  c.rolling_model = RollingModel::kCdtElastic;
+}
+
 void configure_epsd(const PairProperties& p, PairCoefficients& c) {
   check_nonnegative("rolling_friction", p.rolling_friction);
   check_nonnegative("rolling_damping", p.rolling_damping);
@@ -49,6 +54,8 @@ const std::vector<LawEntry>& laws() {
        "Hertz normal, Mindlin no-slip tangential spring with Coulomb cap, dashpots from restitution"},
       {LawSlot::kRolling, "cdt", configure_cdt, "rolling_friction", 0,
        "constant directional torque mu_r R* F_n (Ai et al. 2011 model A)"},
+      {LawSlot::kRolling, "cdt_elastic", configure_cdt_elastic, "rolling_friction", 0,
+       "CDT on the elastic normal force, twist left free (LIGGGHTS 3.8 rolling_friction cdt)"},
       {LawSlot::kRolling, "epsd", configure_epsd, "rolling_friction, rolling_damping", 3,
        "elastic-plastic spring-dashpot, k_r = 2.25 k_n mu_r^2 R*^2 (Ai et al. 2011 model C)"},
       {LawSlot::kCohesion, "none", configure_no_cohesion, "", 0, "no cohesion"},

@@ -141,6 +141,11 @@ struct ConveyorResult {
   std::vector<std::string> files;
 };
 
+/// Builds the section and pours the material in with the screw at rest, then sets the screw
+/// speed for the run (not yet stepped): where run_periodic_section starts turning, and what
+/// `auger-dem export liggghts` writes.
+ConveyorSystem prepare_periodic_section(const PeriodicSectionSpec& spec, PourReport& pour, std::ostream& progress);
+
 /// Builds, pours, turns the screw and runs to steady state (run_section_to_steady_state),
 /// writing the outputs. Throws on a case it cannot build.
 ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostream& progress);

@@ -66,10 +66,14 @@ class MaterialTable {
   /// The derived coefficients of a pair; throws std::logic_error when the pair was never set.
   const PairCoefficients& pair(MaterialIndex a, MaterialIndex b) const;
   bool has_pair(MaterialIndex a, MaterialIndex b) const;
+  /// What was set for the pair (for writers of other codes' input); throws std::logic_error
+  /// when the pair was never set.
+  const PairProperties& properties(MaterialIndex a, MaterialIndex b) const;
 
  private:
   std::vector<Material> materials_;
   std::vector<PairCoefficients> pairs_;  // size() x size(), symmetric
+  std::vector<PairProperties> properties_;  // as pairs_
   std::vector<char> set_;
   void grow();
 };

@@ -33,6 +33,7 @@ struct Ref160Options {
   bool track_energy = false;
   double keep_below_z_m = std::numeric_limits<double>::infinity();  ///< keep only particles below
   double skin_m = 0.0;                        ///< 0: the engine default
+  std::string rolling_model = "cdt";          ///< rolling law of both pairs (contact/registry.hpp)
 };
 
 /// A built case: the system and the index of the screw and tube walls.

@@ -6,12 +6,14 @@
 #include <vector>
 
 #include "auger/dem/measure.hpp"
+#include "auger/dem/ref160.hpp"
 
 namespace auger::dem {
 
 /// A REF-160 scenario as read from TOML (the other kinds: scenario_file.hpp).
 ///
-///   [case]   kind = "ref160"; case_dir = "..." (optional: found as find_ref160_dir does)
+///   [case]   kind = "ref160"; case_dir = "..." (optional: found as find_ref160_dir does);
+///            rolling_model = "cdt" (or another rolling law of contact/registry.hpp)
 ///   [run]    speed_rpm = 50; warmup_s = 1.0; measure_s = 2.4; dt_s = 2.66e-5 (optional);
 ///            threads = 0; batches = 8; sample_every_steps = 10
 ///   [output] csv = "ref160.csv"; progress_every_s = 5.0 (wall clock);
@@ -23,6 +25,7 @@ struct Scenario {
   std::string source;  ///< the file it came from, for messages
   std::string kind = "ref160";
   std::string case_dir;
+  std::string rolling_model = "cdt";
   double speed_rpm = 50.0;
   double warmup_s = 1.0;
   double measure_s = 2.4;
@@ -45,6 +48,9 @@ struct Scenario {
 /// Parses a scenario file. Throws std::runtime_error naming the file, line and key on bad
 /// input (unknown keys are errors too).
 Scenario load_scenario(const std::string& path);
+
+/// The REF-160 build options a scenario asks for (case folder found when not given).
+Ref160Options ref160_options(const Scenario& sc);
 
 /// What a run measured over its measurement window.
 struct RunSummary {

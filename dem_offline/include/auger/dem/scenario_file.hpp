@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "auger/dem/liggghts_export.hpp"
 #include "auger/dem/scenario_general.hpp"
 
 namespace auger::dem {
@@ -18,5 +19,26 @@ std::string scenario_file_kind(const std::string& path);
 /// min_measure_s = measure, max_s = their sum; csv sets the output prefix), printing progress
 /// to `progress`. Returns the summary, one line per figure. Throws on bad input.
 std::vector<std::string> run_scenario_file(const std::string& path, const ScenarioOverrides& o, std::ostream& progress);
+
+/// A case written for LIGGGHTS, and what both codes need to run and compare it.
+struct ExportedCase {
+  std::string kind;
+  LiggghtsDeck deck;
+  double start_s = 0.0;      ///< simulated time when the screw starts turning (after a pour), s
+  double run_s = 0.0;        ///< simulated time the deck runs from there, s
+  double warmup_s = 0.0;     ///< of run_s, the warm-up before measuring, s
+  double speed_rpm = 0.0;
+  double dt_s = 0.0;
+  double section_length_m = 0.0;
+  std::size_t particles = 0;
+};
+
+/// `auger-dem export liggghts FILE -o DIR`: builds the scenario as its runner does, up to the
+/// moment the screw starts turning (ref160: the shared start state; periodic_section: after
+/// the pour, the same seed giving the same state), and writes it with write_liggghts_deck.
+/// The deck runs the scenario's warm-up plus measurement (or the overrides' warmup_s and
+/// measure_s). hopper_conveyor (inlet and outlet) and general are refused by name.
+ExportedCase export_scenario_liggghts(const std::string& path, const ScenarioOverrides& o, const std::string& dir,
+                                      std::ostream& progress);
 
 }  // namespace auger::dem

@@ -143,6 +143,16 @@ class System {
   /// The current turn of a rotating mesh, rad.
   double mesh_angle_rad(std::size_t wall) const;
   const RotatingMesh& mesh(std::size_t wall) const;
+  /// A wall as it was added, for writers of other codes' input: exactly one of the pointers
+  /// is set. cylinder_start_m: see set_cylinder_start (-infinity when never set).
+  struct WallView {
+    const PlaneWall* plane = nullptr;
+    const CylinderWall* cylinder = nullptr;
+    const RotatingMesh* mesh = nullptr;
+    double cylinder_start_m = 0.0;
+    bool enabled = true;
+  };
+  WallView wall_view(std::size_t wall) const;
 
   double kinetic_energy_J() const;
   /// Mass-weighted root-mean-square particle speed, m/s (0 without particles): how far from rest.

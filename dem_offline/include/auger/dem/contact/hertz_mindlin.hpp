@@ -73,12 +73,14 @@ inline ContactResult hertz_mindlin_sliding(const ContactState& s, const PairCoef
   return r;
 }
 
-/// Hertz-Mindlin with the CDT rolling torque of c.rolling_friction: the default law of the
-/// engine. Updates `shear` as hertz_mindlin_sliding(). O(1).
+/// Hertz-Mindlin with the CDT rolling torque of c.rolling_friction (CDT or its LIGGGHTS form,
+/// c.rolling_model): the default law of the engine. Updates `shear` as hertz_mindlin_sliding(). O(1).
 inline ContactResult hertz_mindlin(const ContactState& s, const PairCoefficients& c, Vec3& shear) {
   ContactResult r = hertz_mindlin_sliding(s, c, shear);
   if (c.rolling_friction > 0.0) {
-    const RollingResult rr = CdtRolling{c.rolling_friction}.evaluate(s, r.fn);
+    const RollingResult rr = c.rolling_model == RollingModel::kCdtElastic
+                                 ? CdtElasticRolling{c.rolling_friction}.evaluate(s, r.kn * s.overlap)
+                                 : CdtRolling{c.rolling_friction}.evaluate(s, r.fn);
     r.rolling_torque = rr.torque;
     r.dissipated_J += rr.dissipated_J;
   }

@@ -45,7 +45,7 @@ const LawEntry& find_law(LawSlot slot, const std::string& name);
 /// non-zero property that none of the chosen laws reads.
 void configure_laws(const PairProperties& p, PairCoefficients& c);
 
-/// The chosen laws of a pair composed: Hertz-Mindlin, then the rolling law (CDT or EPSD), then
+/// The chosen laws of a pair composed: Hertz-Mindlin, then the rolling law (CDT, its LIGGGHTS form, or EPSD), then
 /// cohesion. The flags say whether the system has any EPSD or cohesive pair at all, so that the
 /// contact loop is compiled once per combination and dispatched once per system;
 /// evaluate<false, false> is exactly hertz_mindlin(). Updates `shear` and (EPSD) `roll`. O(1).
@@ -60,6 +60,8 @@ inline ContactResult evaluate(const ContactState& s, const PairCoefficients& c, 
     RollingResult rr;
     if (kEpsd && c.rolling_model == RollingModel::kEpsd)
       rr = c.epsd.evaluate(s, r.fn, r.kn, roll);
+    else if (c.rolling_friction > 0.0 && c.rolling_model == RollingModel::kCdtElastic)
+      rr = CdtElasticRolling{c.rolling_friction}.evaluate(s, r.kn * s.overlap);
     else if (c.rolling_friction > 0.0)
       rr = CdtRolling{c.rolling_friction}.evaluate(s, r.fn);
     r.rolling_torque = rr.torque;

@@ -8,7 +8,7 @@
 
 namespace auger::dem::contact {
 
-enum class RollingModel : std::uint8_t { kCdt = 0, kEpsd = 1 };
+enum class RollingModel : std::uint8_t { kCdt = 0, kEpsd = 1, kCdtElastic = 2 };
 
 /// The torque a rolling law gives the particle (the other body gets minus it).
 struct RollingResult {
@@ -30,6 +30,29 @@ struct CdtRolling {
       const double mr = mu_r * s.R_star * (fn > 0.0 ? fn : 0.0);
       r.torque = s.w_rel * (-mr / w);
       r.dissipated_J = mr * w * s.dt;
+    }
+    return r;
+  }
+};
+
+/// Constant directional torque as LIGGGHTS 3.8 `rolling_friction cdt` computes it (its
+/// rolling_model_cdt.h, torsionTorque off): the elastic normal force only, and the torque's
+/// component along the normal taken out, so twisting meets no resistance and a contact that
+/// both rolls and twists gets less than the full mu_r R* F_n:
+///   M_r = -mu_r R* F_n,el (w_rel - (w_rel . n) n) / |w_rel|,  F_n,el = 4/3 E* sqrt(R*) d^{3/2}
+/// The engine passes the relative spin for walls too (LIGGGHTS takes the particle's own spin
+/// against a wall, moving or not). No history. O(1).
+struct CdtElasticRolling {
+  double mu_r = 0.0;  ///< rolling resistance coefficient, >= 0
+
+  RollingResult evaluate(const ContactState& s, double fn_elastic) const {
+    RollingResult r;
+    const double w = norm(s.w_rel);
+    if (w > 1e-12) {
+      const double mr = mu_r * s.R_star * (fn_elastic > 0.0 ? fn_elastic : 0.0);
+      const Vec3 w_roll = s.w_rel - dot(s.w_rel, s.n) * s.n;
+      r.torque = w_roll * (-mr / w);
+      r.dissipated_J = mr * norm2(w_roll) / w * s.dt;
     }
     return r;
   }

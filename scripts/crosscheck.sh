@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# Runs cross-code cases in auger-dem and in LIGGGHTS 3.8 from one start state and prints them
+# side by side with ratios (docs/study/crosscheck.md). A case is a scenario in
+# dem_offline/scenarios/crosscheck/CASE.toml; `auger-dem export liggghts` writes the same case
+# as a LIGGGHTS deck, both codes run it for the same simulated time, and `auger-dem series`
+# reads both time series through one rule (window from the end of the warm-up, block means,
+# batch-mean standard errors, a drift test of the window's halves).
+# A finished run is kept (DIR/CASE/{auger,liggghts}/done) and not run again: a stopped
+# cross-check resumes with the runs it has not finished. Hours of CPU time for the REF-160
+# cases: run by hand, not in CI (CI runs tests/validation/crosscheck_small.sh).
+# AUGER_DEM and LIGGGHTS name the binaries (default: build/apps/auger-dem, liggghts).
+# Usage: scripts/crosscheck.sh [--work DIR] [--results FILE] [--block-s S] [--batches N]
+#                              [--codes auger,liggghts] CASE...
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+dem=${AUGER_DEM:-$root/build/apps/auger-dem}
+work=$root/build/crosscheck
+results=""
+block_s=0.1
+batches=8
+codes=auger,liggghts
+while [ $# -gt 0 ]; do
+  case $1 in
+    --work) work=$2; shift 2 ;;
+    --results) results=$2; shift 2 ;;
+    --block-s) block_s=$2; shift 2 ;;
+    --batches) batches=$2; shift 2 ;;
+    --codes) codes=$2; shift 2 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -*) echo "crosscheck: unknown option $1" >&2; exit 2 ;;
+    *) break ;;
+  esac
+done
+[ $# -ge 1 ] || { echo "crosscheck: name at least one case (dem_offline/scenarios/crosscheck/*.toml)" >&2; exit 2; }
+[ -x "$dem" ] || { echo "crosscheck: build first (cmake -S . -B build && cmake --build build)" >&2; exit 1; }
+liggghts=${LIGGGHTS:-liggghts}
+command -v jq >/dev/null || { echo "crosscheck: jq is needed (scripts/install-deps.sh)" >&2; exit 1; }
+if [[ $codes == *liggghts* ]] && ! command -v "$liggghts" >/dev/null; then
+  echo "crosscheck: '$liggghts' not found (Debian package liggghts; scripts/install-deps.sh)" >&2; exit 1
+fi
+
+# Particle-steps per second of a finished run.
+liggghts_speed() {  # "Loop time of T on P procs for S steps with N atoms"
+  awk '/^Loop time of/ { t = $4; s = $9; n = $12 } END { if (t > 0) printf "%.0f", s * n / t; else print 0 }' "$1"
+}
+auger_speed() {  # "... M particle-steps/s" (ref160) or particles, steps and wall (conveyor kinds)
+  awk '/M particle-steps\/s$/ { for (i = 1; i <= NF; ++i) if ($i == "M") v = $(i - 1) * 1e6 }
+       /^particles .* steps .* wall/ { gsub(",", ""); p = $2; s = $4; w = $6 }
+       END { if (v > 0) printf "%.0f", v; else if (w > 0) printf "%.0f", p * s / w; else print 0 }' "$1"
+}
+
+entries=()
+for name in "$@"; do
+  scen=$root/dem_offline/scenarios/crosscheck/$name.toml
+  [ -f "$scen" ] || { echo "crosscheck: no case $scen" >&2; exit 2; }
+  dir=$work/$name
+  mkdir -p "$dir/auger"
+  # The export is cheap (a pour at most) and fixes the start time both series are read from.
+  if [ ! -f "$dir/liggghts/case.json" ]; then
+    "$dem" export liggghts "$scen" -o "$dir/liggghts" >"$dir/export.txt" 2>"$dir/export.log"
+  fi
+  info=$dir/liggghts/case.json
+  from=$(jq -r '.start_s + .warmup_s' "$info")
+  rpm=$(jq -r .n_rpm "$info")
+  length=$(jq -r .section_length_m "$info")
+  if [[ $codes == *liggghts* ]] && [ ! -f "$dir/liggghts/done" ]; then
+    echo "== $name: LIGGGHTS ($(jq -r .particles "$info") particles, $(jq -r .steps "$info") steps; log $dir/liggghts/log.liggghts)"
+    (cd "$dir/liggghts" && OMP_NUM_THREADS=1 "$liggghts" -in in.auger -log log.liggghts >screen.txt 2>&1) ||
+      { echo "crosscheck: LIGGGHTS failed on $name: $(tail -n 3 "$dir/liggghts/screen.txt")" >&2; exit 1; }
+    touch "$dir/liggghts/done"
+  fi
+  if [[ $codes == *auger* ]] && [ ! -f "$dir/auger/done" ]; then
+    echo "== $name: auger-dem (log $dir/auger/progress.log)"
+    # One thread, as LIGGGHTS runs on one rank.
+    OMP_WAIT_POLICY=passive "$dem" run "$scen" --threads 1 --csv "$dir/auger/series.csv" \
+      >"$dir/auger/summary.txt" 2>"$dir/auger/progress.log" ||
+      { echo "crosscheck: auger-dem failed on $name: $(tail -n 3 "$dir/auger/progress.log")" >&2; exit 1; }
+    touch "$dir/auger/done"
+  fi
+  printf '\n%s at %s rpm, window from t = %s s (simulated)\n' "$name" "$rpm" "$from"
+  printf '%-10s %22s %24s %12s %32s %14s\n' code "Q t/h" "torque N m" "P kW (4 m)" "force on screw N (x y z)" "M p-steps/s"
+  declare -A q qse tq tqse
+  for code in auger liggghts; do
+    [ -f "$dir/$code/done" ] || continue
+    "$dem" series "$dir/$code/series.csv" --from-s "$from" --block-s "$block_s" --batches "$batches" --json \
+      >"$dir/$code/stats.json"
+    s=$dir/$code/stats.json
+    if [ "$code" = auger ]; then speed=$(auger_speed "$dir/auger/progress.log" | tail -n 1)
+      [ "$speed" != 0 ] || speed=$(auger_speed "$dir/auger/summary.txt")
+    else speed=$(liggghts_speed "$dir/liggghts/log.liggghts"); fi
+    q[$code]=$(jq -r '.columns.Q_kg_s.mean * 3.6' "$s"); qse[$code]=$(jq -r '.columns.Q_kg_s.se * 3.6' "$s")
+    tq[$code]=$(jq -r '.columns.torque_N_m.mean' "$s"); tqse[$code]=$(jq -r '.columns.torque_N_m.se' "$s")
+    p=$(jq -r --argjson n "$rpm" --argjson L "$length" \
+      '(.columns.torque_N_m.mean | fabs) * $n * 0.10471975511965977 * 4.0 / $L / 1000' "$s")
+    force=$(jq -r '[.columns.Fx_N.mean, .columns.Fy_N.mean, .columns.Fz_N.mean] |
+                   map(if . == null then "-" else (. * 10 | round / 10 | tostring) end) | join(" ")' "$s")
+    printf '%-10s %12.4f +- %-7.4f %13.4f +- %-8.4f %12.4f %32s %14.3f\n' "$code" "${q[$code]}" "${qse[$code]}" \
+      "${tq[$code]}" "${tqse[$code]}" "$p" "$force" "$(echo "$speed" | awk '{print $1 / 1e6}')"
+    entries+=("$(jq -c --arg case "$name" --arg code "$code" --argjson n "$rpm" --argjson p "$p" --argjson speed "$speed" \
+      '{case: $case, code: $code, n_rpm: $n, Q_tph: (.columns.Q_kg_s.mean * 3.6), Q_se_tph: (.columns.Q_kg_s.se * 3.6),
+        torque_Nm: .columns.torque_N_m.mean, torque_se_Nm: .columns.torque_N_m.se, P_kW_4m: $p,
+        particle_steps_per_s: $speed, window_s: [.from_s, .to_s], drift_z_torque: .columns.torque_N_m.drift_z}' "$s")")
+  done
+  if [ -n "${q[auger]:-}" ] && [ -n "${q[liggghts]:-}" ]; then
+    awk -v qa="${q[auger]}" -v ql="${q[liggghts]}" -v ta="${tq[auger]}" -v tl="${tq[liggghts]}" \
+      'BEGIN { printf "%-10s %22.3f %24.3f\n", "ratio L/a", ql / qa, tl / ta }'
+  fi
+  unset q qse tq tqse
+done
+if [ -n "$results" ] && [ ${#entries[@]} -gt 0 ]; then
+  # Replace the entries of the same case and code; keep the others.
+  mkdir -p "$(dirname "$results")"
+  [ -f "$results" ] || echo '[]' >"$results"
+  printf '%s\n' "${entries[@]}" | jq -s --slurpfile old "$results" \
+    '. as $new | ($old[0] | map(select(. as $o | $new | all(.case != $o.case or .code != $o.code or .n_rpm != $o.n_rpm)))) + $new' \
+    >"$results.tmp"
+  mv "$results.tmp" "$results"
+  echo "results: $results"
+fi
