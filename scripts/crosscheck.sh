@@ -10,7 +10,7 @@
 # cases: run by hand, not in CI (CI runs tests/validation/crosscheck_small.sh).
 # AUGER_DEM and LIGGGHTS name the binaries (default: build/apps/auger-dem, liggghts).
 # Usage: scripts/crosscheck.sh [--work DIR] [--results FILE] [--block-s S] [--batches N]
-#                              [--codes auger,liggghts] CASE...
+#                              [--codes auger,liggghts] CASE[@RPM]...
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dem=${AUGER_DEM:-$root/build/apps/auger-dem}
@@ -51,13 +51,18 @@ auger_speed() {  # "... M particle-steps/s" (ref160) or particles, steps and wal
 
 entries=()
 for name in "$@"; do
-  scen=$root/dem_offline/scenarios/crosscheck/$name.toml
+  # CASE@RPM runs the case at another speed.
+  case_name=${name%@*}
+  speed=()
+  [ "$case_name" = "$name" ] || speed=(--speed-rpm "${name#*@}")
+  scen=$root/dem_offline/scenarios/crosscheck/$case_name.toml
   [ -f "$scen" ] || { echo "crosscheck: no case $scen" >&2; exit 2; }
   dir=$work/$name
   mkdir -p "$dir/auger"
   # The export is cheap (a pour at most) and fixes the start time both series are read from.
   if [ ! -f "$dir/liggghts/case.json" ]; then
-    "$dem" export liggghts "$scen" -o "$dir/liggghts" >"$dir/export.txt" 2>"$dir/export.log"
+    "$dem" export liggghts "$scen" "${speed[@]}" -o "$dir/liggghts" >"$dir/export.txt" 2>"$dir/export.log" ||
+      { echo "crosscheck: export failed on $name: $(tail -n 2 "$dir/export.log")" >&2; exit 1; }
   fi
   info=$dir/liggghts/case.json
   from=$(jq -r '.start_s + .warmup_s' "$info")
@@ -72,7 +77,7 @@ for name in "$@"; do
   if [[ $codes == *auger* ]] && [ ! -f "$dir/auger/done" ]; then
     echo "== $name: auger-dem (log $dir/auger/progress.log)"
     # One thread, as LIGGGHTS runs on one rank.
-    OMP_WAIT_POLICY=passive "$dem" run "$scen" --threads 1 --csv "$dir/auger/series.csv" \
+    OMP_WAIT_POLICY=passive "$dem" run "$scen" "${speed[@]}" --threads 1 --csv "$dir/auger/series.csv" \
       >"$dir/auger/summary.txt" 2>"$dir/auger/progress.log" ||
       { echo "crosscheck: auger-dem failed on $name: $(tail -n 3 "$dir/auger/progress.log")" >&2; exit 1; }
     touch "$dir/auger/done"
@@ -96,7 +101,7 @@ for name in "$@"; do
                    map(if . == null then "-" else (. * 10 | round / 10 | tostring) end) | join(" ")' "$s")
     printf '%-10s %12.4f +- %-7.4f %13.4f +- %-8.4f %12.4f %32s %14.3f\n' "$code" "${q[$code]}" "${qse[$code]}" \
       "${tq[$code]}" "${tqse[$code]}" "$p" "$force" "$(echo "$speed" | awk '{print $1 / 1e6}')"
-    entries+=("$(jq -c --arg case "$name" --arg code "$code" --argjson n "$rpm" --argjson p "$p" --argjson speed "$speed" \
+    entries+=("$(jq -c --arg case "$case_name" --arg code "$code" --argjson n "$rpm" --argjson p "$p" --argjson speed "$speed" \
       '{case: $case, code: $code, n_rpm: $n, Q_tph: (.columns.Q_kg_s.mean * 3.6), Q_se_tph: (.columns.Q_kg_s.se * 3.6),
         torque_Nm: .columns.torque_N_m.mean, torque_se_Nm: .columns.torque_N_m.se, P_kW_4m: $p,
         particle_steps_per_s: $speed, window_s: [.from_s, .to_s], drift_z_torque: .columns.torque_N_m.drift_z}' "$s")")

@@ -242,7 +242,7 @@ ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostrea
     if (!csv) throw std::runtime_error(out.prefix + ".csv: cannot open for writing");
     csv << "# periodic section D " << g.D_m << " d " << g.d_m << " s " << g.s_m << " m, " << spec.pitches
         << " pitches, speed " << spec.speed_rpm << " rpm, fill asked " << spec.fill << "; block means\n"
-        << "t_s,phase,Q_kg_s,Q_tph,torque_N_m,power_W\n"
+        << "t_s,phase,Q_kg_s,Q_tph,torque_N_m,power_W,Fx_N,Fy_N,Fz_N\n"
         << std::setprecision(8);
   }
   SectionRunOptions ro;
@@ -256,7 +256,8 @@ ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostrea
   ro.on_block = [&](System& s, double t, const std::vector<double>& m, bool settled) {
     if (csv.is_open())
       csv << t << "," << (settled ? "measure" : "warmup") << "," << m[kFlow] << "," << kg_s_to_tph(m[kFlow]) << ","
-          << m[kTorque] << "," << m[kPower] << "\n";
+          << m[kTorque] << "," << m[kPower] << "," << m[kSectionChannels] << "," << m[kSectionChannels + 1] << ","
+          << m[kSectionChannels + 2] << "\n";
     if (settled) {
       fill.sample(s.particles());
       vel.sample(s.particles());

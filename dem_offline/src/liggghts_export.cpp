@@ -239,6 +239,9 @@ LiggghtsDeck write_liggghts_deck(System& sys, const LiggghtsDeckOptions& o) {
     << " \"${t},${Q},${T},${c4},${c5},${c6},${c1},${c2},${c3}\" file series.csv screen no title "
        "\"t_s,Q_kg_s,torque_N_m,Tx_N_m,Ty_N_m,Tz_N_m,Fx_N,Fy_N,Fz_N\"\n"
     << "thermo " << std::max<std::uint64_t>(1, out.steps / 100) << "\nthermo_style custom step atoms ke c_momentum\n"
+    // A sphere thrown out of an open trough leaves the box and is dropped, as auger-dem's
+    // runner takes it out below the trough.
+    << "thermo_modify lost ignore norm no\n"
     << "run " << out.steps << "\n";
   if (!d) throw std::runtime_error(out.deck + ": write failed");
   out.files.insert(out.files.begin(), {out.deck, data});

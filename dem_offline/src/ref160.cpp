@@ -1,5 +1,7 @@
 #include "auger/dem/ref160.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -74,8 +76,20 @@ Ref160System make_ref160(const Ref160Options& o) {
   screw.name = "screw";
   out.screw_wall = sys.add_mesh(std::move(screw));
   out.tube_wall = sys.add_cylinder({{0, 0, 0}, {1, 0, 0}, Ref160::kTubeRadius_m, true, steel, "tube"});
-  for (const Vec3& p : read_xyz(o.case_dir + "/settled_xyz.txt.gz"))
-    if (p.z < o.keep_below_z_m) sys.add_particle(p, {}, Ref160::kParticleRadius_m, cement);
+  if (!(o.keep_fraction > 0.0 && o.keep_fraction <= 1.0))
+    throw std::invalid_argument("REF-160: keep_fraction must be in (0, 1], got " + std::to_string(o.keep_fraction));
+  const std::vector<Vec3> start = read_xyz(o.case_dir + "/settled_xyz.txt.gz");
+  // The lowest keep_fraction of the spheres: below the z of the first one left out.
+  double z_cut = o.keep_below_z_m;
+  if (o.keep_fraction < 1.0) {
+    std::vector<double> z;
+    for (const Vec3& p : start) z.push_back(p.z);
+    const auto keep = static_cast<std::size_t>(std::llround(o.keep_fraction * static_cast<double>(z.size())));
+    std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(keep), z.end());
+    z_cut = std::min(z_cut, z[keep]);
+  }
+  for (const Vec3& p : start)
+    if (p.z < z_cut) sys.add_particle(p, {}, Ref160::kParticleRadius_m, cement);
   return out;
 }
 

@@ -139,10 +139,13 @@ Scenario load_scenario(const std::string& path) {
   sc.source = path;
   check_keys(root, path, "top level", {"case", "run", "output", "measure"});
   if (const toml::table* c = root["case"].as_table()) {
-    check_keys(*c, path, "case", {"kind", "case_dir", "rolling_model"});
+    check_keys(*c, path, "case", {"kind", "case_dir", "rolling_model", "keep_fraction"});
     read_key(*c, path, "case", "kind", sc.kind);
     read_key(*c, path, "case", "case_dir", sc.case_dir);
     read_key(*c, path, "case", "rolling_model", sc.rolling_model);
+    read_key(*c, path, "case", "keep_fraction", sc.keep_fraction);
+    if (!(sc.keep_fraction > 0.0 && sc.keep_fraction <= 1.0))
+      throw std::runtime_error(where(path, *c->get("keep_fraction")) + ": [case] keep_fraction must be in (0, 1]");
     if (sc.kind != "ref160")
       throw std::runtime_error(where(path, *c->get("kind")) + ": [case] kind '" + sc.kind + "' is not known (ref160)");
   }
@@ -187,6 +190,7 @@ Ref160Options ref160_options(const Scenario& sc) {
   if (sc.dt_s > 0.0) o.dt_s = sc.dt_s;
   o.threads = sc.threads;
   o.rolling_model = sc.rolling_model;
+  o.keep_fraction = sc.keep_fraction;
   return o;
 }
 
@@ -231,7 +235,8 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
           << ", particles: " << sys.particles().size() << "\n"
           << "# torque: axial torque of the particles on the screw, rolling-resistance torque included; "
              "values are means over each sample interval\n"
-          << "t_s,phase,Q_kg_s,Q_tph,torque_N_m,torque_rolling_N_m,power_W,kinetic_J,contacts,screw_contacts\n";
+          << "t_s,phase,Q_kg_s,Q_tph,torque_N_m,torque_rolling_N_m,power_W,kinetic_J,contacts,screw_contacts,Fx_N,Fy_N,"
+             "Fz_N\n";
     csv << std::setprecision(8);
     if (!sc.planes_x_m.empty()) {
       s.planes_csv = sibling_csv(sc.csv, "planes");
@@ -300,7 +305,8 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
     if (csv.is_open())
       csv << sys.time_s() << "," << (measuring ? "measure" : "warmup") << "," << qv << "," << kg_s_to_tph(qv) << ","
           << tq << "," << tr << "," << pw << "," << sys.kinetic_energy_J() << "," << sys.contact_count() << ","
-          << sys.wall_load(c.screw_wall).contacts << "\n";
+          << sys.wall_load(c.screw_wall).contacts << "," << sys.wall_load(c.screw_wall).force_N.x << ","
+          << sys.wall_load(c.screw_wall).force_N.y << "," << sys.wall_load(c.screw_wall).force_N.z << "\n";
     if (planes_csv.is_open()) {
       planes_csv << sys.time_s() << "," << (measuring ? "measure" : "warmup") << "," << qv;
       for (double q : plane_q) planes_csv << "," << q;

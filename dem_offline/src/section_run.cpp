@@ -25,19 +25,23 @@ SectionRunResult run_section_to_steady_state(System& sys, const SectionRunOption
   SectionRunResult r;
   while (!det.done()) {
     double q = 0, tq = 0, pw = 0;
+    Vec3 f;
     for (std::uint64_t k = 0; k < steps_per_block; ++k) {
       sys.step();
       const WallLoad& ld = sys.wall_load(o.screw_wall);
       tq += ld.axial_torque_N_m;
       pw += ld.power_W;
+      f += ld.force_N;
       // Q from the axial momentum, sampled: it changes slowly against the timestep.
       if (k % o.sample_every_steps == 0) q += sys.momentum(o.axis) / o.section_length_m;
     }
     r.steps += steps_per_block;
     const double samples = static_cast<double>((steps_per_block + o.sample_every_steps - 1) / o.sample_every_steps);
     const double inv = 1.0 / static_cast<double>(steps_per_block);
-    const std::vector<double> means{q / samples, tq * inv, pw * inv};
+    std::vector<double> means{q / samples, tq * inv, pw * inv};
     det.add_block(sys.time_s(), means);
+    // The force on the screw is reported, not tested for steady state.
+    means.insert(means.end(), {f.x * inv, f.y * inv, f.z * inv});
     if (o.on_block) o.on_block(sys, sys.time_s(), means, det.settled());
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (el >= next_progress || det.done()) {

@@ -34,6 +34,24 @@ TEST_CASE("CDT: constant torque against the rolling direction") {
   CHECK(r.dissipated_J == doctest::Approx(0.1 * 3e-3 * kFn * 5.0 * 1e-5));
 }
 
+TEST_CASE("CDT in LIGGGHTS's form: the elastic normal force, and no resistance to twisting") {
+  // Rolling only: the same torque as CDT on the same force.
+  const RollingResult roll = CdtElasticRolling{0.1}.evaluate(state({0, 5.0, 0}), kFn);
+  CHECK(roll.torque.y == doctest::Approx(-0.1 * 3e-3 * kFn));
+  CHECK(roll.dissipated_J == doctest::Approx(0.1 * 3e-3 * kFn * 5.0 * 1e-5));
+  // Twisting only (spin along the normal): none; CDT resists it.
+  CHECK(norm(CdtElasticRolling{0.1}.evaluate(state({0, 0, 5.0}), kFn).torque) == 0.0);
+  CHECK(norm(CdtRolling{0.1}.evaluate(state({0, 0, 5.0}), kFn).torque) == doctest::Approx(0.1 * 3e-3 * kFn));
+  // Both: the full torque along the spin with its normal part taken out (LIGGGHTS
+  // rolling_model_cdt.h, torsionTorque off): magnitude mu_r R F cos(angle to the plane).
+  const RollingResult both = CdtElasticRolling{0.1}.evaluate(state({0, 3.0, 4.0}), kFn);
+  CHECK(both.torque.y == doctest::Approx(-0.1 * 3e-3 * kFn * 0.6));
+  CHECK(both.torque.z == 0.0);
+  CHECK(both.dissipated_J == doctest::Approx(0.1 * 3e-3 * kFn * 0.6 * 3.0 * 1e-5));
+  // The elastic force is what the caller passes: a pulling (negative) force gives none.
+  CHECK(norm(CdtElasticRolling{0.1}.evaluate(state({0, 5.0, 0}), -kFn).torque) == 0.0);
+}
+
 TEST_CASE("EPSD: below the cap the spring is elastic; above it the contact rolls and keeps a plastic rotation") {
   const EpsdRolling law{0.1, 0.0};
   const double kr = 2.25 * kKn * 0.01 * 9e-6;

@@ -32,6 +32,7 @@ struct Ref160Options {
   int threads = 0;                            ///< 0: OpenMP default
   bool track_energy = false;
   double keep_below_z_m = std::numeric_limits<double>::infinity();  ///< keep only particles below
+  double keep_fraction = 1.0;  ///< keep only this fraction of the spheres, the lowest ones (0, 1]
   double skin_m = 0.0;                        ///< 0: the engine default
   std::string rolling_model = "cdt";          ///< rolling law of both pairs (contact/registry.hpp)
 };

@@ -13,7 +13,8 @@ namespace auger::dem {
 /// A REF-160 scenario as read from TOML (the other kinds: scenario_file.hpp).
 ///
 ///   [case]   kind = "ref160"; case_dir = "..." (optional: found as find_ref160_dir does);
-///            rolling_model = "cdt" (or another rolling law of contact/registry.hpp)
+///            rolling_model = "cdt" (or another rolling law of contact/registry.hpp);
+///            keep_fraction = 1.0 (keep the lowest fraction of the start state's spheres)
 ///   [run]    speed_rpm = 50; warmup_s = 1.0; measure_s = 2.4; dt_s = 2.66e-5 (optional);
 ///            threads = 0; batches = 8; sample_every_steps = 10
 ///   [output] csv = "ref160.csv"; progress_every_s = 5.0 (wall clock);
@@ -26,6 +27,7 @@ struct Scenario {
   std::string kind = "ref160";
   std::string case_dir;
   std::string rolling_model = "cdt";
+  double keep_fraction = 1.0;
   double speed_rpm = 50.0;
   double warmup_s = 1.0;
   double measure_s = 2.4;

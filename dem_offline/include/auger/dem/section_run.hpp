@@ -21,8 +21,9 @@ struct SectionRunOptions {
   std::string label;                    ///< prefix of progress lines
   double progress_every_s = 10.0;       ///< wall-clock seconds between progress lines
   /// Called after each block with the system, the block's end time (s), its channel means
-  /// (SectionChannel order) and whether the detector has found the onset: time series, fill
-  /// profiles and velocity fields are sampled here.
+  /// (SectionChannel order, then the block's mean force of the particles on the screw, x y z
+  /// in N) and whether the detector has found the onset: time series, fill profiles and
+  /// velocity fields are sampled here.
   std::function<void(System&, double t_end_s, const std::vector<double>& means, bool settled)> on_block;
 };
 
