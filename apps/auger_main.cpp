@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
 #ifdef AUGER_HAVE_LOGGER
   auger::cli::register_logger_commands(app);
 #endif
+#ifdef AUGER_HAVE_WEB
+  auger::cli::register_serve_commands(app);
+#endif
 #ifdef AUGER_HAVE_DIAGNOSIS
   auger::cli::register_diagnose_commands(app);
 #endif

@@ -17,6 +17,9 @@
 #include "auger/logger/store.hpp"
 #include "auger/units.hpp"
 #include "commands.hpp"
+#ifdef AUGER_HAVE_WEB
+#include "http_flags.hpp"
+#endif
 
 namespace auger::cli {
 namespace {
@@ -181,9 +184,15 @@ void register_log(CLI::App& app) {
     bool send = false, quiet = false;
     double print_period_s = 5.0;
     StoreFlags store;
+#ifdef AUGER_HAVE_WEB
+    HttpFlags web;
+#endif
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("log", "log a SocketCAN interface live into a logger database");
+#ifdef AUGER_HAVE_WEB
+  o->web.add(cmd, "serve the plant page on ADDRESS:PORT beside the logger (e.g. 127.0.0.1:8080)");
+#endif
   cmd->add_option("--interface,-i", o->interface, "CAN interface, e.g. can0")->required();
   cmd->add_option("--db", o->db, "logger database (SQLite)")->required();
   cmd->add_option("--plant", o->plant, "plant file (TOML) for the live comparison");
@@ -224,7 +233,22 @@ void register_log(CLI::App& app) {
       return open_can_socket(iface);
     }, &pipeline, &store, lo);
     live = &logger;
+#ifdef AUGER_HAVE_WEB
+    // The page shares the logger's io_context; its queries run on a worker thread of its own.
+    std::unique_ptr<web::WebServer> page;
+    if (!o->web.http.empty()) {
+      page = o->web.start(logger.io_context(), o->db, [&logger] {
+        const LiveCounters& c = logger.counters();
+        return "{\"frames\":" + std::to_string(c.frames) + ",\"kernel_drops\":" + std::to_string(c.kernel_drops) +
+               ",\"bad_frames\":" + std::to_string(c.bad_frames) + ",\"reopens\":" + std::to_string(c.reopens) + "}";
+      });
+      o->web.print_url(*page, std::cout);
+    }
+#endif
     logger.run();
+#ifdef AUGER_HAVE_WEB
+    page.reset();
+#endif
     const LiveCounters& c = logger.counters();
     store.close();
     std::cout << "logged " << c.frames << " frames (" << c.kernel_stamped << " with kernel time stamps), kernel drops "

@@ -18,5 +18,6 @@ void register_logger_commands(CLI::App& app);   // decode, replay, status, log
 void register_diagnose_commands(CLI::App& app); // diagnose, and the measured-data generator
 void register_demo_commands(CLI::App& app);     // demo: the main job on the shipped defaults
 void register_compare_commands(CLI::App& app);  // compare: models side by side over speed
+void register_serve_commands(CLI::App& app);    // serve: the plant page over a logger database
 
 }  // namespace auger::cli

@@ -2,3 +2,4 @@
 # measured data). Each has its own file.
 include(${CMAKE_CURRENT_SOURCE_DIR}/logger_targets.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/diagnosis_targets.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/web_targets.cmake OPTIONAL)

@@ -22,4 +22,10 @@ if [ -f logger/sample/plant.toml ]; then
   echo
   build/apps/auger diagnose --table tables/default.augtab --measured build/sample-replay.sqlite \
     --json build/sample-diagnosis.json --report build/sample-diagnosis --extended build/sample-extended.augtab
+  # The plant page for that database: measured against predicted in a browser.
+  echo
+  echo "The plant page for the replayed sample database: start the server (Ctrl-C stops it)"
+  echo "  build/apps/auger serve --db build/sample-replay.sqlite --diagnosis build/sample-diagnosis.json --http 127.0.0.1:8080"
+  echo "and open http://127.0.0.1:8080/ in a browser on this machine (another machine: ssh -L 8080:127.0.0.1:8080 this-host,"
+  echo "then the same address there; or --http 0.0.0.0:8080 --token SECRET and open http://this-host:8080/?token=SECRET)."
 fi

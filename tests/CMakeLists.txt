@@ -30,3 +30,9 @@ foreach(part IN LISTS AUGER_TEST_PARTS)
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# The browser test needs the program and the page; it is outside AUGER_TEST_PARTS so that
+# existing build folders pick it up, and skips itself where Chromium is not installed.
+if(TARGET auger_web)
+  add_subdirectory(browser)
+endif()

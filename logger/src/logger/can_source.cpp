@@ -387,4 +387,6 @@ bool LiveLogger::send(const CanFrame& frame) {
 
 const LiveCounters& LiveLogger::counters() const { return impl_->counters; }
 
+boost::asio::io_context& LiveLogger::io_context() { return impl_->ctx; }
+
 }  // namespace auger::logger

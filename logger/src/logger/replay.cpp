@@ -57,6 +57,8 @@ void PlantRuntime::write_plant_keys(Store* store) const {
   store->set_plant("max_speed_rpm", number_text(rad_s_to_rpm(plant_.max_speed_rad_s)));
   store->set_plant("flow_delay_s", number_text(plant_.flow_delay_s));
   store->set_plant("sample_period_s", number_text(plant_.sample_period_s));
+  store->set_plant("Q_band_tph", number_text(kg_s_to_tph(plant_.flow_band_kg_s)));
+  store->set_plant("P_band_kW", number_text(plant_.power_band_W / 1000.0));
 }
 
 Pipeline::Pipeline(Store* store, PlantRuntime* plant, const PipelineOptions& options)

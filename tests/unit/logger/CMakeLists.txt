@@ -10,3 +10,16 @@ if(TARGET auger_logger)
       TIMEOUT 120)
   endforeach()
 endif()
+
+# The plant page (auger::web): downsampling, request checks, the server on the loopback.
+if(TARGET auger_web)
+  find_package(Boost REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  foreach(t downsample request server)
+    auger_add_test(test_logger_web_${t}
+      SOURCES test_web_${t}.cpp
+      LIBS auger::web SQLite::SQLite3 Boost::headers nlohmann_json::nlohmann_json Threads::Threads
+      LABELS "unit;logger;web"
+      TIMEOUT 120)
+  endforeach()
+endif()

@@ -17,6 +17,10 @@
 
 #include "auger/logger/frame.hpp"
 
+namespace boost::asio {
+class io_context;
+}
+
 namespace auger::logger {
 
 class Pipeline;
@@ -110,6 +114,8 @@ class LiveLogger {
   /// Sends a frame on the current descriptor (the suggestion frame). False when down or full.
   bool send(const CanFrame& frame);
   const LiveCounters& counters() const;
+  /// The event loop that run() runs, for services that share it (the plant page's server).
+  boost::asio::io_context& io_context();
 
  private:
   struct Impl;
