@@ -406,9 +406,21 @@ function connectStream() {
   if (params.get('stream') === '0') { $('stream-state').textContent = 'stream: off'; return; }
   const es = new EventSource('/api/stream');
   state.liveAppends = 0;
+  state.streamSamples = 0;
+  // ?stream_close_after=N closes the stream after N sample messages (a headless browser's
+  // virtual clock stands still while a request is open).
+  const closeAfter = Number(params.get('stream_close_after') || 0);
   es.onopen = () => { $('stream-state').textContent = 'stream: live'; $('stream-state').className = 'pill ok'; };
   es.onerror = () => { $('stream-state').textContent = 'stream: reconnecting'; $('stream-state').className = 'pill bad'; };
-  es.addEventListener('samples', (ev) => onSamples(JSON.parse(ev.data)));
+  es.addEventListener('samples', (ev) => {
+    onSamples(JSON.parse(ev.data));
+    state.streamSamples += 1;
+    document.body.dataset.streamSamples = String(state.streamSamples);
+    if (closeAfter && state.streamSamples >= closeAfter) {
+      es.close();
+      $('stream-state').textContent = `stream: closed after ${state.streamSamples} messages`;
+    }
+  });
   es.addEventListener('events', (ev) => {
     const msg = JSON.parse(ev.data);
     for (const e of msg.events) state.events.push(e);

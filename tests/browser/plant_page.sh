@@ -28,10 +28,10 @@ fail() { echo "FAIL: $*"; exit 1; }
 browse() {  # browse URL WHAT [extra chromium flags...]: runs the page's script, then WHAT
   local url=$1 what=$2
   shift 2
-  timeout 90 "$chrome" --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run \
+  timeout 60 "$chrome" --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run \
     --no-default-browser-check --disable-extensions --disable-background-networking \
-    --user-data-dir="$out/profile" --window-size=1280,1180 --hide-scrollbars \
-    --virtual-time-budget=15000 "$@" "$what" "$url" 2>>"$out/chromium.log"
+    --user-data-dir="$out/profile" --window-size=1280,1400 --hide-scrollbars \
+    --virtual-time-budget=10000 "$@" "$what" "$url" 2>>"$out/chromium.log"
 }
 
 serve() {  # serve DB LOG [flags]: starts auger serve on a free port; sets $url
@@ -64,7 +64,7 @@ if "$auger" diagnose --table "$src/tables/default.augtab" --measured "$db" --jso
 fi
 serve "$db" "$out/serve.txt" "${diag[@]}"
 echo "page: $url"
-browse "${url}?stream=0" --dump-dom >"$out/page.html"
+browse "${url}?stream=0" --dump-dom >"$out/page.html" || fail "the browser did not finish"
 grep -q 'data-ready="1"' "$out/page.html" || fail "the page did not finish drawing (data-ready)"
 
 samples=$(sqlite3 "$db" "SELECT COUNT(*) FROM samples")
@@ -98,18 +98,23 @@ browse "${url}?stream=0" --screenshot="$out/plant-page.png" >/dev/null
 [ -s "$out/plant-page.png" ] || fail "no screenshot"
 echo "screenshot: $out/plant-page.png ($(stat -c %s "$out/plant-page.png") bytes)"
 
-# 2. During a replay: the logger writes while the page is open (live stream on).
+# 2. During a replay: the logger writes while the page is open, following the live stream (the
+# page closes the stream after 3 sample messages so that the headless browser's clock goes on).
 live=$out/live.sqlite
 "$auger" replay "$src/logger/sample/conveyor.log" --plant "$src/logger/sample/plant.toml" --db "$live" \
-  --realtime --rate 10 --quiet >"$out/live-replay.txt" 2>&1 &
+  --realtime --rate 4 --quiet >"$out/live-replay.txt" 2>&1 &
 pids+=($!)
 for _ in $(seq 100); do
   [ -f "$live" ] && [ "$(sqlite3 "$live" "SELECT COUNT(*) FROM samples" 2>/dev/null || echo 0)" -gt 20 ] && break
   sleep 0.1
 done
 serve "$live" "$out/serve-live.txt"
-browse "$url" --dump-dom >"$out/page-live.html"
+browse "${url}?last=60&stream_close_after=3" --dump-dom >"$out/page-live.html" || fail "the browser did not finish (stream)"
 n=$(attr "$out/page-live.html" Q_tph)
-echo "during the replay: Q_tph plotted with ${n:-no} points; stream: $(grep -o 'id="stream-state"[^>]*>[^<]*' "$out/page-live.html" | sed 's/.*>//')"
+got=$(grep -o 'data-stream-samples="[0-9]*"' "$out/page-live.html" | grep -o '[0-9]*' || true)
+echo "during the replay: Q_tph plotted with ${n:-no} points; live sample messages received: ${got:-none};" \
+  "$(grep -o 'id="stream-state"[^>]*>[^<]*' "$out/page-live.html" | sed 's/.*>//')"
 [ -n "$n" ] && [ "$n" -gt 0 ] || fail "the page shows nothing during a replay"
+[ -n "$got" ] && [ "$got" -ge 3 ] || fail "the page got no live samples from the stream"
+browse "${url}?last=60&stream_close_after=3" --screenshot="$out/plant-page-live.png" >/dev/null || true
 echo "PASS"

@@ -193,19 +193,22 @@ struct PlantData::Impl {
     }
     bus["frames"] = frames_counted;
     bus["error_frames"] = error_frames_counted;
-    // Frames per second of bus time over the latest 2000 frames (rowid order is arrival order).
+    // Frames per second of bus time over the latest 2000 frames (or all, when fewer), by rowid:
+    // rowid order is arrival order, and a rowid lookup costs nothing however long the table.
     {
       Statement s;
-      prepare("SELECT (SELECT ts FROM messages WHERE rowid = ?1), "
-              "(SELECT ts FROM messages WHERE rowid <= ?1 - 2000 ORDER BY rowid DESC LIMIT 1)", &s);
+      prepare("SELECT ts, rowid FROM messages WHERE rowid >= MAX(?1 - 2000, (SELECT MIN(rowid) FROM messages)) "
+              "ORDER BY rowid LIMIT 1", &s);
       sqlite3_bind_int64(s.stmt, 1, counted_rowid);
       double rate = std::nan("");
+      const double newest = scalar("SELECT ts FROM messages ORDER BY rowid DESC LIMIT 1");
       if (sqlite3_step(s.stmt) == SQLITE_ROW) {
-        const double newest = column_real(s.stmt, 0), older = column_real(s.stmt, 1);
-        if (std::isfinite(newest) && std::isfinite(older) && newest > older) rate = 2000.0 / (newest - older);
+        const double older = column_real(s.stmt, 0);
+        const double frames = static_cast<double>(counted_rowid - sqlite3_column_int64(s.stmt, 1));
+        if (std::isfinite(newest) && std::isfinite(older) && newest > older && frames > 0) rate = frames / (newest - older);
       }
       bus["frames_per_s"] = rate;
-      bus["last_frame_t_s"] = scalar("SELECT ts FROM messages ORDER BY rowid DESC LIMIT 1");
+      bus["last_frame_t_s"] = newest;
     }
     if (has_table("events")) {
       Json kinds = Json::object();
