@@ -78,7 +78,7 @@ void register_serve_commands(CLI::App& app) {
   bench->add_option("--log", b->log, "candump log to replay (default logger/sample/conveyor.log)");
   bench->add_option("--plant", b->plant, "plant file (default logger/sample/plant.toml)");
   bench->add_option("--db", b->db, "scratch database (replaced)");
-  bench->add_option("--frames", b->frames, "frames per run (default 300000)");
+  bench->add_option("--frames", b->frames, "frames per run (default 1000000)");
   bench->add_option("--stream-clients", b->stream_clients, "SSE clients that read (default 48)");
   bench->add_option("--slow-clients", b->slow_clients, "SSE clients that never read (default 8)");
   bench->add_option("--api-clients", b->api_clients, "clients looping over the JSON API (default 16)");

@@ -12,7 +12,7 @@ const PLOTS = [
   { id: 'speed', title: 'Speed n (rpm)', meas: 'n_rpm', sugg: 'n_suggested_rpm',
     legend: [['meas', 'speed'], ['sugg', 'suggested']] },
 ];
-const MARGIN = { left: 56, right: 14, top: 22, bottom: 22 };
+const MARGIN = { left: 56, right: 14, top: 30, bottom: 22 };
 const BUS_KINDS = new Set(['bus_error', 'bus_off', 'error_passive', 'error_warning', 'error_active', 'restart',
   'rx_overflow', 'interface_down', 'interface_up']);
 const INFO_KINDS = new Set(['config', 'start', 'stop', 'log_issues']);
@@ -193,7 +193,7 @@ function render() {
   let totalPoints = 0;
   for (const p of PLOTS) {
     const svg = document.querySelector(`svg[data-plot="${p.id}"]`);
-    const W = svg.clientWidth || 900, H = svg.clientHeight || 210;
+    const W = svg.clientWidth || 900, H = svg.clientHeight || 218;
     svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
     svg.textContent = '';
     const x0 = MARGIN.left, x1 = W - MARGIN.right, y0 = H - MARGIN.bottom, y1 = MARGIN.top;

@@ -60,7 +60,7 @@ int connect_loopback(unsigned short port) {
   a.sin_family = AF_INET;
   a.sin_port = htons(port);
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  timeval tv{1, 0};
+  timeval tv{5, 0};
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &tv, sizeof tv);
   if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
@@ -161,7 +161,7 @@ void api_client(unsigned short port, const std::atomic<bool>* stop, ClientStats*
       if (!send_all(fd, request(kTargets[k++ % 4], port, true))) break;
       const int status = read_response(fd, &pending);
       if (status == 200) ++stats->api_responses;
-      else ++stats->api_errors;
+      else if (!(status < 0 && stop->load())) ++stats->api_errors;  // not the request cut off at the end
       if (status < 0) break;
     }
     close(fd);

@@ -16,7 +16,7 @@ struct WebBenchOptions {
   std::string log = "logger/sample/conveyor.log";
   std::string plant = "logger/sample/plant.toml";
   std::string db = "web-bench.sqlite";  ///< scratch database (replaced)
-  std::size_t frames = 300000;          ///< frames per run (the log repeats, later in time)
+  std::size_t frames = 1000000;         ///< frames per run (the log repeats, later in time)
   std::size_t stream_clients = 48;      ///< SSE clients that read
   std::size_t slow_clients = 8;         ///< SSE clients that never read
   std::size_t api_clients = 16;         ///< clients asking /api/samples, /api/status, /api/events in a loop
