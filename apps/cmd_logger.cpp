@@ -201,6 +201,9 @@ void register_log(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "print events only at the end");
   o->store.add(cmd);
   cmd->callback([o] {
+#ifdef AUGER_HAVE_WEB
+    if (!o->web.http.empty()) o->web.check();
+#endif
     std::unique_ptr<PlantRuntime> plant;
     if (!o->plant.empty()) plant = std::make_unique<PlantRuntime>(load_plant(o->plant));
     const int first_fd = open_can_socket(o->interface);  // a clear error now if there is no CAN

@@ -24,14 +24,22 @@ void HttpFlags::add(CLI::App* cmd, const std::string& http_help) {
   cmd->add_option("--max-connections", max_connections, "most open connections (default 64)")->check(CLI::Range(1, 1024));
 }
 
+void HttpFlags::check() const {
+  using namespace auger::logger::web;
+  std::string address;
+  unsigned short port = 0;
+  parse_listen_address(http.empty() ? "127.0.0.1:8080" : http, &address, &port);
+  if (!is_loopback_address(address) && token.empty() && !allow_no_token) {
+    throw WebError("--http " + http + ": a non-loopback address needs --token (or --allow-no-token)");
+  }
+}
+
 std::unique_ptr<logger::web::WebServer> HttpFlags::start(boost::asio::io_context& io, const std::string& db,
                                                          std::function<std::string()> live_status) const {
   using namespace auger::logger::web;
+  check();
   ServerOptions so;
   parse_listen_address(http.empty() ? "127.0.0.1:8080" : http, &so.address, &so.port);
-  if (!is_loopback_address(so.address) && token.empty() && !allow_no_token) {
-    throw WebError("--http " + http + ": a non-loopback address needs --token (or --allow-no-token)");
-  }
   so.token = token;
   so.max_connections = max_connections;
   so.data.diagnosis_path = diagnosis;

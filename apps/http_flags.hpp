@@ -21,7 +21,9 @@ struct HttpFlags {
   /// Adds --http (with `http_help`), --token, --allow-no-token, --diagnosis, --table-file,
   /// --max-connections.
   void add(CLI::App* cmd, const std::string& http_help);
-  /// Checks the flags (a LAN address needs --token or --allow-no-token) and starts the server
+  /// Throws WebError for a bad --http or a LAN address without --token (or --allow-no-token).
+  void check() const;
+  /// Checks the flags and starts the server
   /// on `io` over `db`. Throws WebError / StoreError.
   std::unique_ptr<logger::web::WebServer> start(boost::asio::io_context& io, const std::string& db,
                                                 std::function<std::string()> live_status) const;

@@ -82,6 +82,8 @@ struct PlantData::Impl {
   // Incremental frame counts (rowids only grow; retention removes the oldest rows).
   std::int64_t counted_rowid = 0;
   std::uint64_t frames_counted = 0, error_frames_counted = 0;
+  std::int64_t span_rowid = 0, span_min_rowid = -1;  // sample_span() has seen rows up to span_rowid
+  double span_first = std::nan(""), span_last = std::nan("");
   std::string status_cache;
   std::string status_cache_live;
   double status_cached_at = -1e300;
@@ -122,10 +124,26 @@ struct PlantData::Impl {
     return out;
   }
 
-  // The open range of samples: the first and last stored times (rows arrive in time order).
+  // The earliest and latest sample time, kept up to date over the rows added since the last
+  // call (a full scan only when retention has removed rows, i.e. the smallest rowid moved).
   void sample_span(double* first, double* last) {
-    *first = scalar("SELECT t_s FROM samples ORDER BY rowid LIMIT 1");
-    *last = scalar("SELECT t_s FROM samples ORDER BY rowid DESC LIMIT 1");
+    const auto min_rowid = static_cast<std::int64_t>(scalar("SELECT COALESCE(MIN(rowid), 0) FROM samples"));
+    if (min_rowid != span_min_rowid) {
+      span_min_rowid = min_rowid;
+      span_rowid = 0;
+      span_first = span_last = std::nan("");
+    }
+    Statement s;
+    prepare("SELECT MIN(t_s), MAX(t_s), MAX(rowid) FROM samples WHERE rowid > ?1", &s);
+    sqlite3_bind_int64(s.stmt, 1, span_rowid);
+    if (sqlite3_step(s.stmt) == SQLITE_ROW && sqlite3_column_type(s.stmt, 2) != SQLITE_NULL) {
+      const double lo = column_real(s.stmt, 0), hi = column_real(s.stmt, 1);
+      span_first = std::isfinite(span_first) ? std::min(span_first, lo) : lo;
+      span_last = std::isfinite(span_last) ? std::max(span_last, hi) : hi;
+      span_rowid = sqlite3_column_int64(s.stmt, 2);
+    }
+    *first = span_first;
+    *last = span_last;
   }
 
   Json table_provenance(const std::string& table_path) {
@@ -290,7 +308,10 @@ std::string PlantData::samples_json(const RangeQuery& range) {
   if (std::isfinite(from) && std::isfinite(to)) {
     std::string sql = "SELECT t_s";
     for (std::size_t c = 0; c < kServedSeriesCount; ++c) sql += std::string(", ") + kServedSeries[c];
-    sql += " FROM samples WHERE t_s >= ?1 AND t_s <= ?2 ORDER BY t_s, rowid";
+    // Rowid order, not ORDER BY t_s: the table has no index on t_s and sorting a day of rows in
+    // SQLite costs seconds; the monitor appends in time order, so rowid order is nearly always
+    // time order already, and is checked below.
+    sql += " FROM samples WHERE t_s >= ?1 AND t_s <= ?2 ORDER BY rowid";
     Statement s;
     m.prepare(sql.c_str(), &s);
     sqlite3_bind_double(s.stmt, 1, from);
@@ -301,6 +322,19 @@ std::string PlantData::samples_json(const RangeQuery& range) {
       for (std::size_t c = 0; c < kServedSeriesCount; ++c) cols[c].push_back(column_real(s.stmt, static_cast<int>(c + 1)));
     }
     if (rc != SQLITE_DONE) m.fail("cannot read samples");
+    if (!std::is_sorted(t.begin(), t.end())) {
+      // Rows out of time order (e.g. an older log replayed into the same file): sort here.
+      std::vector<std::size_t> order(t.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&t](std::size_t a, std::size_t b) { return t[a] < t[b]; });
+      auto permute = [&order](std::vector<double>* v) {
+        std::vector<double> sorted(v->size());
+        for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = (*v)[order[i]];
+        v->swap(sorted);
+      };
+      permute(&t);
+      for (std::vector<double>& c : cols) permute(&c);
+    }
   }
   const double t0 = std::isfinite(from) ? from : 0.0;
   std::string out = "{\"from_s\":";

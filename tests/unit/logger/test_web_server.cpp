@@ -45,6 +45,10 @@ void fill_db(const std::string& path, std::size_t samples) {
     s.n_suggested_rpm = 42.5;
     store.add_sample(s);
   }
+  Sample late;  // stored last, but earlier in time than every other row
+  late.t_s = 999.5;
+  late.Q_tph = 3.25;
+  store.add_sample(late);
   CanFrame f;
   f.ts_s = 1000.0;
   f.id = 0x123;
@@ -134,7 +138,7 @@ TEST_CASE("the page and the API over a small database") {
   r = get(port, "/api/samples?max_points=100");
   REQUIRE(status_of(r) == 200);
   const nlohmann::json s = nlohmann::json::parse(body_of(r));
-  CHECK(s["rows"] == 5000);
+  CHECK(s["rows"] == 5001);
   for (const char* name : {"Q_tph", "Q_pred_tph", "P_kW", "n_rpm", "n_suggested_rpm"}) {
     CAPTURE(name);
     CHECK(s["series"][name]["points"].get<int>() > 0);
@@ -143,6 +147,14 @@ TEST_CASE("the page and the API over a small database") {
   }
   r = get(port, "/api/samples?from=1100&to=1109.95&max_points=1000");
   CHECK(nlohmann::json::parse(body_of(r))["series"]["Q_tph"]["points"] == 100);
+
+  r = get(port, "/api/samples?from=999&to=1001&max_points=1000");
+  {
+    // The row stored last (t = 999.5, out of time order) comes first.
+    const nlohmann::json early = nlohmann::json::parse(body_of(r));
+    REQUIRE(early["series"]["Q_tph"]["points"] == 12);  // 999.5 and 1000.0 .. 1001.0
+    CHECK(early["series"]["Q_tph"]["v"][0] == 3.25);
+  }
 
   r = get(port, "/api/events");
   REQUIRE(status_of(r) == 200);
