@@ -168,8 +168,10 @@ void api_client(unsigned short port, const std::atomic<bool>* stop, ClientStats*
   }
 }
 
-WebBenchRun run_once(const WebBenchOptions& o, const std::vector<CanFrame>& log, double log_span_s, bool with_clients) {
+WebBenchRun run_once(const WebBenchOptions& o, const std::vector<CanFrame>& log, double log_span_s, bool with_server,
+                     bool with_clients) {
   WebBenchRun r;
+  r.server = with_server;
   remove_db(o.db);
   int sv[2];
   if (socketpair(AF_UNIX, SOCK_SEQPACKET, 0, sv) != 0) {
@@ -201,8 +203,9 @@ WebBenchRun run_once(const WebBenchOptions& o, const std::vector<CanFrame>& log,
     ServerOptions so;
     so.port = 0;
     so.max_connections = 256;
-    auto server = std::make_unique<WebServer>(logger.io_context(), o.db, so);
-    const unsigned short port = server->port();
+    std::unique_ptr<WebServer> server;
+    if (with_server) server = std::make_unique<WebServer>(logger.io_context(), o.db, so);
+    const unsigned short port = server ? server->port() : 0;
     // The run's time limit: stop the logger from its own loop.
     boost::asio::steady_timer limit(logger.io_context());
     limit.expires_after(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.max_seconds)));
@@ -212,7 +215,7 @@ WebBenchRun run_once(const WebBenchOptions& o, const std::vector<CanFrame>& log,
       stop_writer = true;
       logger.stop();
     });
-    if (with_clients) {
+    if (with_server && with_clients) {
       for (std::size_t i = 0; i < o.stream_clients; ++i) clients.emplace_back(stream_client, port, true, &stop_clients, &stats);
       for (std::size_t i = 0; i < o.slow_clients; ++i) clients.emplace_back(stream_client, port, false, &stop_clients, &stats);
       for (std::size_t i = 0; i < o.api_clients; ++i) clients.emplace_back(api_client, port, &stop_clients, &stats);
@@ -238,9 +241,11 @@ WebBenchRun run_once(const WebBenchOptions& o, const std::vector<CanFrame>& log,
     writer.join();
     r.frames_sent = sent.load();
     stop_clients = true;
-    server->stop();
-    r.stream_dropped = server->counters().stream_dropped_slow.load();
-    r.refused = server->counters().connections_refused.load();
+    if (server) {
+      server->stop();
+      r.stream_dropped = server->counters().stream_dropped_slow.load();
+      r.refused = server->counters().connections_refused.load();
+    }
     for (std::thread& t : clients) t.join();
     server.reset();
     store.close();
@@ -267,23 +272,25 @@ std::vector<WebBenchRun> run_web_bench(const WebBenchOptions& o) {
   if (log.empty()) throw std::runtime_error("web-bench: " + o.log + ": no frames");
   const double span = log.back().ts_s - log.front().ts_s + 0.01;
   std::vector<WebBenchRun> runs;
-  runs.push_back(run_once(o, log, span, false));
-  runs.push_back(run_once(o, log, span, true));
+  runs.push_back(run_once(o, log, span, false, false));
+  runs.push_back(run_once(o, log, span, true, false));
+  runs.push_back(run_once(o, log, span, true, true));
   return runs;
 }
 
 void print_web_bench(const std::vector<WebBenchRun>& runs, std::ostream& out) {
   char buf[512];
   for (const WebBenchRun& r : runs) {
-    std::snprintf(buf, sizeof buf,
-                  "%3zu clients : %zu frames (live path -> sqlite, page server on the same io_context) in %.3f s = %.0f "
-                  "frames/s, stored %llu, lost %llu%s\n",
-                  r.clients, r.frames_sent, r.seconds, r.frames_per_s, static_cast<unsigned long long>(r.frames_stored),
+    char who[64];
+    if (r.server) std::snprintf(who, sizeof who, "server, %3zu clients", r.clients);
+    else std::snprintf(who, sizeof who, "no page server     ");
+    std::snprintf(buf, sizeof buf, "%s : %zu frames (live path -> sqlite) in %.3f s = %.0f frames/s, stored %llu, lost %llu%s\n",
+                  who, r.frames_sent, r.seconds, r.frames_per_s, static_cast<unsigned long long>(r.frames_stored),
                   static_cast<unsigned long long>(r.frames_lost), r.timed_out ? " (stopped by the time limit)" : "");
     out << buf;
     if (r.clients > 0) {
       std::snprintf(buf, sizeof buf,
-                    "              API responses %llu (errors %llu), stream events received %llu, slow clients dropped "
+                    "                      API responses %llu (errors %llu), stream events received %llu, slow clients dropped "
                     "%llu, connections refused %llu\n",
                     static_cast<unsigned long long>(r.api_responses), static_cast<unsigned long long>(r.api_errors),
                     static_cast<unsigned long long>(r.stream_events), static_cast<unsigned long long>(r.stream_dropped),

@@ -2,8 +2,8 @@
 /// Load bench of the plant page (not a timed test): the sample log replayed at full speed
 /// through the live path (socket pair -> recvmsg -> pipeline -> SQLite) with the page's server
 /// on the logger's io_context, once without clients and once with many concurrent stream and
-/// API clients (some of which never read) on the loopback, bounded in count and time. Prints
-/// ingest frames/s and frames lost for each run.
+/// API clients (some of which never read) on the loopback, bounded in count and time; and once
+/// without the server, for reference. Prints ingest frames/s and frames lost for each run.
 #include <cstddef>
 #include <cstdint>
 #include <ostream>
@@ -24,6 +24,7 @@ struct WebBenchOptions {
 };
 
 struct WebBenchRun {
+  bool server = false;  ///< the page server ran on the logger's io_context
   std::size_t clients = 0;
   std::size_t frames_sent = 0;
   std::uint64_t frames_stored = 0;
@@ -37,7 +38,8 @@ struct WebBenchRun {
   bool timed_out = false;
 };
 
-/// Runs the bench without clients, then with the clients. Throws on setup errors.
+/// Runs the bench without the page server, with it and no clients, then with the clients.
+/// Throws on setup errors.
 std::vector<WebBenchRun> run_web_bench(const WebBenchOptions& options);
 void print_web_bench(const std::vector<WebBenchRun>& runs, std::ostream& out);
 
