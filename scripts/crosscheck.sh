@@ -49,6 +49,40 @@ auger_speed() {  # "... M particle-steps/s" (ref160) or particles, steps and wal
        END { if (v > 0) printf "%.0f", v; else if (w > 0) printf "%.0f", p * s / w; else print 0 }' "$1"
 }
 
+# DIR/series.png: both codes' torque and flow over time, the window marked.
+plot_series() {
+  local dir=$1 name=$2 from=$3 plots_t=() plots_q=() code file ct cq ci
+  command -v gnuplot >/dev/null || return 0
+  for code in auger liggghts; do
+    file=$dir/$code/series.csv
+    [ -f "$dir/$code/done" ] || continue
+    # Column numbers from the header (the first line that is not a comment).
+    read -r ct cq < <(awk -F, '!/^#/ { for (i = 1; i <= NF; ++i) { if ($i == "torque_N_m") t = i; if ($i == "Q_kg_s") q = i }
+                                      print t, q; exit }' "$file")
+    ci=$([ "$code" = auger ] && echo 1 || echo 2)
+    plots_t+=("'$file' every ::1 using 1:$ct with lines lc $ci title '$code'")
+    plots_q+=("'$file' every ::1 using 1:(\$$cq*3.6) with lines lc $ci title '$code'")
+  done
+  [ ${#plots_t[@]} -gt 0 ] || return 0
+  local pt pq
+  pt=$(IFS=,; echo "${plots_t[*]}")
+  pq=$(IFS=,; echo "${plots_q[*]}")
+  gnuplot <<GP 2>/dev/null || true
+set terminal pngcairo size 900,640 font ",10"
+set output '$dir/series.png'
+set datafile separator ','
+set termoption noenhanced
+set multiplot layout 2,1 title '$name: auger-dem and LIGGGHTS 3.8 from one start state'
+set ylabel 'torque on the screw, N m'
+set arrow from $from, graph 0 to $from, graph 1 nohead dt 2
+plot $pt
+set ylabel 'Q, t/h'
+set xlabel 'simulated time, s'
+plot $pq
+unset multiplot
+GP
+}
+
 entries=()
 for name in "$@"; do
   # CASE@RPM runs the case at another speed.
@@ -106,6 +140,7 @@ for name in "$@"; do
         torque_Nm: .columns.torque_N_m.mean, torque_se_Nm: .columns.torque_N_m.se, P_kW_4m: $p,
         particle_steps_per_s: $speed, window_s: [.from_s, .to_s], drift_z_torque: .columns.torque_N_m.drift_z}' "$s")")
   done
+  plot_series "$dir" "$name" "$from"
   if [ -n "${q[auger]:-}" ] && [ -n "${q[liggghts]:-}" ]; then
     awk -v qa="${q[auger]}" -v ql="${q[liggghts]}" -v ta="${tq[auger]}" -v tl="${tq[liggghts]}" \
       'BEGIN { printf "%-10s %22.3f %24.3f\n", "ratio L/a", ql / qa, tl / ta }'

@@ -25,7 +25,8 @@ namespace {
 
 struct Built {
   MaterialTable table;
-  MaterialIndex particle = 0, wall = 0;
+  MaterialIndex particle = 0, wall = 0;  ///< wall: the screw's
+  MaterialIndex trough = 0;              ///< the static walls' (the screw's unless set apart)
 };
 
 Built materials_of(const ConveyorMaterial& m) {
@@ -35,6 +36,15 @@ Built materials_of(const ConveyorMaterial& m) {
   b.table.set_pair(b.particle, b.particle, m.particle_particle);
   b.table.set_pair(b.particle, b.wall, m.particle_wall);
   b.table.set_pair(b.wall, b.wall, m.particle_wall);
+  b.trough = b.wall;
+  if (m.particle_trough) {
+    Material trough = m.wall;
+    trough.name = m.wall.name + " trough";
+    b.trough = b.table.add(trough);
+    b.table.set_pair(b.particle, b.trough, *m.particle_trough);
+    b.table.set_pair(b.trough, b.trough, *m.particle_trough);
+    b.table.set_pair(b.wall, b.trough, m.particle_wall);
+  }
   return b;
 }
 
@@ -140,7 +150,7 @@ ConveyorSystem make_periodic_section(const PeriodicSectionSpec& spec) {
   cs.screw_wall = sys.add_mesh(std::move(screw));
   const double R = g.trough_radius_m();
   if (g.trough == ConveyorGeometry::Trough::kTube) {
-    sys.add_cylinder({{0, 0, 0}, {1, 0, 0}, R, true, b.wall, "tube"});
+    sys.add_cylinder({{0, 0, 0}, {1, 0, 0}, R, true, b.trough, "tube"});
   } else {
     TroughParams tp;
     tp.radius_m = R;
@@ -150,7 +160,7 @@ ConveyorSystem make_periodic_section(const PeriodicSectionSpec& spec) {
     tp.segments_per_turn = g.segments_per_turn;
     RotatingMesh trough;
     trough.mesh = make_trough(tp);
-    trough.material = b.wall;
+    trough.material = b.trough;
     trough.name = "trough";
     sys.add_mesh(std::move(trough));
   }
@@ -307,7 +317,7 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   const double top_x = spec.hopper_top_x_m > 0 ? spec.hopper_top_x_m : 2.0 * hop_x;
   const double top_y = spec.hopper_top_y_m > 0 ? spec.hopper_top_y_m : 2.0 * hop_y;
   const double hop_h = spec.hopper_height_m > 0 ? spec.hopper_height_m : 2.0 * R;
-  sys.add_plane({{0, 0, 0}, {1, 0, 0}, b.wall, "inlet_end"});
+  sys.add_plane({{0, 0, 0}, {1, 0, 0}, b.trough, "inlet_end"});
   ScrewParams sp = screw_params(spec.geometry, spec.turns);
   sp.x_start_m = x_flight;
   sp.outer_diameter_end_m = spec.outer_diameter_end_m;
@@ -321,7 +331,7 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   auto static_mesh = [&](TriangleMesh m, const char* name) {
     RotatingMesh rm;
     rm.mesh = std::move(m);
-    rm.material = b.wall;
+    rm.material = b.trough;
     rm.name = name;
     sys.add_mesh(std::move(rm));
   };

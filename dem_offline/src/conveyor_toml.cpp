@@ -23,7 +23,8 @@ const Names kHopper = {"turns", "s_end_mm", "D_end_mm", "total_mass_kg", "scale"
 const Names kMaterial = {"density_kg_m3", "shear_modulus_Pa", "poisson", "wall_shear_modulus_Pa", "wall_poisson",
                          "restitution", "friction", "rolling_friction", "rolling_model", "rolling_damping",
                          "cohesion_model", "cohesion_energy_density_J_m3", "wall_restitution", "wall_friction",
-                         "wall_rolling_friction", "bulk_density_kg_m3", "radius_m", "radius_min_m", "radius_max_m",
+                         "wall_rolling_friction", "trough_restitution", "trough_friction",
+                         "trough_rolling_friction", "bulk_density_kg_m3", "radius_m", "radius_min_m", "radius_max_m",
                          "radii_m", "mass_fractions"};
 const Names kPour = {"settle_speed_m_s", "min_settle_s", "max_settle_s", "max_layers", "seed", "drop_speed_m_s"};
 const Names kRun = {"threads", "dt_s", "rayleigh_fraction", "max_overlap_fraction", "sample_every_steps", "block_s",
@@ -71,6 +72,14 @@ void read_material(const Keys& k, ConveyorMaterial& m) {
   m.particle_wall.friction = k.number("wall_friction", m.particle_wall.friction);
   m.particle_wall.rolling_friction = k.number("wall_rolling_friction", m.particle_wall.rolling_friction);
   m.particle_wall.rolling_model = m.particle_particle.rolling_model;
+  // The trough apart from the screw: its own values where given, the screw's elsewhere.
+  if (k.has("trough_restitution") || k.has("trough_friction") || k.has("trough_rolling_friction")) {
+    PairProperties t = m.particle_wall;
+    t.restitution = k.number("trough_restitution", t.restitution);
+    t.friction = k.number("trough_friction", t.friction);
+    t.rolling_friction = k.number("trough_rolling_friction", t.rolling_friction);
+    m.particle_trough = t;
+  }
   m.bulk_density_kg_m3 = k.positive("bulk_density_kg_m3", m.bulk_density_kg_m3);
   m.sizes = sizes_from_toml(k, 0.003);
   try {  // the pairs' checks, early and with the file's line
@@ -78,6 +87,7 @@ void read_material(const Keys& k, ConveyorMaterial& m) {
     const auto a = t.add(m.particle), b = t.add(m.wall);
     t.set_pair(a, a, m.particle_particle);
     t.set_pair(a, b, m.particle_wall);
+    if (m.particle_trough) t.set_pair(a, b, *m.particle_trough);
   } catch (const std::invalid_argument& e) {
     k.fail("friction", std::string(": ") + e.what());
   }

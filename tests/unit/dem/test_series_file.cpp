@@ -41,8 +41,9 @@ TEST_CASE("series: rows before the window are left out, blocks averaged, batch m
   // Batches of two blocks: means 1.5, 3.5, 5.5, 7.5; their sd 2.582 over sqrt(4).
   CHECK(q.stats.stderr_ == doctest::Approx(std::sqrt(20.0 / 3.0) / 2.0));
   CHECK(st.column("torque_N_m").stats.mean == doctest::Approx(-4.5));
-  // A steady rise: the second half is far above the first.
-  CHECK(q.drift_z > 3.0);
+  // A steady rise: halves 1.5, 3.5 and 5.5, 7.5 (batch means of two blocks, standard error 1
+  // each): the second half is 4 above the first, sqrt(2) standard errors apart per unit.
+  CHECK(q.drift_z == doctest::Approx(4.0 / std::sqrt(2.0)));
   CHECK_THROWS_AS(st.column("power_W"), std::out_of_range);
   std::remove(path.c_str());
 }

@@ -8,6 +8,7 @@
 #include <functional>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,10 @@ struct ConveyorMaterial {
   Material particle{"cement", 1675.0, 1.0e7, 0.25};
   Material wall{"steel", 7800.0, 1.0e7, 0.25};
   PairProperties particle_particle{0.5, 0.25, 0.1};
-  PairProperties particle_wall{0.5, 0.52, 0.01};
+  PairProperties particle_wall{0.5, 0.52, 0.01};  ///< the screw (and every wall without its own pair)
+  /// The trough, tube, hopper and end plate, when they differ from the screw (another wall
+  /// material of the same elastic constants); unset: particle_wall.
+  std::optional<PairProperties> particle_trough;
   SizeDistribution sizes = SizeDistribution::fixed(0.003);
   /// Bulk density over the free volume that a fill of 1.0 means (REF-160 start state), kg/m3.
   double bulk_density_kg_m3 = 904.0;
