@@ -12,6 +12,13 @@ add_library(auger_dem
   src/mesh.cpp
   src/gzip_io.cpp
   src/system.cpp
+  src/core/contact_history.cpp
+  src/core/neighbor_list.cpp
+  src/core/wall_contacts.cpp
+  src/core/forces.cpp
+  src/core/integrator.cpp
+  src/core/particle_set.cpp
+  src/core/engine_checkpoint.cpp
   src/system_regions.cpp
   src/regions.cpp
   src/checkpoint.cpp
@@ -38,7 +45,8 @@ add_library(auger_dem
 add_library(auger::dem ALIAS auger_dem)
 target_include_directories(auger_dem PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(auger_dem PUBLIC auger::estimator OpenMP::OpenMP_CXX
   PRIVATE tomlplusplus::tomlplusplus ZLIB::ZLIB)
 auger_set_warnings(auger_dem)

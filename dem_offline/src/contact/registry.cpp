@@ -103,6 +103,7 @@ void configure_laws(const PairProperties& p, PairCoefficients& c) {
                                   ", " + p.cohesion_model + ")");
   }
   for (const LawEntry* e : chosen) e->configure(p, c);
+  for (const LawEntry* e : chosen) c.history_doubles[static_cast<int>(e->slot)] = static_cast<std::uint8_t>(e->history_doubles);
 }
 
 }  // namespace auger::dem::contact

@@ -47,6 +47,9 @@ struct PairCoefficients {
   contact::CohesionModel cohesion_model = contact::CohesionModel::kNone;
   contact::EpsdRolling epsd;      ///< parameters when rolling_model is kEpsd
   contact::SjkrCohesion sjkr;     ///< parameters when cohesion_model is kSjkr
+  /// History each chosen law keeps per contact, in doubles, indexed by contact::LawSlot: its
+  /// registry row's history_doubles. The engine sizes its contact-history store from these.
+  std::uint8_t history_doubles[3] = {0, 0, 0};
 };
 
 /// All materials and their pairs. Every pair that is used must be set.

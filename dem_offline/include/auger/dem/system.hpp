@@ -178,7 +178,10 @@ class System {
   bool pending_rebuild_ = false;  // particles added since the last list build
   bool regions_active_ = false;   // any inlet, outlet or plane
 
+  // The engine core is split by job over src/core/ (its engine_state.hpp holds Impl).
+  // Neighbour list and history carry-over (core/neighbor_list.cpp).
   void rebuild();
+  // Forces and torques of gravity, pairs and walls (core/forces.cpp).
   void compute_forces();
   // The contact loop, compiled once per combination of non-default laws in use and of energy
   // bookkeeping on or off.
@@ -186,7 +189,7 @@ class System {
   void compute_forces_with();
   // Set-up of initialize() without the first list build and force evaluation.
   void setup();
-  // Keeps the per-particle engine state in step with appended particles.
+  // Keeps the per-particle engine state in step with appended particles (core/particle_set.cpp).
   void grow_engine_state(std::size_t old_n);
   // Removes the particles marked non-zero, keeping lists and histories of the others.
   void remove_marked(const std::vector<char>& gone);
@@ -194,6 +197,7 @@ class System {
   void regions_before_drift();
   void regions_after_drift();
   void regions_end_of_step();
+  // The engine's part of a checkpoint (core/engine_checkpoint.cpp).
   void save_engine(ByteWriter& w) const;
   void load_engine(ByteReader& r);
   void save_regions(ByteWriter& w) const;

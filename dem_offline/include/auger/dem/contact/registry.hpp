@@ -27,7 +27,11 @@ struct LawEntry {
   /// Throws std::invalid_argument naming the property and value.
   void (*configure)(const PairProperties& p, PairCoefficients& c);
   const char* properties;  ///< the PairProperties fields it reads, comma separated
-  int history_doubles;     ///< history it keeps per contact (pairs and walls), in doubles
+  /// History it keeps per contact (pairs and walls), in doubles: the engine's history store is
+  /// sized from it, and moves, carries over and saves it without law code (a pair seen from the
+  /// other particle negates it: vectors in the contact frame). The contact law's is the
+  /// tangential spring.
+  int history_doubles;
   const char* summary;
 };
 
