@@ -14,7 +14,7 @@ add_library(auger_dem
   src/system.cpp
   src/core/contact_history.cpp
   src/core/neighbor_list.cpp
-  src/core/wall_contacts.cpp
+  src/core/wall_probe.cpp
   src/core/forces.cpp
   src/core/integrator.cpp
   src/core/particle_set.cpp

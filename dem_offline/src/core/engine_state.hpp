@@ -2,12 +2,14 @@
 // Private to the engine core: System::Impl (walls and meshes, the pair table, the neighbour
 // list, the contact histories and the thread buffers) and the small types and functions the
 // core files share. Which file does what:
-//   system.cpp             set-up (pair table, timestep, history layout), walls, read-outs
-//   core/neighbor_list.cpp cell grid, half list, history carry-over (System::rebuild)
-//   core/wall_contacts.cpp plane, cylinder and mesh contact detection, touches_wall()
-//   core/forces.cpp        the force evaluation: pairs, thread sums, wall contacts, checks
-//   core/integrator.cpp    velocity Verlet (System::step)
-//   core/particle_set.cpp  particles added, grown into and removed during a run
+//   system.cpp                  set-up (pair table, timestep, history layout), walls, read-outs
+//   core/contact_history.hpp    the store of the laws' extra contact history, and its layout
+//   core/neighbor_list.cpp      cell grid, half list, history carry-over (System::rebuild)
+//   core/wall_detection.hpp     plane, cylinder and mesh contact detection (inline, per particle)
+//   core/wall_probe.cpp         touches_wall(), the probe before and during a run
+//   core/forces.cpp             the force evaluation: pairs, thread sums, wall contacts, checks
+//   core/integrator.cpp         velocity Verlet (System::step)
+//   core/particle_set.cpp       particles added, grown into and removed during a run
 //   core/engine_checkpoint.cpp  the engine's part of a checkpoint
 #include <cstdint>
 #include <memory>
@@ -26,7 +28,7 @@ namespace auger::dem::engine {
 
 constexpr int kWallSlots = 4;  // wall contacts with history per particle
 constexpr int kMaxWallContacts = 16;
-constexpr std::size_t kMaxHistoryBlocks = 4;  // extra history per contact, blocks of 3 doubles
+constexpr std::size_t kMaxHistoryBlocks = 2;  // extra history per contact, blocks of 3 doubles
 
 enum class WallKind : std::uint8_t { kPlane, kCylinder, kMesh };
 
@@ -141,13 +143,6 @@ struct EngineState {
   // scratch for rebuilds
   std::vector<std::uint32_t> cell_of, cell_start, order;
 };
-
-/// Finds the wall contacts of particle i (x, radius r) with every enabled wall: planes,
-/// cylinders, and the meshes in their current pose (MeshState::rot), refreshing the particle's
-/// mesh candidates when it has moved a quarter skin. Writes at most kMaxWallContacts into wc;
-/// `hits` is scratch of that size. Returns the count. O(walls + candidates) (core/wall_contacts.cpp).
-int detect_wall_contacts(EngineState& m, std::size_t i, const Vec3& x, double r, const PeriodicFrame& pf,
-                         WallContact* wc, Hit* hits);
 
 }  // namespace auger::dem::engine
 

@@ -12,6 +12,7 @@
 
 #include "auger/dem/contact/registry.hpp"
 #include "core/engine_state.hpp"
+#include "core/wall_detection.hpp"
 
 namespace auger::dem {
 
@@ -58,13 +59,15 @@ void pair_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& 
   const long long nn = static_cast<long long>(p.size());
   const int pa = ff.pf.pa;
   const double L = ff.pf.L, half = ff.pf.half;
+  const double dt = ff.dt;
+  const std::size_t nmat = ff.nmat;
   const std::uint32_t roll_at = m.hist.rolling;
 #pragma omp for schedule(static)
   for (long long ii = 0; ii < nn; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     const Vec3 xi = p.x[i], vi = p.v[i], wi = p.w[i];
     const double Ri = p.radius[i], mi = p.mass[i];
-    const PairCoefficients* prow = &m.pair[p.material[i] * ff.nmat];
+    const PairCoefficients* prow = &m.pair[p.material[i] * nmat];
     Vec3 fi{}, ti{};
     for (std::uint32_t k = m.offset[i]; k < m.offset[i + 1]; ++k) {
       const std::uint32_t j = m.nbr[k];
@@ -89,7 +92,7 @@ void pair_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& 
       s.R_star = Ri * Rj / sum;
       const double mj = p.mass[j];
       s.m_star = mi * mj / (mi + mj);
-      s.dt = ff.dt;
+      s.dt = dt;
       Vec3 no_roll;
       Vec3& roll = kHistory<kEpsd> ? m.pair_hist.row(k)[roll_at] : no_roll;
       if constexpr (kEpsd) {
@@ -159,6 +162,8 @@ void wall_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& 
   WallSlot* sl = &m.slots[i * kWallSlots];
   if (nwc == 0 && sl[0].key == 0) return;
   const std::size_t width = kHist ? m.wall_hist.width() : 0;  // <= kMaxHistoryBlocks (set-up)
+  const std::uint32_t roll_at = m.hist.rolling;
+  const double dt = ff.dt;
   WallSlot fresh[kWallSlots];
   Vec3 fresh_hist[kWallSlots][kMaxBlocks];
   bool taken[kWallSlots] = {false, false, false, false};
@@ -187,10 +192,10 @@ void wall_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& 
     s.w_rel = p.w[i] - k.w_wall;
     s.R_star = Ri;
     s.m_star = mi;
-    s.dt = ff.dt;
+    s.dt = dt;
     if constexpr (kEpsd) s.I_star = 1.4 * mi * Ri * Ri;
     const contact::ContactResult res =
-        contact::evaluate<kEpsd, kCohesion>(s, prow[m.walls[k.wall].material], shear, hist[m.hist.rolling]);
+        contact::evaluate<kEpsd, kCohesion>(s, prow[m.walls[k.wall].material], shear, hist[roll_at]);
     fi += res.force;
     ti += cross(s.n * arm, res.tangential) + res.rolling_torque;
     add_wall_load(acc.loads[k.wall], k, res);
@@ -214,6 +219,26 @@ void wall_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& 
     }
   p.f[i] += fi;
   p.t[i] += ti;
+}
+
+// Particle by particle: the other threads' buffers summed in, then the wall contacts found and
+// evaluated. Runs inside the parallel region. Flattened (the detection and the contact laws
+// inlined whatever the inliner's size limits, which this small file reaches sooner than the
+// one-file engine did): about 1 % fewer instructions on REF-160 than without (callgrind).
+template <bool kEpsd, bool kCohesion, bool kEnergy>
+[[gnu::noinline, gnu::flatten]] void wall_pass(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& acc) {
+  const long long nn = static_cast<long long>(p.size());
+  const bool walls = !m.walls.empty();
+  WallContact wc[kMaxWallContacts];
+  engine::Hit hits[kMaxWallContacts];
+#pragma omp for schedule(static)
+  for (long long ii = 0; ii < nn; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    sum_thread_buffers(m, p, i);
+    if (!walls) continue;
+    const int nwc = engine::detect_wall_contacts(m, i, p.x[i], p.radius[i], ff.pf, wc, hits);
+    wall_forces<kEpsd, kCohesion, kEnergy>(m, p, ff, acc, i, wc, nwc);
+  }
 }
 
 // The sums of all threads, in thread order.
@@ -295,16 +320,7 @@ void System::compute_forces_with() {
     }
     pair_forces<kEpsd, kCohesion, kEnergy>(m, p_, ff, acc, F, T);
     // Sum the buffers in thread order (deterministic), then the walls, particle by particle.
-    WallContact wc[kMaxWallContacts];
-    engine::Hit hits[kMaxWallContacts];
-#pragma omp for schedule(static)
-    for (long long ii = 0; ii < nn; ++ii) {
-      const auto i = static_cast<std::size_t>(ii);
-      sum_thread_buffers(m, p_, i);
-      if (nwalls == 0) continue;
-      const int nwc = engine::detect_wall_contacts(m, i, p_.x[i], p_.radius[i], ff.pf, wc, hits);
-      wall_forces<kEpsd, kCohesion, kEnergy>(m, p_, ff, acc, i, wc, nwc);
-    }
+    wall_pass<kEpsd, kCohesion, kEnergy>(m, p_, ff, acc);
   }
   const ForceTotals tot = reduce_threads(m);
   contacts_ = tot.contacts;

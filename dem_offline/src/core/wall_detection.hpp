@@ -1,17 +1,17 @@
-// Wall and mesh contact detection of the engine core: planes, cylinders and turning meshes
-// (candidate lists, exact hits, one contact per touch), and the probe System::touches_wall().
-#include <algorithm>
+#pragma once
+// Private to the engine core: wall and mesh contact detection of a particle, planes, cylinders
+// and turning meshes (candidate lists, exact hits, one contact per touch). Inline: the wall pass
+// of the force loop (core/forces.cpp) inlines it whole, as a call per particle costs about 40
+// instructions more per particle and step (callgrind). The probe System::touches_wall() is in
+// core/wall_probe.cpp.
 #include <cmath>
 #include <vector>
 
 #include "core/engine_state.hpp"
-#include "system_regions.hpp"
 
-namespace auger::dem {
+namespace auger::dem::engine {
 
-namespace engine {
-
-namespace {
+namespace wall_detail {
 
 struct ContactList {
   WallContact* wc;
@@ -21,12 +21,12 @@ struct ContactList {
   }
 };
 
-void detect_plane(const PlaneWall& pl, std::uint32_t w, const Vec3& x, double r, ContactList& out) {
+inline void detect_plane(const PlaneWall& pl, std::uint32_t w, const Vec3& x, double r, ContactList& out) {
   const double dist = dot(x - pl.point, pl.normal);
   if (dist < r && dist > -r) out.push({w, r - dist, pl.normal, {}, {}, {}, {}});
 }
 
-void detect_cylinder(const CylinderWall& cy, double start, std::uint32_t w, const Vec3& x, double r, ContactList& out) {
+inline void detect_cylinder(const CylinderWall& cy, double start, std::uint32_t w, const Vec3& x, double r, ContactList& out) {
   Vec3 d = x - cy.point;
   const double along = dot(d, cy.axis);
   if (along < start) return;
@@ -39,15 +39,17 @@ void detect_cylinder(const CylinderWall& cy, double start, std::uint32_t w, cons
 
 // The triangles within r + skin of pm (mesh frame), with their periodic shift, when the
 // particle has moved a quarter skin since the last candidate build.
-void refresh_candidates(MeshState& ms, std::size_t i, const Vec3& pm, double r, double skin, const PeriodicFrame& pf) {
+inline void refresh_candidates(MeshState& ms, std::size_t i, const Vec3 pm, double r, double skin, const PeriodicFrame pf) {
   if (!(norm2(pm - ms.build_pos[i]) > 0.25 * skin * skin)) return;
   const RotatingMesh& rm = ms.def;
   auto& cand = ms.cand[i];
   cand.clear();
-  const int smin = pf.pa >= 0 ? -1 : 0, smax = pf.pa >= 0 ? 1 : 0;
+  const int pa = pf.pa;
+  const double L = pf.L;
+  const int smin = pa >= 0 ? -1 : 0, smax = pa >= 0 ? 1 : 0;
   for (int sh = smin; sh <= smax; ++sh) {
     Vec3 q = pm;
-    if (pf.pa >= 0) q.at(pf.pa) -= sh * pf.L;
+    if (pa >= 0) q.at(pa) -= sh * L;
     const TriangleIndex *b, *e;
     ms.bins.query(q, b, e);
     const double lim = r + skin;
@@ -65,8 +67,10 @@ void refresh_candidates(MeshState& ms, std::size_t i, const Vec3& pm, double r, 
 }
 
 // The exact touches among the candidates, nearest first (ties by triangle). Returns the count.
-int exact_hits(const MeshState& ms, std::size_t i, const Vec3& pm, double r, const PeriodicFrame& pf, Hit* hits) {
+inline int exact_hits(const MeshState& ms, std::size_t i, const Vec3 pm, double r, const PeriodicFrame pf, Hit* hits) {
   const RotatingMesh& rm = ms.def;
+  const int pa = pf.pa;
+  const double L = pf.L;
   int nh = 0;
   // A triangle is at least its build distance minus the particle's move since away.
   const double moved = std::sqrt(norm2(pm - ms.build_pos[i])) + 1e-6 * r;  // float rounding
@@ -76,7 +80,7 @@ int exact_hits(const MeshState& ms, std::size_t i, const Vec3& pm, double r, con
     const std::uint32_t tri = c & 0x3fffffffu;
     const int sh = static_cast<int>(c >> 30) - 1;
     Vec3 q = pm;
-    if (pf.pa >= 0) q.at(pf.pa) -= sh * pf.L;
+    if (pa >= 0) q.at(pa) -= sh * L;
     const std::uint32_t* tv = &rm.mesh.triangles[3 * tri];
     Feature ft;
     const Vec3 cp = closest_point_on_triangle(q, rm.mesh.vertices[tv[0]], rm.mesh.vertices[tv[1]],
@@ -101,7 +105,7 @@ int exact_hits(const MeshState& ms, std::size_t i, const Vec3& pm, double r, con
 // Whether hit h repeats a touch already accepted: the same point, or a point on or behind an
 // accepted contact's tangent plane (a neighbour of the same smooth or convex surface), or an
 // edge or vertex that an accepted triangle shares.
-bool repeats_touch(const TriangleMesh& mesh, const Hit* hits, const int* accepted, int na, const Hit& ht, double r) {
+inline bool repeats_touch(const TriangleMesh& mesh, const Hit* hits, const int* accepted, int na, const Hit& ht, double r) {
   const std::vector<std::uint32_t>& topo = mesh.topology;
   const std::uint32_t* tv = &mesh.triangles[3 * ht.tri];
   std::uint32_t fv[2];
@@ -132,8 +136,8 @@ bool repeats_touch(const TriangleMesh& mesh, const Hit* hits, const int* accepte
 
 // Exact contacts with a turning mesh, nearest first, without those that repeat a touch
 // already counted; each as a world-frame contact with the mesh's velocity at its point.
-void detect_mesh(MeshState& ms, std::uint32_t w, std::size_t i, const Vec3& x, double r, double skin,
-                 const PeriodicFrame& pf, Hit* hits, ContactList& out) {
+inline void detect_mesh(MeshState& ms, std::uint32_t w, std::size_t i, const Vec3 x, double r, double skin,
+                 const PeriodicFrame pf, Hit* hits, ContactList& out) {
   const RotatingMesh& rm = ms.def;
   const Vec3 pm = ms.rot.apply_inverse(x - rm.axis_point) + rm.axis_point;
   refresh_candidates(ms, i, pm, r, skin, pf);
@@ -152,69 +156,30 @@ void detect_mesh(MeshState& ms, std::uint32_t w, std::size_t i, const Vec3& x, d
   }
 }
 
-}  // namespace
+}  // namespace wall_detail
 
-int detect_wall_contacts(EngineState& m, std::size_t i, const Vec3& x, double r, const PeriodicFrame& pf,
-                         WallContact* wc, Hit* hits) {
+/// Finds the wall contacts of particle i (x, radius r) with every enabled wall: planes,
+/// cylinders, and the meshes in their current pose (MeshState::rot), refreshing the particle's
+/// mesh candidates when it has moved a quarter skin. Writes at most kMaxWallContacts into wc;
+/// `hits` is scratch of that size. Returns the count. O(walls + candidates).
+inline int detect_wall_contacts(EngineState& m, std::size_t i, const Vec3& x_i, double r, const PeriodicFrame& pf,
+                                WallContact* wc, Hit* hits) {
+  const Vec3 x = x_i;  // a copy: the contacts written below cannot alias it
+  using namespace wall_detail;
   ContactList out{wc};
-  for (std::size_t w = 0; w < m.walls.size(); ++w) {
+  const std::size_t nwalls = m.walls.size();
+  for (std::size_t w = 0; w < nwalls; ++w) {
     const WallDef& def = m.walls[w];
     if (!def.enabled) continue;
     const auto wi = static_cast<std::uint32_t>(w);
-    switch (def.kind) {
-      case WallKind::kPlane: detect_plane(m.planes[def.index], wi, x, r, out); break;
-      case WallKind::kCylinder:
-        detect_cylinder(m.cylinders[def.index], m.cylinder_start[def.index], wi, x, r, out);
-        break;
-      case WallKind::kMesh: detect_mesh(*m.meshes[def.index], wi, i, x, r, m.skin, pf, hits, out); break;
-    }
+    if (def.kind == WallKind::kPlane)
+      detect_plane(m.planes[def.index], wi, x, r, out);
+    else if (def.kind == WallKind::kCylinder)
+      detect_cylinder(m.cylinders[def.index], m.cylinder_start[def.index], wi, x, r, out);
+    else
+      detect_mesh(*m.meshes[def.index], wi, i, x, r, m.skin, pf, hits, out);
   }
   return out.n;
 }
 
-}  // namespace engine
-
-bool System::touches_wall(const Vec3& x, double r) const {
-  const Impl& m = *impl_;
-  for (const PlaneWall& pl : m.planes)
-    if (dot(x - pl.point, pl.normal) < r) return true;
-  for (const CylinderWall& cy : m.cylinders) {
-    Vec3 d = x - cy.point;
-    d -= dot(d, cy.axis) * cy.axis;
-    const double rl = norm(d);
-    if (cy.inside ? rl + r > cy.radius_m : rl - r < cy.radius_m) return true;
-  }
-  if (m.meshes.empty()) return false;
-  // Before the first step the meshes have no bins yet: build probe bins on demand.
-  std::vector<MeshBins>& probe = regions_->probe_bins;
-  if (!initialized_ && (probe.size() != m.meshes.size() || regions_->probe_margin_m < r)) {
-    regions_->probe_margin_m = std::max(r, 2.0 * regions_->probe_margin_m);
-    probe.clear();
-    for (const auto& ms : m.meshes)
-      probe.emplace_back(ms->def.mesh, regions_->probe_margin_m, std::max(regions_->probe_margin_m, 1e-3));
-  }
-  const int pa = cfg_.periodic.axis;
-  const double L = pa >= 0 ? cfg_.periodic.hi_m - cfg_.periodic.lo_m : 0.0;
-  for (std::size_t k = 0; k < m.meshes.size(); ++k) {
-    const engine::MeshState& ms = *m.meshes[k];
-    const MeshBins& bins = initialized_ ? ms.bins : probe[k];
-    const RotatingMesh& rm = ms.def;
-    const Vec3 pm = Rot3::about(rm.axis_dir, ms.angle).apply_inverse(x - rm.axis_point) + rm.axis_point;
-    for (int sh = pa >= 0 ? -1 : 0; sh <= (pa >= 0 ? 1 : 0); ++sh) {
-      Vec3 q = pm;
-      if (pa >= 0) q.at(pa) -= sh * L;
-      const TriangleIndex *b, *e;
-      bins.query(q, b, e);
-      for (; b != e; ++b) {
-        const std::uint32_t* tv = &rm.mesh.triangles[3 * *b];
-        Feature ft;
-        const Vec3 cp = closest_point_on_triangle(q, rm.mesh.vertices[tv[0]], rm.mesh.vertices[tv[1]],
-                                                  rm.mesh.vertices[tv[2]], ft);
-        if (norm2(q - cp) < r * r) return true;
-      }
-    }
-  }
-  return false;
-}
-
-}  // namespace auger::dem
+}  // namespace auger::dem::engine
