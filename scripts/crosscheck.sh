@@ -87,15 +87,15 @@ entries=()
 for name in "$@"; do
   # CASE@RPM runs the case at another speed.
   case_name=${name%@*}
-  speed=()
-  [ "$case_name" = "$name" ] || speed=(--speed-rpm "${name#*@}")
+  rpm_opt=()
+  [ "$case_name" = "$name" ] || rpm_opt=(--speed-rpm "${name#*@}")
   scen=$root/dem_offline/scenarios/crosscheck/$case_name.toml
   [ -f "$scen" ] || { echo "crosscheck: no case $scen" >&2; exit 2; }
   dir=$work/$name
   mkdir -p "$dir/auger"
   # The export is cheap (a pour at most) and fixes the start time both series are read from.
   if [ ! -f "$dir/liggghts/case.json" ]; then
-    "$dem" export liggghts "$scen" "${speed[@]}" -o "$dir/liggghts" >"$dir/export.txt" 2>"$dir/export.log" ||
+    "$dem" export liggghts "$scen" "${rpm_opt[@]}" -o "$dir/liggghts" >"$dir/export.txt" 2>"$dir/export.log" ||
       { echo "crosscheck: export failed on $name: $(tail -n 2 "$dir/export.log")" >&2; exit 1; }
   fi
   info=$dir/liggghts/case.json
@@ -111,7 +111,7 @@ for name in "$@"; do
   if [[ $codes == *auger* ]] && [ ! -f "$dir/auger/done" ]; then
     echo "== $name: auger-dem (log $dir/auger/progress.log)"
     # One thread, as LIGGGHTS runs on one rank.
-    OMP_WAIT_POLICY=passive "$dem" run "$scen" "${speed[@]}" --threads 1 --csv "$dir/auger/series.csv" \
+    OMP_WAIT_POLICY=passive "$dem" run "$scen" "${rpm_opt[@]}" --threads 1 --csv "$dir/auger/series.csv" \
       >"$dir/auger/summary.txt" 2>"$dir/auger/progress.log" ||
       { echo "crosscheck: auger-dem failed on $name: $(tail -n 3 "$dir/auger/progress.log")" >&2; exit 1; }
     touch "$dir/auger/done"

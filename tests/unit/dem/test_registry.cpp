@@ -25,10 +25,11 @@ std::string error_of(const PairProperties& p) {
 
 TEST_CASE("registry: every slot's laws by name, with history sizes") {
   CHECK(law_names(LawSlot::kContact) == "hertz_mindlin");
-  CHECK(law_names(LawSlot::kRolling) == "cdt, epsd");
+  CHECK(law_names(LawSlot::kRolling) == "cdt, cdt_elastic, epsd");
   CHECK(law_names(LawSlot::kCohesion) == "none, sjkr");
   CHECK(find_law(LawSlot::kRolling, "epsd").history_doubles == 3);
   CHECK(find_law(LawSlot::kRolling, "cdt").history_doubles == 0);
+  CHECK(find_law(LawSlot::kRolling, "cdt_elastic").history_doubles == 0);
   CHECK(find_law(LawSlot::kContact, "hertz_mindlin").history_doubles == 3);
   CHECK(std::string(find_law(LawSlot::kCohesion, "sjkr").properties) == "cohesion_energy_density_J_m3");
 }
@@ -36,7 +37,7 @@ TEST_CASE("registry: every slot's laws by name, with history sizes") {
 TEST_CASE("registry: an unknown law name is refused with the list of known names") {
   PairProperties p;
   p.rolling_model = "epsd9";
-  CHECK(error_of(p) == "unknown rolling law 'epsd9' (known: cdt, epsd)");
+  CHECK(error_of(p) == "unknown rolling law 'epsd9' (known: cdt, cdt_elastic, epsd)");
   p = PairProperties{};
   p.cohesion_model = "jkr";
   CHECK(error_of(p) == "unknown cohesion law 'jkr' (known: none, sjkr)");
