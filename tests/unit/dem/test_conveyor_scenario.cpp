@@ -1,11 +1,13 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "auger/dem/conveyor_scenario.hpp"
@@ -138,13 +140,24 @@ TEST_CASE("periodic section: a pour in layers reaches the asked fill past random
   }
 }
 
+// Plug flow of the annulus the flights sweep, A = pi/4 (D^2 - d^2), in kg/s: the poured fill is of
+// the tube's free section (radius D/2 + clearance, less the shaft and the flight's axial
+// thickness over A); filled from below, the annulus holds fill * free / A of itself (at most 1).
+double plug_flow_kg_s(const PeriodicSectionSpec& s, double fill, double rev_s) {
+  const double pi = 3.14159265358979323846, D = s.geometry.D_m, d = s.geometry.d_m, R = s.geometry.trough_radius_m();
+  const double A = pi / 4.0 * (D * D - d * d);
+  const double free = pi * R * R - pi / 4.0 * d * d - s.geometry.thickness_m / s.geometry.s_m * A;
+  return s.material.bulk_density_kg_m3 * std::min(1.0, fill * free / A) * A * s.geometry.s_m * rev_s;
+}
+
 TEST_CASE("periodic section: the flow follows the hand and the sense of turning") {
   std::ostringstream log;
-  double q_right = 0, q_right_back = 0, q_left = 0;
+  double q_right = 0, q_right_back = 0, q_left = 0, plug_right = 0, plug_left = 0;
   {
     const PeriodicSectionSpec s = small_section(0.5, Hand::kRight);
     ConveyorSystem cs = make_periodic_section(s);
     pour(cs, s, log);
+    plug_right = plug_flow_kg_s(s, poured_fill(cs, s), 1.0);
     cs.system->set_mesh_omega(cs.screw_wall, cs.omega_rad_s * 1.2);  // 60 rpm
     (void)mean_flow_kg_s(*cs.system, cs.section_length_m, 0.06);
     q_right = mean_flow_kg_s(*cs.system, cs.section_length_m, 0.12);
@@ -156,15 +169,27 @@ TEST_CASE("periodic section: the flow follows the hand and the sense of turning"
     const PeriodicSectionSpec s = small_section(0.5, Hand::kLeft);
     ConveyorSystem cs = make_periodic_section(s);
     pour(cs, s, log);
+    plug_left = plug_flow_kg_s(s, poured_fill(cs, s), 1.0);
     cs.system->set_mesh_omega(cs.screw_wall, cs.omega_rad_s * 1.2);
     (void)mean_flow_kg_s(*cs.system, cs.section_length_m, 0.06);
     q_left = mean_flow_kg_s(*cs.system, cs.section_length_m, 0.12);
   }
   MESSAGE("Q right hand " << auger::kg_s_to_tph(q_right) << " t/h, reversed " << auger::kg_s_to_tph(q_right_back)
-                          << " t/h, left hand " << auger::kg_s_to_tph(q_left) << " t/h");
-  CHECK(q_right > 0.01);
-  CHECK(q_right_back < -0.01);
-  CHECK(q_left < -0.01);
+                          << " t/h, left hand " << auger::kg_s_to_tph(q_left) << " t/h; plug flow "
+                          << auger::kg_s_to_tph(plug_right) << " and " << auger::kg_s_to_tph(plug_left)
+                          << " t/h: Q / plug " << q_right / plug_right << ", " << q_right_back / plug_right << ", "
+                          << q_left / plug_left);
+  // The sign follows the hand and the sense of turning; the size lies below plug flow (the bulk
+  // moving with the flights without turning) and above 0.4 of it: conveyor screws run at 0.8-0.9
+  // of plug flow at steady state (reference screw-conveyor-methods.md §2.2), and this window
+  // starts 0.06 s after the screw does.
+  CHECK(q_right > 0.0);
+  CHECK(q_right_back < 0.0);
+  CHECK(q_left < 0.0);
+  for (const auto& [q, plug] : {std::pair{q_right, plug_right}, {-q_right_back, plug_right}, {-q_left, plug_left}}) {
+    CHECK(q <= plug);
+    CHECK(q >= 0.4 * plug);
+  }
 }
 
 TEST_CASE("hopper conveyor: the loop keeps its mass, material leaves and comes back") {
