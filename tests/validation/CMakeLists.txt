@@ -5,7 +5,7 @@ if(TARGET auger_dem)
   auger_add_test(dem_validation_mesh SOURCES test_mesh_contact.cpp LIBS auger::dem LABELS "validation" TIMEOUT 600)
   auger_add_test(dem_validation_rolling_cohesion SOURCES test_rolling_cohesion.cpp LIBS auger::dem LABELS "validation" TIMEOUT 300)
   # Short heap (800 spheres, about a minute); AUGER_DEM_LONG=1 runs 8000 (minutes).
-  auger_add_test(dem_validation_heap SOURCES test_heap.cpp LIBS auger::dem LABELS "validation" TIMEOUT 900)
+  auger_add_test(dem_validation_heap SOURCES test_heap.cpp LIBS auger::dem LABELS "validation" TIMEOUT 900 MAY_SKIP)
   # Container fill and a 3-run heap search on 250 spheres (~15 s).
   auger_add_test(dem_validation_calibrate SOURCES test_calibrate.cpp LIBS auger::dem LABELS "validation" TIMEOUT 300)
 endif()

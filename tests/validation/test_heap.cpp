@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "skip.hpp"
 #include "auger/dem/heap_test.hpp"
 
 using namespace auger::dem;
@@ -43,7 +44,6 @@ HeapTestResult run(const std::string& label, const HeapTestConfig& c) {
 }  // namespace
 
 TEST_CASE("heap test: the angle of repose rises with friction and rolling resistance") {
-  if (long_run()) return;
   const std::size_t n = 1000;
   const HeapTestResult rough = run("mu 0.5, mu_r 0.1 (CDT)", config(n, 0.5, 0.1));
   const HeapTestResult cement = run("cement, Table 3: mu 0.25, mu_r 0.1 (CDT)", config(n, 0.25, 0.1));
@@ -62,8 +62,8 @@ TEST_CASE("heap test: the angle of repose rises with friction and rolling resist
   CHECK(cement.bulk_density_kg_m3 < 1100.0);
 }
 
-TEST_CASE("heap test, long (AUGER_DEM_LONG=1): the cement model in a larger heap") {
-  if (!long_run()) return;
+TEST_CASE("heap test, long (AUGER_DEM_LONG=1): the cement model in a larger heap" * doctest::test_suite("may_skip")) {
+  if (!long_run()) return auger::test::skip("the long heap runs with AUGER_DEM_LONG=1 only");
   HeapTestConfig c = config(6000, 0.25, 0.1);
   c.max_settle_s = 1.0;
   const HeapTestResult cement = run("cement, Table 3: mu 0.25, mu_r 0.1 (CDT)", c);

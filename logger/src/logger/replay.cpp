@@ -164,7 +164,8 @@ ReplaySummary replay_file(const std::string& path, Store* store, PlantRuntime* p
   summary.source = path;
   summary.have_plant = plant != nullptr;
   Pipeline pipeline(store, plant, options.pipeline);
-  const auto wall_start = std::chrono::steady_clock::now();
+  const auto now = [&] { return options.now ? options.now() : std::chrono::steady_clock::now(); };
+  const auto wall_start = now();
   double first_ts = 0.0;
   bool have_first = false;
   auto feed = [&](const CanFrame& f) {
@@ -176,7 +177,12 @@ ReplaySummary replay_file(const std::string& path, Store* store, PlantRuntime* p
       const double due = (f.ts_s - first_ts) / (options.rate > 0 ? options.rate : 1.0);
       const auto target = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                            std::chrono::duration<double>(due));
-      if (due > 0 && std::chrono::steady_clock::now() < target) std::this_thread::sleep_until(target);
+      if (due > 0 && now() < target) {
+        if (options.sleep_until)
+          options.sleep_until(target);
+        else
+          std::this_thread::sleep_until(target);
+      }
     }
     pipeline.on_frame(f);
   };
@@ -206,7 +212,7 @@ ReplaySummary replay_file(const std::string& path, Store* store, PlantRuntime* p
     summary.suggestion = plant->monitor().suggestion();
     summary.suggestion_status = plant->monitor().suggestion_status();
   }
-  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.wall_s = std::chrono::duration<double>(now() - wall_start).count();
   return summary;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "skip.hpp"
 #include "auger/dem/mesh.hpp"
 #include "auger/dem/mesh_properties.hpp"
 #include "auger/dem/ref160.hpp"
@@ -100,13 +101,12 @@ TEST_CASE("screw: face vertices lie on x = h s theta / (2 pi) +- t/2, right and 
   }
 }
 
-TEST_CASE("screw: REF-160 parameters reproduce the shared screw.stl.gz") {
+TEST_CASE("screw: REF-160 parameters reproduce the shared screw.stl.gz" * doctest::test_suite("may_skip")) {
   std::string dir;
   try {
     dir = find_ref160_dir();
   } catch (const std::runtime_error& e) {
-    MESSAGE("skipped: ", e.what());
-    return;
+    return auger::test::skip(std::string("no shared REF-160 case: ") + e.what());
   }
   const TriangleMesh shipped = read_stl(dir + "/screw.stl.gz");
   ScrewParams p = ref160_params(3.0);

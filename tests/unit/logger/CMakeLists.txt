@@ -3,10 +3,15 @@ if(TARGET auger_logger)
   find_package(SQLite3 REQUIRED)
   find_package(Threads REQUIRED)
   foreach(t frame candump dbc decoder store plant monitor replay can_source sample)
+    set(may_skip "")
+    if(t STREQUAL "can_source")
+      set(may_skip MAY_SKIP)  # the vcan test needs a kernel with vcan
+    endif()
     auger_add_test(test_logger_${t}
       SOURCES test_${t}.cpp
       LIBS auger::logger SQLite::SQLite3 Threads::Threads
       LABELS "unit;logger"
-      TIMEOUT 120)
+      TIMEOUT 120
+      ${may_skip})
   endforeach()
 endif()

@@ -9,10 +9,13 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstring>
+#include <mutex>
 #include <thread>
 #include <vector>
 
+#include "skip.hpp"
 #include "auger/logger/can_source.hpp"
 #include "auger/logger/replay.hpp"
 #include "auger/logger/store.hpp"
@@ -202,19 +205,29 @@ TEST_CASE("the interface going down and coming back is survived without a restar
     for (std::uint32_t i = 0; i < 100; ++i) send_frame(first.fd[0], frame_number(i));
     close(first.fd[0]);  // the interface goes away
     for (std::uint32_t i = 100; i < 200; ++i) send_frame(second.fd[0], frame_number(i));
+    // The watchdog stops a run that hangs; the run must end by its frame count without it. It
+    // waits on the run's end, not on a wall-clock guess of how long the run takes.
+    std::mutex m;
+    std::condition_variable ended;
+    bool run_ended = false, watchdog_stopped = false;
     std::thread watchdog([&] {
-      for (int k = 0; k < 200 && opens < 3; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      std::this_thread::sleep_for(std::chrono::milliseconds(2000));
-      logger.stop();  // only reached if stop_after_frames did not end the run
+      std::unique_lock<std::mutex> lock(m);
+      if (!ended.wait_for(lock, std::chrono::seconds(20), [&] { return run_ended; })) {
+        watchdog_stopped = true;
+        logger.stop();
+      }
     });
-    const auto t0 = std::chrono::steady_clock::now();
     logger.run();
-    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    CHECK(took < 1.5);  // stopped by its frame count, not by the watchdog
+    {
+      std::lock_guard<std::mutex> lock(m);
+      run_ended = true;
+    }
+    ended.notify_all();
+    watchdog.join();
+    CHECK_FALSE(watchdog_stopped);  // stopped by its frame count
     CHECK(logger.counters().reopens == 1);
     CHECK(logger.counters().frames == 200);
     store.close();
-    watchdog.join();
   }
   close(second.fd[0]);
   CHECK(opens >= 3);
@@ -239,26 +252,34 @@ TEST_CASE("SIGTERM stops the logger cleanly with every frame stored") {
       opened = true;
       return p.fd[1];
     }, &pipeline, &store, o);
+    bool installed = false;
     std::thread writer([&] {
       for (std::uint32_t i = 0; i < n; ++i) send_frame(p.fd[0], frame_number(i));
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));  // let run() install its handler
-      kill(getpid(), SIGTERM);
+      // Signal only once run() has installed its handler (SIGTERM's default would end the
+      // process): wait on that condition itself.
+      for (int k = 0; k < 60000 && !installed; ++k) {
+        struct sigaction now {};
+        installed = sigaction(SIGTERM, nullptr, &now) == 0 && now.sa_handler != SIG_DFL;
+        if (!installed) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+      if (installed) kill(getpid(), SIGTERM);
+      else logger.stop();  // never installed: end the run, and the check below fails
     });
     logger.run();
     writer.join();
+    CHECK(installed);
     store.close();
   }
   close(p.fd[0]);
   CHECK(stored_frames(db) == n);
 }
 
-TEST_CASE("vcan: a real SocketCAN interface with kernel time stamps") {
+TEST_CASE("vcan: a real SocketCAN interface with kernel time stamps" * doctest::test_suite("may_skip")) {
   int rx = -1;
   try {
     rx = open_can_socket("vcan0");
   } catch (const CanSourceError& e) {
-    MESSAGE("vcan test SKIPPED: " << std::string(e.what()));
-    return;
+    return auger::test::skip("no vcan0 here: " + std::string(e.what()));
   }
   const int tx = open_can_socket("vcan0");
   CanFrame f = frame_number(1);

@@ -2,9 +2,11 @@
 // against the effects the sample was made with; bad lines; python-can databases as input.
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "auger/logger/replay.hpp"
 #include "auger/logger/sample.hpp"
@@ -125,12 +127,40 @@ TEST_CASE("bad lines are counted with line numbers and the replay goes on; pytho
 TEST_CASE("real-time pacing follows the time stamps") {
   ScratchDir dir("replay");
   const std::string log = dir.file("rt.log");
-  auger::logger::test::write_text(log, "(10.000000) can0 100#01\n(10.300000) can0 100#02\n");
+  auger::logger::test::write_text(log, "(10.000000) can0 100#01\n(10.300000) can0 100#02\n(10.300000) can0 100#03\n"
+                                       "(11.000000) can0 100#04\n");
+  // An injected clock that only moves when the replay waits on it: the waits are exactly the
+  // time stamps' steps over the rate, whatever the machine's load.
+  using Clock = std::chrono::steady_clock;
+  for (const double rate : {1.0, 2.0}) {
+    Store store(dir.file("rt" + std::to_string(static_cast<int>(rate)) + ".sqlite"));
+    const Clock::time_point start{};
+    Clock::time_point t = start;
+    std::vector<double> waits_s;
+    ReplayOptions o;
+    o.realtime = true;
+    o.rate = rate;
+    o.now = [&] { return t; };
+    o.sleep_until = [&](Clock::time_point until) {
+      CHECK(until > t);
+      waits_s.push_back(std::chrono::duration<double>(until - start).count());
+      t = until;
+    };
+    const ReplaySummary s = replay_file(log, &store, nullptr, o);
+    store.close();
+    INFO("rate " << rate);
+    CHECK(s.frames == 4);
+    // Frame 3 shares frame 2's stamp: no wait for it.
+    REQUIRE(waits_s.size() == 2);
+    CHECK(waits_s[0] == doctest::Approx(0.3 / rate).epsilon(1e-9));
+    CHECK(waits_s[1] == doctest::Approx(1.0 / rate).epsilon(1e-9));
+    CHECK(s.wall_s == doctest::Approx(1.0 / rate).epsilon(1e-9));
+  }
+  // The real clock: never faster than the time stamps (a lower bound only: no wall-clock limit).
   Store store(dir.file("rt.sqlite"));
   ReplayOptions o;
   o.realtime = true;
-  o.rate = 1.0;
+  o.rate = 4.0;
   const ReplaySummary s = replay_file(log, &store, nullptr, o);
-  CHECK(s.wall_s >= 0.29);
-  CHECK(s.wall_s < 2.0);
+  CHECK(s.wall_s >= 0.25);
 }

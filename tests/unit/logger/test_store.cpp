@@ -4,11 +4,15 @@
 #include <signal.h>
 #include <sqlite3.h>
 #include <sys/stat.h>
+#include <grp.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -164,14 +168,22 @@ TEST_CASE("batches commit by row count and by time") {
   CHECK(s.counters().frames_committed == 10);
   CHECK(s.counters().rows_pending == 0);
 
+  // By time: never before the interval since the batch began, and once it has passed. Waits on the
+  // condition itself; no wall-clock limit (a loaded machine only makes it later).
   StoreOptions t;
   t.commit_interval_s = 0.05;
   Store s2(dir.file("d.sqlite"), t);
+  const auto before = std::chrono::steady_clock::now();
   s2.add_frame(numbered(0));
-  CHECK_FALSE(s2.commit_if_due());
-  usleep(80000);
-  CHECK(s2.commit_if_due());
+  bool committed = false;
+  for (int k = 0; k < 100000 && !committed; ++k) {
+    committed = s2.commit_if_due();
+    if (!committed) usleep(1000);
+  }
+  REQUIRE(committed);
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count() >= 0.05);
   CHECK(s2.counters().frames_committed == 1);
+  CHECK_FALSE(s2.commit_if_due());  // nothing pending
 }
 
 TEST_CASE("retention by age and by size") {
@@ -310,12 +322,68 @@ TEST_CASE("a read-only file or folder is a clear error") {
   // A file that is not a database.
   auger::logger::test::write_text(dir.file("text.db"), "this is not sqlite, but long enough to have a header......\n");
   CHECK_THROWS_AS(Store(dir.file("text.db")), StoreError);
-  if (geteuid() == 0) {
-    MESSAGE("skipped the write-protected file check: running as root, which may write any file");
-    return;
+}
+
+namespace {
+
+// What Store(path) throws, or "" when it opens.
+std::string store_open_error(const std::string& path) {
+  try {
+    Store s(path);
+  } catch (const StoreError& e) {
+    return e.what();
   }
-  const std::string path = dir.file("ro.sqlite");
+  return "";
+}
+
+// store_open_error(path) as the user nobody (uid and gid 65534) in a forked child when this
+// process is root, who may write any file: root's write permission would hide the read-only path.
+std::string store_open_error_unprivileged(const std::string& path) {
+  if (geteuid() != 0) return store_open_error(path);
+  int fd[2];
+  REQUIRE(pipe(fd) == 0);
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    close(fd[0]);
+    std::string what;
+    if (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0 || geteuid() == 0)
+      what = "could not drop root: " + std::string(std::strerror(errno));
+    else
+      what = store_open_error(path);
+    const ssize_t n = write(fd[1], what.data(), what.size());
+    _exit(n == static_cast<ssize_t>(what.size()) ? 0 : 1);
+  }
+  close(fd[1]);
+  std::string what;
+  char buf[512];
+  for (ssize_t n; (n = read(fd[0], buf, sizeof buf)) > 0;) what.append(buf, static_cast<std::size_t>(n));
+  close(fd[0]);
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  return what;
+}
+
+}  // namespace
+
+// Run as root too (CI is): the write-protected file is opened as nobody in a child. The folder is
+// one nobody may enter (mode 0755 in /tmp) so that the file is found and only its mode refuses.
+TEST_CASE("a write-protected database file is a clear error, as any user") {
+  char templ[] = "/tmp/auger-store-ro-XXXXXX";
+  REQUIRE(mkdtemp(templ) != nullptr);
+  const std::string folder = templ, path = folder + "/ro.sqlite";
   { Store s(path); }
-  chmod(path.c_str(), 0444);
-  CHECK_THROWS_WITH_AS(Store{path}, doctest::Contains("read-only"), StoreError);
+  REQUIRE(chmod(folder.c_str(), 0755) == 0);
+  REQUIRE(chmod(path.c_str(), 0444) == 0);
+  const std::string what = store_open_error_unprivileged(path);
+  INFO("Store(" << path << ") as " << std::string(geteuid() == 0 ? "nobody" : "this user") << ": " << what);
+  CHECK(what.find("read-only") != std::string::npos);
+  CHECK(what.find(path) != std::string::npos);
+  // A file the user may write opens.
+  REQUIRE(chmod(path.c_str(), 0666) == 0);
+  REQUIRE(chmod(folder.c_str(), 0777) == 0);
+  CHECK(store_open_error_unprivileged(path) == "");
+  std::error_code ec;
+  std::filesystem::remove_all(folder, ec);
 }

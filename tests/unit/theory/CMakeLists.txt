@@ -3,7 +3,7 @@ auger_add_test(test_theory SOURCES test_theory.cpp test_cema_tables.cpp LIBS aug
 auger_add_test(test_theory_table SOURCES test_theory_table.cpp LIBS auger::estimator)
 auger_add_test(test_suggest SOURCES test_suggest.cpp LIBS auger::estimator)
 auger_add_test(test_pareto SOURCES test_pareto.cpp LIBS auger::estimator)
-auger_add_test(test_plot SOURCES test_plot.cpp LIBS auger::estimator)
+auger_add_test(test_plot SOURCES test_plot.cpp LIBS auger::estimator MAY_SKIP)
 auger_add_test(test_cli_util SOURCES test_cli_util.cpp ${PROJECT_SOURCE_DIR}/apps/cli_util.cpp LIBS auger::estimator)
 target_include_directories(test_cli_util PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "skip.hpp"
 #include "auger/estimator/pareto.hpp"
 #include "auger/estimator/plot.hpp"
 #include "auger/estimator/theory_table.hpp"
@@ -46,11 +47,8 @@ TEST_CASE("speed curves of a table: one per construction") {
   CHECK(c[2].Q_tph[3] == doctest::Approx(4.0 * c[2].Q_tph[0]));
 }
 
-TEST_CASE("PNG of Q and P versus speed, and of the Pareto front") {
-  if (!gnuplot_available()) {
-    MESSAGE("gnuplot is not installed: plot files not checked");
-    return;
-  }
+TEST_CASE("PNG of Q and P versus speed, and of the Pareto front" * doctest::test_suite("may_skip")) {
+  if (!gnuplot_available()) return auger::test::skip("gnuplot is not installed: plot files not checked");
   const std::string dir = AUGER_BINARY_DIR;
   const std::string curves = dir + "/test_plot_curves.png";
   plot_speed_curves(speed_curves_from_table(paper_table()), curves, "basic: it's quoted", 800, 400);

@@ -2,6 +2,7 @@
 /// Replay of recorded CAN traffic (candump logs, python-can SQLite logs) through the same
 /// pipeline as the live logger: raw frames to the store, error frames to bus events, and with a
 /// plant file the monitor's samples, residual events and suggested speed.
+#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -110,6 +111,10 @@ struct ReplayOptions {
   bool realtime = false;  ///< pace the frames by their time stamps
   double rate = 1.0;      ///< with realtime: 2 = twice as fast
   PipelineOptions pipeline;
+  /// The clock that realtime pacing reads and waits on; empty: std::chrono::steady_clock and
+  /// std::this_thread::sleep_until. A test seam: a test injects a clock it advances itself.
+  std::function<std::chrono::steady_clock::time_point()> now;
+  std::function<void(std::chrono::steady_clock::time_point)> sleep_until;
 };
 
 struct ReplaySummary {
