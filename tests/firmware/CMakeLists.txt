@@ -37,6 +37,9 @@ function(auger_fw_c99_test name)
 endfunction()
 
 auger_fw_c99_test(fw_api_test SOURCES fw_api_test.c ${_gen}/fw_blobs.c)
+# The speed suggestion alone: skipped (exit 77) in a build without it.
+add_test(NAME fw_api_test_suggest COMMAND fw_api_test suggest)
+set_tests_properties(fw_api_test_suggest PROPERTIES LABELS "unit;firmware" TIMEOUT 120 SKIP_RETURN_CODE 77)
 auger_fw_c99_test(fw_example_test SOURCES ${_fw_src}/examples/controller_loop.c sim_port.c ${_gen}/port_table.c)
 
 auger_add_test(fw_differential_test SOURCES fw_differential_test.cpp

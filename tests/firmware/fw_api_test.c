@@ -53,6 +53,45 @@ static auger_fw_t fw_copy;
 static auger_fw_lag_t lag;
 static uint8_t scratch[8192];
 
+/* Blob surgery for the status tests: the .augtab layout (tables/schema.md), little-endian. */
+static uint32_t get_u32(const uint8_t *b, size_t at) {
+  return (uint32_t)b[at] | ((uint32_t)b[at + 1u] << 8) | ((uint32_t)b[at + 2u] << 16) |
+         ((uint32_t)b[at + 3u] << 24);
+}
+
+static void put_u32(uint8_t *b, size_t at, uint32_t v) {
+  b[at] = (uint8_t)(v & 0xFFu);
+  b[at + 1u] = (uint8_t)((v >> 8) & 0xFFu);
+  b[at + 2u] = (uint8_t)((v >> 16) & 0xFFu);
+  b[at + 3u] = (uint8_t)((v >> 24) & 0xFFu);
+}
+
+/* CRC-32 (IEEE, as zlib) of the blob with its CRC field read as zero, written into the field. */
+static void refresh_crc(uint8_t *b, size_t n) {
+  uint32_t crc = 0xFFFFFFFFu;
+  size_t i;
+  int bit;
+  put_u32(b, 40u, 0u);
+  for (i = 0; i < n; ++i) {
+    crc ^= b[i];
+    for (bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  put_u32(b, 40u, ~crc);
+}
+
+/* Offsets of axis a's descriptor, channel c's descriptor, and axis a's first point. */
+static size_t axis_descriptor(size_t a) { return 64u + 48u * a; }
+static size_t channel_descriptor(const uint8_t *b, size_t c) {
+  return 64u + 48u * (size_t)get_u32(b, 16u) + 40u * c;
+}
+static size_t axis_points(const uint8_t *b, size_t a) {
+  size_t at = get_u32(b, 12u), k;
+  for (k = 0; k < a; ++k) at += 8u * (size_t)get_u32(b, axis_descriptor(k) + 40u);
+  return at;
+}
+
+static void put_f64(uint8_t *b, size_t at, double v) { memcpy(b + at, &v, sizeof v); }
+
 /* The paper's conveyor, on the grid. */
 static auger_fw_config_t paper_config(void) {
   auger_fw_config_t c;
@@ -288,6 +327,11 @@ static void test_conditions(void) {
   }
 }
 
+/* Set when this build has no speed suggestion: `fw_api_test suggest` then exits with
+   kSkipExitCode, which ctest reports as skipped. */
+static int suggest_skipped = 0;
+enum { kSkipExitCode = 77 };
+
 static void test_suggest(void) {
   auger_fw_config_t c = paper_config();
   auger_fw_suggestion_t s;
@@ -298,7 +342,8 @@ static void test_suggest(void) {
   CHECK_STATUS(auger_fw_init(&fw, &c, fw_blob_base, fw_blob_base_len), AUGER_FW_OK);
   st = auger_fw_suggest(&fw, 0.1, lo, hi, &s);
   if (st == AUGER_FW_E_UNSUPPORTED) {
-    printf("fw_api_test: speed suggestion not in this build: skipped\n");
+    printf("SKIPPED: fw_api_test: speed suggestion not in this build\n");
+    suggest_skipped = 1;
     return;
   }
   /* A small requirement: the least specific energy of the table is at the grid speed
@@ -537,13 +582,228 @@ static void test_monitor_lag_long(void) {
   CHECK_NEAR(out.predicted_flow_kg_s, q1, 1e-12);
 }
 
-int main(void) {
+/* Every init status the table can cause, each from a base blob changed in one place (with its
+   CRC made valid again, so that the check behind the CRC is the one that answers). */
+static void test_init_table_statuses(void) {
+  auger_fw_config_t c = paper_config();
+  const size_t n = fw_blob_base_len;
+  size_t at;
+
+  CHECK(get_u32(fw_blob_base, 16u) == 4u && get_u32(fw_blob_base, 20u) == 2u);
+  CHECK(memcmp(fw_blob_base + axis_descriptor(3u), "n_rpm", 6u) == 0);
+  CHECK(memcmp(fw_blob_base + channel_descriptor(fw_blob_base, 1u), "P_kW", 5u) == 0);
+  CHECK(get_u32(fw_blob_base, axis_descriptor(0u) + 40u) >= 2u);
+
+  memcpy(scratch, fw_blob_base, n); /* D's first two points swapped */
+  at = axis_points(scratch, 0u);
+  {
+    double d0, d1;
+    memcpy(&d0, scratch + at, 8u);
+    memcpy(&d1, scratch + at + 8u, 8u);
+    CHECK(d0 < d1);
+    put_f64(scratch, at, d1);
+    put_f64(scratch, at + 8u, d0);
+  }
+  refresh_crc(scratch, n);
+  CHECK_STATUS(auger_fw_init(&fw, &c, scratch, n), AUGER_FW_E_NOT_MONOTONIC);
+
+  memcpy(scratch, fw_blob_base, n); /* an axis count above the core's limit, and zero */
+  put_u32(scratch, 16u, 9u);
+  refresh_crc(scratch, n);
+  CHECK_STATUS(auger_fw_init(&fw, &c, scratch, n), AUGER_FW_E_TOO_MANY_AXES);
+  put_u32(scratch, 16u, 0u);
+  refresh_crc(scratch, n);
+  CHECK_STATUS(auger_fw_init(&fw, &c, scratch, n), AUGER_FW_E_TOO_MANY_AXES);
+
+  memcpy(scratch, fw_blob_base, n); /* a channel count above 16, and zero */
+  put_u32(scratch, 20u, 17u);
+  refresh_crc(scratch, n);
+  CHECK_STATUS(auger_fw_init(&fw, &c, scratch, n), AUGER_FW_E_TOO_MANY_CHANNELS);
+  put_u32(scratch, 20u, 0u);
+  refresh_crc(scratch, n);
+  CHECK_STATUS(auger_fw_init(&fw, &c, scratch, n), AUGER_FW_E_TOO_MANY_CHANNELS);
+
+  memcpy(scratch, fw_blob_base, n); /* n_rpm renamed x_rpm: no speed axis */
+  scratch[axis_descriptor(3u)] = 'x';
+  refresh_crc(scratch, n);
+  CHECK_STATUS(auger_fw_init(&fw, &c, scratch, n), AUGER_FW_E_MISSING_AXIS);
+
+  memcpy(scratch, fw_blob_base, n); /* P_kW renamed X_kW: no power channel */
+  scratch[channel_descriptor(scratch, 1u)] = 'X';
+  refresh_crc(scratch, n);
+  CHECK_STATUS(auger_fw_init(&fw, &c, scratch, n), AUGER_FW_E_MISSING_CHANNEL);
+
+  memcpy(scratch, fw_blob_base, n); /* D's unit "mm" made "zz" */
+  scratch[axis_descriptor(0u) + 24u] = 'z';
+  scratch[axis_descriptor(0u) + 25u] = 'z';
+  refresh_crc(scratch, n);
+  CHECK_STATUS(auger_fw_init(&fw, &c, scratch, n), AUGER_FW_E_BAD_UNIT);
+
+  memcpy(scratch, fw_blob_base, n); /* a NaN axis point, the speed axis's last (a NaN first point
+                                        is answered NOT_MONOTONIC: test_table_view.cpp) */
+  put_f64(scratch, axis_points(scratch, 3u) + 8u * ((size_t)get_u32(scratch, axis_descriptor(3u) + 40u) - 1u),
+          (double)NAN);
+  refresh_crc(scratch, n);
+  CHECK_STATUS(auger_fw_init(&fw, &c, scratch, n), AUGER_FW_E_NON_FINITE);
+
+  /* The surgery itself leaves a good blob good. */
+  memcpy(scratch, fw_blob_base, n);
+  refresh_crc(scratch, n);
+  CHECK(memcmp(scratch, fw_blob_base, n) == 0);
+  CHECK_STATUS(auger_fw_init(&fw, &c, scratch, n), AUGER_FW_OK);
+}
+
+/* The flow band alone (power band off): the same first-order timing as the power band's. */
+static void test_monitor_flow_band(void) {
+  const uint32_t dt_us = 10000u;
+  const double dt = 0.01, T = 2.0, offset_kg_s = 0.02, band = 0.01, delay = 3.0, n = 40.0;
+  const double t_cross = T * log(2.0); /* 0.02 (1 - exp(-t/2)) = 0.01 */
+  auger_fw_config_t c = paper_config();
+  auger_fw_measurement_t m;
+  auger_fw_monitor_out_t out;
+  double t_first_oob = -1.0, t_alarm = -1.0;
+  int k;
+
+  c.residual_time_constant_s = T;
+  c.flow_band_kg_s = band;
+  c.power_band_W = 0.0;
+  c.alarm_delay_s = delay;
+  CHECK_STATUS(auger_fw_init(&fw, &c, fw_blob_base, fw_blob_base_len), AUGER_FW_OK);
+  m.speed_rad_s = n * RPM;
+  m.hopper_level = 0.2;
+  m.hours = 10.0;
+  for (k = 1; k <= 1000; ++k) {
+    const double t = dt * (double)k;
+    m.power_W = p_W(160.0, n) + 500.0; /* far off, but its band is off */
+    m.flow_kg_s = q_kg_s(160.0, 70.0, 75.0, n) + offset_kg_s;
+    auger_fw_monitor_step(&fw, &m, dt_us, &out);
+    if (out.state == AUGER_FW_MON_OUT_OF_BAND && t_first_oob < 0.0) t_first_oob = t;
+    if (out.state == AUGER_FW_MON_ALARM && t_alarm < 0.0) t_alarm = t;
+  }
+  CHECK(out.quality == 0u);
+  CHECK(t_first_oob > t_cross && t_first_oob <= t_cross + dt + 1e-9);
+  CHECK(t_alarm >= t_first_oob + delay - dt - 1e-9 && t_alarm <= t_first_oob + delay + 1e-9);
+  CHECK(out.state == AUGER_FW_MON_ALARM);
+  CHECK(out.counters.alarms == 1u);
+
+  /* The same flow within a band twice as wide never leaves it. */
+  c.flow_band_kg_s = 2.0 * offset_kg_s;
+  CHECK_STATUS(auger_fw_init(&fw, &c, fw_blob_base, fw_blob_base_len), AUGER_FW_OK);
+  for (k = 1; k <= 1000; ++k) auger_fw_monitor_step(&fw, &m, dt_us, &out);
+  CHECK(out.state == AUGER_FW_MON_OK);
+  CHECK(out.counters.out_of_band_steps == 0u);
+}
+
+/* A table whose power is finite in kW but not in W (1e306 kW): the model cannot predict, the
+   step says AUGER_FW_Q_MODEL_ERROR and counts it, and no prediction is made up. */
+static void test_monitor_model_error(void) {
+  const size_t n = fw_blob_base_len;
+  const size_t axes = get_u32(fw_blob_base, 16u);
+  const size_t values = axis_points(fw_blob_base, axes);
+  const size_t count = (size_t)(get_u32(fw_blob_base, 32u));
+  auger_fw_config_t c = paper_config();
+  auger_fw_measurement_t m;
+  auger_fw_monitor_out_t out;
+  size_t i;
+  int k;
+
+  memcpy(scratch, fw_blob_base, n);
+  for (i = 1u; i < count; i += 2u) put_f64(scratch, values + 8u * i, 1e306); /* P_kW: channel 1 of 2 */
+  refresh_crc(scratch, n);
+  CHECK_STATUS(auger_fw_init(&fw, &c, scratch, n), AUGER_FW_OK);
+  m.speed_rad_s = 40.0 * RPM;
+  m.power_W = 1000.0;
+  m.flow_kg_s = 0.5;
+  m.hopper_level = 0.2;
+  m.hours = 10.0;
+  for (k = 0; k < 5; ++k) auger_fw_monitor_step(&fw, &m, 10000u, &out);
+  CHECK((out.quality & AUGER_FW_Q_MODEL_ERROR) != 0u);
+  CHECK(out.counters.model_errors == 5u);
+  CHECK(out.state == AUGER_FW_MON_NO_MODEL);
+  CHECK(out.predicted_power_W == 0.0);
+
+  /* The base table: no model error. */
+  CHECK_STATUS(auger_fw_init(&fw, &c, fw_blob_base, n), AUGER_FW_OK);
+  auger_fw_monitor_step(&fw, &m, 10000u, &out);
+  CHECK((out.quality & AUGER_FW_Q_MODEL_ERROR) == 0u);
+  CHECK(out.counters.model_errors == 0u);
+}
+
+/* Counters saturate at UINT32_MAX. 2^32 steps are hours of test, so the counters are found in the
+   opaque storage by their value (a pattern of distinct counts made by real steps), set just below
+   the limit, and stepped past it. */
+static void test_counter_saturation(void) {
+  auger_fw_config_t c = paper_config();
+  auger_fw_measurement_t m;
+  auger_fw_monitor_out_t out;
+  auger_fw_counters_t now;
+  size_t at, found = 0u, where = 0u;
+  int k;
+
+  c.power_band_W = 1.0;
+  c.alarm_delay_s = 0.0;
+  CHECK_STATUS(auger_fw_init(&fw, &c, fw_blob_base, fw_blob_base_len), AUGER_FW_OK);
+  m.speed_rad_s = 40.0 * RPM;
+  m.power_W = p_W(160.0, 40.0) + 1e4;
+  m.flow_kg_s = q_kg_s(160.0, 70.0, 75.0, 40.0);
+  m.hopper_level = 0.2;
+  m.hours = 10.0;
+  for (k = 0; k < 3; ++k) auger_fw_monitor_step(&fw, &m, 10000u, &out);
+  m.power_W = (double)NAN; /* 2 steps with the power invalid */
+  for (k = 0; k < 2; ++k) auger_fw_monitor_step(&fw, &m, 10000u, &out);
+  m.power_W = p_W(160.0, 40.0) + 1e4;
+  m.hopper_level = 2.0; /* 4 steps with the input clamped */
+  for (k = 0; k < 4; ++k) auger_fw_monitor_step(&fw, &m, 10000u, &out);
+  auger_fw_get_counters(&fw, &now);
+  CHECK(now.steps == 9u && now.power_invalid == 2u && now.input_clamped == 4u);
+  for (at = 0u; at + sizeof now <= sizeof fw; ++at) {
+    if (memcmp((const uint8_t *)&fw + at, &now, sizeof now) == 0) {
+      ++found;
+      where = at;
+    }
+  }
+  CHECK(found == 1u);
+  if (found != 1u) return;
+  now.steps = UINT32_MAX - 1u;
+  now.power_invalid = UINT32_MAX - 1u;
+  now.input_clamped = UINT32_MAX;
+  now.out_of_band_steps = UINT32_MAX - 1u;
+  now.alarms = UINT32_MAX;
+  memcpy((uint8_t *)&fw + where, &now, sizeof now);
+  m.power_W = (double)NAN;
+  for (k = 0; k < 3; ++k) auger_fw_monitor_step(&fw, &m, 10000u, &out);
+  auger_fw_get_counters(&fw, &now);
+  CHECK(now.steps == UINT32_MAX);
+  CHECK(now.power_invalid == UINT32_MAX);
+  CHECK(now.input_clamped == UINT32_MAX);
+  m.power_W = p_W(160.0, 40.0) + 1e4;
+  m.hopper_level = 0.2;
+  for (k = 0; k < 3; ++k) auger_fw_monitor_step(&fw, &m, 10000u, &out);
+  auger_fw_get_counters(&fw, &now);
+  CHECK(now.steps == UINT32_MAX);
+  CHECK(now.out_of_band_steps == UINT32_MAX);
+  CHECK(now.alarms == UINT32_MAX);
+  CHECK(out.state == AUGER_FW_MON_ALARM);
+}
+
+/* `fw_api_test` runs every test but the speed suggestion; `fw_api_test suggest` runs that one
+   alone, as its own ctest entry, so that a build without it reports a skip, not a pass. */
+int main(int argc, char **argv) {
+  if (argc > 1 && strcmp(argv[1], "suggest") == 0) {
+    test_suggest();
+    printf("fw_api_test suggest: %d checks, %d failures\n", checks, failures);
+    if (failures != 0) return 1;
+    return suggest_skipped ? kSkipExitCode : 0;
+  }
   test_init_errors();
+  test_init_table_statuses();
   test_predict();
   test_effects();
   test_conditions();
-  test_suggest();
   test_monitor_band();
+  test_monitor_flow_band();
+  test_monitor_model_error();
+  test_counter_saturation();
   test_monitor_quality();
   test_monitor_lag();
   test_monitor_lag_long();

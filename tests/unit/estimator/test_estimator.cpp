@@ -1,9 +1,12 @@
 // The estimator: SI queries against tables in other units, channels found by name, effects
 // from the metadata applied.
 #include <cstring>
+#include <functional>
+#include <vector>
 #include <doctest/doctest.h>
 
 #include "auger/estimator/estimator.hpp"
+#include "auger/estimator/table_view.hpp"
 #include "auger/units.hpp"
 #include "table_fixtures.hpp"
 
@@ -123,4 +126,50 @@ TEST_CASE("a model that cannot be read is refused at open") {
   t.metadata.push_back({"effect", "fill_level q=2"});
   Model m(t);
   CHECK(m.status == Status::kBadEffect);
+}
+
+namespace {
+
+// The base speed table's blob with `edit` applied to it and its CRC made valid again: the view
+// opens, and the estimator's own checks answer.
+Status open_edited(const std::function<void(std::vector<std::uint8_t>&)>& edit) {
+  std::vector<std::uint8_t> b = encode_augtab(speed_table());
+  edit(b);
+  std::memset(&b[40], 0, 4);
+  const std::uint32_t crc = crc32_update(0, b.data(), b.size());
+  std::memcpy(&b[40], &crc, 4);
+  TableView view;
+  REQUIRE(view.open(b.data(), b.size()) == Status::kOk);
+  Estimator est;
+  return est.open(&view);
+}
+
+// Axis a's and channel c's descriptors (tables/schema.md): name[24], unit[16].
+std::size_t axis_at(std::size_t a) { return kAugtabHeaderBytes + a * kAugtabAxisBytes; }
+std::size_t channel_at(std::size_t c) { return kAugtabHeaderBytes + 4 * kAugtabAxisBytes + c * kAugtabChannelBytes; }
+
+}  // namespace
+
+TEST_CASE("a table without a speed axis, a power channel or a known unit is refused at open") {
+  CHECK(open_edited([](std::vector<std::uint8_t>&) {}) == Status::kOk);
+  CHECK(open_edited([](std::vector<std::uint8_t>& b) {
+          REQUIRE(std::memcmp(&b[axis_at(3)], "n_rpm", 6) == 0);
+          b[axis_at(3)] = 'x';  // x_rpm: no n axis
+        }) == Status::kMissingAxis);
+  CHECK(open_edited([](std::vector<std::uint8_t>& b) {
+          REQUIRE(std::memcmp(&b[axis_at(0)], "D_mm", 5) == 0);
+          std::memcpy(&b[axis_at(0)], "E_mm", 5);  // no D axis
+        }) == Status::kMissingAxis);
+  CHECK(open_edited([](std::vector<std::uint8_t>& b) {
+          REQUIRE(std::memcmp(&b[channel_at(1)], "P_kW", 5) == 0);
+          b[channel_at(1)] = 'X';  // X_kW: no P channel
+        }) == Status::kMissingChannel);
+  CHECK(open_edited([](std::vector<std::uint8_t>& b) {
+          REQUIRE(std::memcmp(&b[channel_at(0)], "Q_tph", 6) == 0);
+          b[channel_at(0)] = 'X';  // X_tph: no Q channel
+        }) == Status::kMissingChannel);
+  CHECK(open_edited([](std::vector<std::uint8_t>& b) {
+          REQUIRE(std::memcmp(&b[axis_at(0) + 24], "mm", 3) == 0);
+          std::memcpy(&b[axis_at(0) + 24], "zz", 3);  // D in a unit nobody converts
+        }) == Status::kBadUnit);
 }

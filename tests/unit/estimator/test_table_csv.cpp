@@ -1,6 +1,14 @@
 // The CSV interchange format: parsing, exact round trips, and error messages that say where.
 #include <doctest/doctest.h>
+
+#include <cmath>
 #include <fstream>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "auger/estimator/limits.hpp"
 
 #include "table_fixtures.hpp"
 
@@ -186,4 +194,48 @@ TEST_CASE("merge joins the partial tables of a sweep's shards and names gaps and
   // A full .augtab table takes part like any shard.
   save_table(m, dir + "/merged.augtab");
   CHECK(merge_table_files({dir + "/merged.augtab", a}).values == m.values);
+}
+
+TEST_CASE("validate_table refuses a table the loaders would, naming the source and the problem") {
+  const Table good = test::make_table({150, 200}, {60}, {100}, {20, 50}, test::linear_model);
+  CHECK_NOTHROW(validate_table(good, "good.csv"));
+  struct Bad {
+    const char* what;
+    std::function<void(Table&)> edit;
+    const char* says;
+  };
+  const std::vector<Bad> bad = {
+      {"no axes", [](Table& t) { t.axes.clear(); t.values.clear(); }, "no axes"},
+      {"too many axes",
+       [](Table& t) {
+         for (std::size_t k = t.axes.size(); k <= kMaxAxes; ++k) t.axes.push_back({"x" + std::to_string(k), "", {1.0}});
+       },
+       "axes"},
+      {"no channels", [](Table& t) { t.channels.clear(); }, "no channels"},
+      {"too many channels",
+       [](Table& t) {
+         std::vector<double> v;
+         for (std::size_t k = t.channels.size(); k <= kMaxChannels; ++k) t.channels.push_back({"c" + std::to_string(k), ""});
+         for (std::size_t p = 0; p < t.point_count(); ++p)
+           for (std::size_t c = 0; c < t.channels.size(); ++c) v.push_back(c < 2 ? t.at(p, c) : 0.0);
+         t.values = v;
+       },
+       "channels"},
+      {"a duplicate column", [](Table& t) { t.channels[1].name = "Q_tph"; }, "twice"},
+      {"a missing axis", [](Table& t) { t.axes[3].name = "x_rpm"; }, "n_rpm"},
+      {"a missing channel", [](Table& t) { t.channels[1].name = "X_kW"; }, "P_kW"},
+      {"an axis not increasing", [](Table& t) { std::swap(t.axes[0].values[0], t.axes[0].values[1]); }, "increasing"},
+      {"a NaN axis point", [](Table& t) { t.axes[3].values[1] = std::nan(""); }, "NaN"},
+      {"a NaN value", [](Table& t) { t.values[3] = std::nan(""); }, "NaN"},
+      {"values short of the grid", [](Table& t) { t.values.pop_back(); }, "values"},
+      {"a name too long", [](Table& t) { t.channels[1].name = std::string(40, 'P'); }, "longer"},
+  };
+  for (const Bad& b : bad) {
+    Table t = good;
+    b.edit(t);
+    INFO(b.what);
+    CHECK_THROWS_WITH_AS(validate_table(t, "bad.csv"), doctest::Contains("bad.csv"), TableError);
+    CHECK_THROWS_WITH_AS(validate_table(t, "bad.csv"), doctest::Contains(b.says), TableError);
+    CHECK_THROWS_AS(encode_augtab(t), TableError);  // nothing invalid is written
+  }
 }

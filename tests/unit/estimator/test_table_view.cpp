@@ -6,6 +6,7 @@
 #include <limits>
 #include <doctest/doctest.h>
 
+#include "auger/estimator/limits.hpp"
 #include "auger/estimator/table_view.hpp"
 #include "table_fixtures.hpp"
 
@@ -110,6 +111,70 @@ TEST_CASE("corrupt, truncated and foreign blobs are refused with the right statu
     CHECK(v.open(b.data(), b.size()) == Status::kNonFinite);
   }
   CHECK_FALSE(v.is_open());
+}
+
+TEST_CASE("axes out of order, and axis or channel counts beyond the limits, are refused by name") {
+  const auto good = sample_blob();
+  TableView v;
+  std::uint32_t header32 = 0;  // offset of the first axis point: the header's field at 12
+  std::memcpy(&header32, &good[12], 4);
+  const std::size_t header = header32;
+  SUBCASE("an axis not strictly increasing") {
+    auto b = good;
+    // D's points 150, 200 swapped: the first axis's points start the data.
+    double d0, d1;
+    std::memcpy(&d0, &b[header], 8);
+    std::memcpy(&d1, &b[header + 8], 8);
+    CHECK(d0 == 150.0);
+    CHECK(d1 == 200.0);
+    std::memcpy(&b[header], &d1, 8);
+    std::memcpy(&b[header + 8], &d0, 8);
+    refresh_crc(b);
+    CHECK(v.open(b.data(), b.size()) == Status::kNotMonotonic);
+    // A repeated point is not strictly increasing either.
+    std::memcpy(&b[header], &d1, 8);
+    refresh_crc(b);
+    CHECK(v.open(b.data(), b.size()) == Status::kNotMonotonic);
+  }
+  SUBCASE("more axes than kMaxAxes, or none") {
+    auto b = good;
+    write_u32(b, 16, static_cast<std::uint32_t>(kMaxAxes + 1));
+    refresh_crc(b);
+    CHECK(v.open(b.data(), b.size()) == Status::kTooManyAxes);
+    write_u32(b, 16, 0);
+    refresh_crc(b);
+    CHECK(v.open(b.data(), b.size()) == Status::kTooManyAxes);
+  }
+  SUBCASE("more channels than kMaxChannels, or none") {
+    auto b = good;
+    write_u32(b, 20, static_cast<std::uint32_t>(kMaxChannels + 1));
+    refresh_crc(b);
+    CHECK(v.open(b.data(), b.size()) == Status::kTooManyChannels);
+    write_u32(b, 20, 0);
+    refresh_crc(b);
+    CHECK(v.open(b.data(), b.size()) == Status::kTooManyChannels);
+  }
+  CHECK_FALSE(v.is_open());
+}
+
+// A NaN axis point is kNonFinite wherever it stands. Known to fail for the first point of an axis:
+// TableView::open's point loop goes on after it and overwrites kNonFinite with kNotMonotonic
+// (v > NaN is false), so the loader names the wrong check. Reported; doctest reports this case as
+// failing once it passes.
+TEST_CASE("a NaN axis point is named non-finite, also the first one (known to fail)" * doctest::should_fail()) {
+  const auto good = sample_blob();
+  std::uint32_t header = 0;
+  std::memcpy(&header, &good[12], 4);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  TableView v;
+  auto b = good;
+  std::memcpy(&b[header + 8], &nan, 8);  // D's last point (of 2)
+  refresh_crc(b);
+  CHECK(v.open(b.data(), b.size()) == Status::kNonFinite);  // passes
+  b = good;
+  std::memcpy(&b[header], &nan, 8);  // D's first point
+  refresh_crc(b);
+  CHECK(v.open(b.data(), b.size()) == Status::kNonFinite);  // fails: kNotMonotonic
 }
 
 TEST_CASE("the .augtab file round trip through save_table and load_table keeps values exactly") {
