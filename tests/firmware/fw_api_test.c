@@ -742,6 +742,7 @@ static void test_counter_saturation(void) {
 
   c.power_band_W = 1.0;
   c.alarm_delay_s = 0.0;
+  c.residual_time_constant_s = 0.0; /* the smoothed residual is the residual */
   CHECK_STATUS(auger_fw_init(&fw, &c, fw_blob_base, fw_blob_base_len), AUGER_FW_OK);
   m.speed_rad_s = 40.0 * RPM;
   m.power_W = p_W(160.0, 40.0) + 1e4;
@@ -776,8 +777,11 @@ static void test_counter_saturation(void) {
   CHECK(now.steps == UINT32_MAX);
   CHECK(now.power_invalid == UINT32_MAX);
   CHECK(now.input_clamped == UINT32_MAX);
-  m.power_W = p_W(160.0, 40.0) + 1e4;
+  m.power_W = p_W(160.0, 40.0); /* back in band, then out again: a new entry into ALARM */
   m.hopper_level = 0.2;
+  auger_fw_monitor_step(&fw, &m, 10000u, &out);
+  CHECK(out.state == AUGER_FW_MON_OK);
+  m.power_W = p_W(160.0, 40.0) + 1e4;
   for (k = 0; k < 3; ++k) auger_fw_monitor_step(&fw, &m, 10000u, &out);
   auger_fw_get_counters(&fw, &now);
   CHECK(now.steps == UINT32_MAX);

@@ -8,6 +8,10 @@
 
 #include "auger/logger/candump.hpp"
 
+// Inputs that gave at least one frame: the seed test checks that the target does more than
+// reject (tests/fuzz/fuzz_seed_test.cpp).
+std::size_t auger_fuzz_accepted = 0;
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   auger::logger::CandumpParser parser;
@@ -24,5 +28,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   });
   const auto& st = parser.stats();
   if (st.frames != frames || st.frames + st.bad_lines + st.skipped != st.lines) std::abort();
+  if (frames > 0) ++auger_fuzz_accepted;
   return 0;
 }

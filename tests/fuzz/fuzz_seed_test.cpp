@@ -12,6 +12,7 @@
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+extern std::size_t auger_fuzz_accepted;  // inputs the target's parser accepted
 
 TEST_CASE("the fuzz target survives its corpus and mutations of it") {
   std::vector<std::string> seeds;
@@ -24,9 +25,13 @@ TEST_CASE("the fuzz target survives its corpus and mutations of it") {
   MESSAGE("mutation seed " << seed);
   std::mt19937 rng(seed);
   const char kAlphabet[] = "0123456789ABCDEFabcdef#.()_ RrTM|@+-:;\"\n[],mVBOSG_";
-  std::size_t runs = 0;
+  std::size_t runs = 0, mutants_accepted = 0;
   for (const std::string& s : seeds) {
+    // Every seed is a valid input: the parser accepts it.
+    const std::size_t before = auger_fuzz_accepted;
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
+    CHECK(auger_fuzz_accepted == before + 1);
+    const std::size_t before_mutants = auger_fuzz_accepted;
     for (int k = 0; k < 1500; ++k) {
       std::string m = s;
       const int edits = 1 + static_cast<int>(rng() % 8);
@@ -50,6 +55,12 @@ TEST_CASE("the fuzz target survives its corpus and mutations of it") {
       LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(m.data()), m.size());
       ++runs;
     }
+    mutants_accepted += auger_fuzz_accepted - before_mutants;
   }
+  // The mutations reach both sides of the parser: some still parse, some are rejected (a target
+  // that rejects everything, or a parser that accepts anything, fails here).
+  MESSAGE(mutants_accepted << " of " << runs << " mutants accepted");
   CHECK(runs == seeds.size() * 1500);
+  CHECK(mutants_accepted > runs / 20);
+  CHECK(mutants_accepted < runs);
 }

@@ -1,9 +1,11 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "auger/dem/system.hpp"
 
@@ -77,7 +79,10 @@ TEST_CASE("a contact across the periodic boundary acts like one inside") {
   CHECK(across == doctest::Approx(inside).epsilon(1e-9));
 }
 
-TEST_CASE("results are deterministic for a given thread count") {
+TEST_CASE("results are deterministic for a given thread count, and agree particle by particle across counts") {
+  struct State {
+    Vec3 x, v, w;
+  };
   auto run = [](int threads) {
     SystemConfig cfg;
     cfg.periodic = {0, 0.0, 0.06};
@@ -85,16 +90,36 @@ TEST_CASE("results are deterministic for a given thread count") {
     System sys(mats(), cfg);
     fill(sys, 300, 2, true);
     sys.step(500);
-    double h = 0.0;
     const auto& p = sys.particles();
-    for (std::size_t i = 0; i < p.size(); ++i) h += p.x[i].x * (p.id[i] + 1) + p.w[i].z * 1e-3 * p.id[i];
-    return h;
+    std::vector<State> by_id(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) by_id.at(p.id[i]) = {p.x[i], p.v[i], p.w[i]};
+    return by_id;
   };
-  const double a = run(1), b = run(1);
-  CHECK(a == b);
-  const double c = run(2), d = run(2);
-  CHECK(c == d);
-  CHECK(c == doctest::Approx(a).epsilon(1e-3));  // same physics on another count, not bit-equal
+  auto same = [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+  auto dist = [](const Vec3& a, const Vec3& b) { return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z)); };
+  const std::vector<State> a = run(1), b = run(1), c = run(2), d = run(2);
+  REQUIRE(a.size() == 300);
+  REQUIRE(c.size() == 300);
+  std::size_t a_is_b = 0, c_is_d = 0;
+  double dx = 0, dv = 0, dw = 0, vmax = 0, wmax = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (same(a[i].x, b[i].x) && same(a[i].v, b[i].v) && same(a[i].w, b[i].w)) ++a_is_b;
+    if (same(c[i].x, d[i].x) && same(c[i].v, d[i].v) && same(c[i].w, d[i].w)) ++c_is_d;
+    dx = std::max(dx, dist(a[i].x, c[i].x));
+    dv = std::max(dv, dist(a[i].v, c[i].v));
+    dw = std::max(dw, dist(a[i].w, c[i].w));
+    vmax = std::max(vmax, dist(a[i].v, {0, 0, 0}));
+    wmax = std::max(wmax, dist(a[i].w, {0, 0, 0}));
+  }
+  MESSAGE("1 vs 2 threads, largest difference of one particle: position " << dx << " m, velocity " << dv
+          << " m/s (largest speed " << vmax << "), spin " << dw << " rad/s (largest " << wmax << ")");
+  CHECK(a_is_b == a.size());  // bit-equal, particle by particle, for one count
+  CHECK(c_is_d == c.size());
+  // Same physics on another count, not bit-equal (sums in another order): every particle within
+  // rounding grown over 500 steps (seen: 1e-16 m, 2e-13 of the largest speed and spin).
+  CHECK(dx < 1e-12);
+  CHECK(dv < 1e-9 * vmax);
+  CHECK(dw < 1e-9 * wmax);
 }
 
 TEST_CASE("setup errors are reported") {

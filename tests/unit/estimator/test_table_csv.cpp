@@ -233,7 +233,7 @@ TEST_CASE("validate_table refuses a table the loaders would, naming the source a
   for (const Bad& b : bad) {
     Table t = good;
     b.edit(t);
-    INFO(b.what);
+    INFO(std::string(b.what));
     CHECK_THROWS_WITH_AS(validate_table(t, "bad.csv"), doctest::Contains("bad.csv"), TableError);
     CHECK_THROWS_WITH_AS(validate_table(t, "bad.csv"), doctest::Contains(b.says), TableError);
     CHECK_THROWS_AS(encode_augtab(t), TableError);  // nothing invalid is written
