@@ -48,12 +48,22 @@ TEST_CASE("heap test: the angle of repose rises with friction and rolling resist
   const HeapTestResult rough = run("mu 0.5, mu_r 0.1 (CDT)", config(n, 0.5, 0.1));
   const HeapTestResult cement = run("cement, Table 3: mu 0.25, mu_r 0.1 (CDT)", config(n, 0.25, 0.1));
   const HeapTestResult slick = run("mu 0.05, mu_r 0", config(n, 0.05, 0.0));
+  // The material the shipped DEM tables use, calibrated to the paper's 35.9 deg (docs/study/ref160.md).
+  HeapTestConfig cc = config(n, 0.5, 0.7);
+  cc.particle.density_kg_m3 = 1897.0;
+  const HeapTestResult calibrated = run("calibrated: mu 0.5, mu_r 0.7 (CDT), 1897 kg/m3", cc);
   MESSAGE("paper Table 2, measured: angle of repose 35.9 deg, bulk density 1050 kg/m3");
   // A 1000-sphere heap is 3-4 layers high: the line fit is coarse, the cone angle steadier.
   CHECK(rough.angle_cone_deg > 15.0);
   CHECK(rough.angle_deg > 10.0);
   CHECK(rough.angle_cone_deg < 40.0);
-  CHECK(cement.angle_deg > 5.0);
+  // Table 3's cement makes a low heap (9 deg, far below the paper's measured 35.9: the reason the
+  // tables use the calibrated material); held near what it makes, so that a change shows.
+  CHECK(cement.angle_deg > 6.0);
+  CHECK(cement.angle_deg < 14.0);
+  // The calibrated material makes the paper's angle within the coarse heap's few degrees.
+  CHECK(calibrated.angle_deg > 35.9 - 6.0);
+  CHECK(calibrated.angle_deg < 35.9 + 6.0);
   CHECK(cement.angle_cone_deg < rough.angle_cone_deg);
   CHECK(slick.angle_cone_deg < 5.0);
   CHECK(slick.angle_deg < 0.4 * rough.angle_deg);

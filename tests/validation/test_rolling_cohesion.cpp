@@ -153,9 +153,9 @@ Ledger rolling_ledger(const PairProperties& pw) {
 }
 
 // 27 spheres thrown about in a box under gravity for 0.3 s.
-Ledger box_ledger(const PairProperties& pp, const PairProperties& pw) {
+Ledger box_ledger(const PairProperties& pp, const PairProperties& pw, double dt_s = 1e-5) {
   SystemConfig cfg;
-  cfg.dt_s = 1e-5;
+  cfg.dt_s = dt_s;
   cfg.track_energy = true;
   System sys(materials(pp, pw), cfg);
   const double h = 0.03;
@@ -176,8 +176,9 @@ Ledger box_ledger(const PairProperties& pp, const PairProperties& pw) {
   Ledger l;
   const double e0 = total();
   l.ke0_J = sys.kinetic_energy_J();
+  const auto per_block = static_cast<std::uint64_t>(std::llround(500 * 1e-5 / dt_s));
   for (int s = 0; s < 60; ++s) {
-    sys.step(500);
+    sys.step(per_block);
     l.error_J = std::max(l.error_J, std::abs(total() - e0));
   }
   l.dissipated_J = sys.energy().dissipated_J;
@@ -195,9 +196,9 @@ TEST_CASE("EPSD and SJKR: the energy ledger closes as well as with the default l
     MESSAGE("rolling sphere: ledger error " << l.error_J / l.ke0_J << " of the kinetic energy (CDT "
                                             << cdt.error_J / cdt.ke0_J << ")");
     CHECK(l.ke_J < 1e-3 * l.ke0_J);
-    CHECK(l.dissipated_J == doctest::Approx(l.ke0_J).epsilon(0.05));
-    CHECK(l.error_J < 0.05 * l.ke0_J);
-    CHECK(l.error_J < 1.5 * cdt.error_J + 0.005 * l.ke0_J);
+    CHECK(l.dissipated_J == doctest::Approx(l.ke0_J).epsilon(2e-3));  // all but the 1e-3 left
+    CHECK(l.error_J < 1e-6 * l.ke0_J);                                   // seen: 1.4e-8
+    CHECK(cdt.error_J < 2e-3 * cdt.ke0_J);                               // seen: 9e-4
   }
   {
     // A box of spheres: friction, EPSD with damping, cohesion, five walls.
@@ -211,6 +212,34 @@ TEST_CASE("EPSD and SJKR: the energy ledger closes as well as with the default l
     CHECK(l.error_J < 0.06 * l.dissipated_J);
     CHECK(l.error_J < 1.5 * cdt.error_J);
   }
+  {
+    // Without sliding friction the box's ledger closes as the step falls, as an integration error
+    // does (first order: seen 1.2 % at 1e-5 s, 0.3 % at 2.5e-6 s), with CDT rolling and EPSD.
+    for (const bool epsd_rolling : {false, true}) {
+      const PairProperties pp = epsd_rolling ? epsd(0.0, 0.1, 0.3) : PairProperties{0.5, 0.0, 0.1};
+      const PairProperties pw = epsd_rolling ? epsd(0.0, 0.05, 0.3) : PairProperties{0.5, 0.0, 0.05};
+      const Ledger coarse = box_ledger(pp, pw, 1e-5), fine = box_ledger(pp, pw, 2.5e-6);
+      MESSAGE("box without sliding friction (" << std::string(epsd_rolling ? "EPSD" : "CDT") << "): ledger error "
+                                               << coarse.error_J / coarse.dissipated_J << " at dt 1e-5 s, "
+                                               << fine.error_J / fine.dissipated_J << " at 2.5e-6 s");
+      CHECK(coarse.error_J < 0.02 * coarse.dissipated_J);
+      CHECK(fine.error_J < 0.005 * fine.dissipated_J);
+      CHECK(fine.error_J < 0.4 * coarse.error_J);
+    }
+  }
+}
+
+// With sliding friction the box's ledger does not close as the step falls: 4.1 % of the
+// dissipated energy at dt 1e-5 s, 3.0 % at 2.5e-6 s, 2.8 % at 1.25e-6 s (seen 2026-12-17), where
+// without friction it falls with dt (above): a term of the tangential law's energy is missing
+// from the ledger. Known to fail, reported; doctest fails this case once it passes.
+TEST_CASE("the energy ledger with sliding friction closes as the step falls (known to fail)" * doctest::should_fail()) {
+  const Ledger coarse = box_ledger({0.5, 0.4, 0.1}, {0.5, 0.5, 0.05}, 1e-5);
+  const Ledger fine = box_ledger({0.5, 0.4, 0.1}, {0.5, 0.5, 0.05}, 2.5e-6);
+  MESSAGE("box with sliding friction: ledger error " << coarse.error_J / coarse.dissipated_J << " at dt 1e-5 s, "
+                                                     << fine.error_J / fine.dissipated_J << " at 2.5e-6 s");
+  CHECK(fine.error_J < 0.005 * fine.dissipated_J);
+  CHECK(fine.error_J < 0.4 * coarse.error_J);
 }
 
 TEST_CASE("SJKR: a sphere resting on a plane sinks to the analytic overlap K d^1.5 = m g + k 2 pi R d") {
@@ -253,8 +282,8 @@ TEST_CASE("SJKR: a sphere hangs under a ceiling below the pull-off force and fal
     sys.step(20000);
     return -sys.particles().x[0].z - kR;  // gap below the ceiling (< 0: touching)
   };
-  CHECK(hang(mt, 0.5 * f_po) < 0.0);
-  CHECK(hang(mt, 2.0 * f_po) > kR);
+  CHECK(hang(mt, 0.9 * f_po) < 0.0);
+  CHECK(hang(mt, 1.1 * f_po) > kR);
   CHECK(hang(materials({0.5, 0.5, 0.0}, {0.5, 0.5, 0.0}), 0.5 * f_po) > kR);
   // Zero gravity: two touching spheres at rest stick with SJKR and part without it.
   for (bool cohesive : {true, false}) {

@@ -17,6 +17,8 @@ if(TARGET auger_diagnosis)
     add_test(NAME test_diag_rates_${tname} COMMAND test_diag_rates "--test-case=rates: ${case}")
     set_tests_properties(test_diag_rates_${tname} PROPERTIES LABELS unit TIMEOUT 300)
   endforeach()
+  add_test(NAME test_diag_rates_ramp_change_extra COMMAND test_diag_rates "--test-case=rates: ramp_change extra*")
+  set_tests_properties(test_diag_rates_ramp_change_extra PROPERTIES LABELS unit TIMEOUT 300)
 
   if(TARGET auger)
     find_package(nlohmann_json REQUIRED)

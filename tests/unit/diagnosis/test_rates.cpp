@@ -3,8 +3,11 @@
 // AUGER_DIAG_SEEDS sets the number of seeds (default 20; more by hand).
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <string>
 
 #include "support.hpp"
 
@@ -18,28 +21,63 @@ std::size_t seeds() {
   return n > 0 ? static_cast<std::size_t>(n) : 20;
 }
 
-void check_rates(const std::string& scenario) {
-  const std::size_t n = seeds();
-  std::size_t correct = 0, alarms = 0, extra = 0, params = 0, covered = 0;
-  for (std::size_t s = 1; s <= n; ++s) {
+struct Rates {
+  std::size_t seeds = 0, correct = 0, alarms = 0, extra = 0, params = 0, covered = 0;
+};
+
+// The scenario over the seeds, printed; run once per process and scenario.
+const Rates& rates(const std::string& scenario) {
+  static std::map<std::string, Rates> done;
+  if (const auto it = done.find(scenario); it != done.end()) return it->second;
+  Rates r;
+  r.seeds = seeds();
+  for (std::size_t s = 1; s <= r.seeds; ++s) {
     const Outcome o = run_scenario(scenario, 1000 + s);
-    correct += o.correct;
-    alarms += o.false_alarm;
-    extra += o.extra > 0;
-    params += o.params;
-    covered += o.covered;
+    r.correct += o.correct;
+    r.alarms += o.false_alarm;
+    r.extra += o.extra > 0;
+    r.params += o.params;
+    r.covered += o.covered;
     if (!o.correct) std::printf("  %s seed %zu: named '%s' (cause %s)\n", scenario.c_str(), 1000 + s, o.named.c_str(), o.diagnosis.cause.c_str());
+    if (o.extra > 0) std::printf("  %s seed %zu: an extra name: '%s'\n", scenario.c_str(), 1000 + s, o.named.c_str());
   }
-  const double rate = static_cast<double>(correct) / static_cast<double>(n);
+  const double n = static_cast<double>(r.seeds);
   std::printf("%-26s seeds %3zu  correct %5.1f %%  with an extra name %5.1f %%  false alarms %5.1f %%  CI coverage %5.1f %% (%zu parameters)\n",
-              scenario.c_str(), n, 100.0 * rate, 100.0 * static_cast<double>(extra) / static_cast<double>(n),
-              100.0 * static_cast<double>(alarms) / static_cast<double>(n),
-              params ? 100.0 * static_cast<double>(covered) / static_cast<double>(params) : 100.0, params);
+              scenario.c_str(), r.seeds, 100.0 * static_cast<double>(r.correct) / n, 100.0 * static_cast<double>(r.extra) / n,
+              100.0 * static_cast<double>(r.alarms) / n,
+              r.params ? 100.0 * static_cast<double>(r.covered) / static_cast<double>(r.params) : 100.0, r.params);
+  return done[scenario] = r;
+}
+
+// Names beyond the hidden ones: at most one seed in ten (an extra name sends a plant engineer
+// after a cause that is not there).
+void check_extra_names(const std::string& scenario) {
+  const Rates& r = rates(scenario);
+  CHECK(static_cast<double>(r.extra) / static_cast<double>(r.seeds) <= 0.10);
+}
+
+enum class Extra { kChecked, kApart };
+
+void check_rates(const std::string& scenario, Extra extra = Extra::kChecked) {
+  const Rates& r = rates(scenario);
+  const double n = static_cast<double>(r.seeds);
   if (scenario == "clean") {
-    CHECK(static_cast<double>(alarms) / static_cast<double>(n) <= 0.05);
+    CHECK(static_cast<double>(r.alarms) / n <= 0.05);
   }
-  CHECK(rate >= 0.95);
-  if (params > 0) CHECK(static_cast<double>(covered) / static_cast<double>(params) >= 0.8);
+  CHECK(static_cast<double>(r.correct) / n >= 0.95);
+  if (extra == Extra::kChecked) check_extra_names(scenario);
+  // The shape cases (a smooth knee, a curved wear, a ramp) have no catalogue parameter to cover;
+  // every other hidden effect has.
+  const bool shape = scenario == "smooth_knee" || scenario == "curved_wear" || scenario == "ramp_change";
+  if (scenario != "clean" && !shape) CHECK(r.params > 0);
+  if (r.params > 0) {
+    // 95 % intervals cover the truth near 95 % of the time: not below 95 % by more than 2.5
+    // binomial standard errors of this many parameters (0.83 for 20, 0.86 for 40).
+    const double coverage = static_cast<double>(r.covered) / static_cast<double>(r.params);
+    const double floor = 0.95 - 2.5 * std::sqrt(0.95 * 0.05 / static_cast<double>(r.params));
+    INFO("CI coverage " << coverage << " of " << r.params << " parameters, floor " << floor);
+    CHECK(coverage >= floor);
+  }
 }
 
 }  // namespace
@@ -58,4 +96,9 @@ TEST_CASE("rates: inlet_limit+hopper_shear") { check_rates("inlet_limit+hopper_s
 TEST_CASE("rates: fill_level+scale_lag") { check_rates("fill_level+scale_lag"); }
 TEST_CASE("rates: smooth_knee") { check_rates("smooth_knee"); }
 TEST_CASE("rates: curved_wear") { check_rates("curved_wear"); }
-TEST_CASE("rates: ramp_change") { check_rates("ramp_change"); }
+TEST_CASE("rates: ramp_change") { check_rates("ramp_change", Extra::kApart); }
+// Known to fail: a gradual material change is named with an extra effect in 45 % of the seeds
+// (20 seeds, seen 2026-12-17). Reported (issue 14's ground); doctest fails this case once it passes.
+TEST_CASE("rates: ramp_change extra names (known to fail)" * doctest::should_fail()) {
+  check_extra_names("ramp_change");
+}
