@@ -67,4 +67,25 @@ TEST_CASE("calibration: a tiny heap search moves the angle toward the target") {
     CHECK(e.rolling_friction <= 0.4);
     CHECK(e.friction == 0.5);
   }
+  // The search's rule, step by step: the grid's two ends bracket the target (0 deg with the
+  // spheres spread, above 25 deg at mu_r 0.4), the next run is the secant step inside that
+  // bracket, and the answer is the run closest to the target, whichever it is (at 250 spheres
+  // the angle is too noisy for the last step to be the closest).
+  REQUIRE(r.search.evaluations.size() == 3);
+  const HeapEvaluation &lo = r.search.evaluations[0], &hi = r.search.evaluations[1], &step = r.search.evaluations[2];
+  CHECK(lo.stage == "grid");
+  CHECK(hi.stage == "grid");
+  CHECK(step.stage == "rolling");
+  CHECK(lo.rolling_friction == 0.0);
+  CHECK(hi.rolling_friction == 0.4);
+  CHECK(lo.angle_deg < 25.0);
+  CHECK(hi.angle_deg > 25.0);
+  const double secant = lo.rolling_friction + (25.0 - lo.angle_deg) / (hi.angle_deg - lo.angle_deg) *
+                                                   (hi.rolling_friction - lo.rolling_friction);
+  CHECK(step.rolling_friction == doctest::Approx(secant).epsilon(1e-6));
+  const HeapEvaluation* closest = &lo;
+  for (const HeapEvaluation& e : r.search.evaluations)
+    if (std::abs(e.angle_deg - 25.0) < std::abs(closest->angle_deg - 25.0)) closest = &e;
+  CHECK(r.fitted.rolling_friction == closest->rolling_friction);
+  CHECK(r.fitted.angle_deg == closest->angle_deg);
 }
