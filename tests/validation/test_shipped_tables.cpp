@@ -109,9 +109,9 @@ struct Provenance {
 // §2.2); 0.6 leaves the DEM room below that. In REF-160's closed tube filled completely the bulk
 // turns with the screw: 0.15 (LIGGGHTS agrees with our flow there within about 6 %, issue 12).
 // Power bands: the DEM's power is the bulk dragged against the trough, above CEMA's shaft power
-// without its overload factor; at most 4 times it (LIGGGHTS's torque on REF-160 is 1.6 times
-// ours, issue 12, which would put REF-160 at 3.8). In REF-160's short pitch (s/D 0.47) the
-// bulk turned per tonne conveyed is largest: at least 1.5 times CEMA; in Table 4's pitches (s/D
+// without its overload factor; at most 4 times it (LIGGGHTS's torque on REF-160 is 1.7 times
+// ours, docs/study/crosscheck.md, which would put REF-160 near 4). In REF-160's short pitch
+// (s/D 0.47) the bulk turned per tonne conveyed is largest: at least 1.5 times CEMA; in Table 4's pitches (s/D
 // 0.5-1.33) CEMA's capacity term grows with the pitch where the DEM power does not: at least 1.
 const Provenance kRef160Periodic{"ref160-periodic.augtab", 904.0, Provenance::Trough::kTube, 0.005, 0.005, 0.15, 1.5, 4.0};
 const Provenance kRef160Extended{"ref160-extended.augtab", 1024.0, Provenance::Trough::kUTrough, 0.010, 0.005, 0.6, 1.5, 4.0};
@@ -242,22 +242,24 @@ TEST_CASE("paper-table4-cement: Q within plug flow and above 0.6 of it, P within
   check_against_independent_figures(kTable4);
 }
 
-// Issue 12: LIGGGHTS 3.8 ran REF-160 as shipped at 50 rpm: its flow within about 6 % of ours then
-// (1.08 t/h), its torque on the screw about 1.6 times ours (3.6 N m per 0.225 m section). Our flow
-// is held within 10 % of LIGGGHTS's range, our torque below LIGGGHTS's by at most the factor 1.8
-// and never above it by 20 %. (The closed tube runs far below plug flow, so this is the figure
-// that catches a flow too high there.)
-TEST_CASE("ref160-periodic: flow and torque at 50 rpm against LIGGGHTS's (issue 12)") {
+// LIGGGHTS 3.8 on REF-160 as shipped at 50 rpm, from the shared start state with the same contact
+// values (docs/study/crosscheck.md, docs/study/crosscheck/results.json): Q 1.122 +- 0.016 t/h,
+// torque 5.832 +- 0.032 N m per 0.225 m section, where auger-dem gives 1.217 t/h and 3.463 N m
+// (the code difference of spheres pinched under the rim, not settled yet). Our flow is held within
+// 15 % of LIGGGHTS's, our torque below LIGGGHTS's by at most the factor 1.8 and never above it by
+// 20 %. (The closed tube runs far below plug flow, so this is the figure that catches a flow too
+// high there.)
+TEST_CASE("ref160-periodic: flow and torque at 50 rpm against LIGGGHTS's (docs/study/crosscheck.md)") {
   const auger::Table t = shipped(kRef160Periodic.file);
   const double L = length_m(t);
   for (const Point& p : points(t)) {
     if (p.n_rpm != 50.0) continue;
     const double torque_section_N_m = p.P_kW * 1000.0 / (p.n_rpm * 2.0 * kPi / 60.0) * (0.225 / L);
-    const double liggghts_N_m = 1.6 * 3.6, liggghts_lo_tph = 1.08 / 1.06, liggghts_hi_tph = 1.08 * 1.06;
+    const double liggghts_N_m = 5.832, liggghts_lo_tph = 1.122 / 1.15, liggghts_hi_tph = 1.122 * 1.15;
     INFO("Q " << p.Q_tph << " t/h, LIGGGHTS " << liggghts_lo_tph << " .. " << liggghts_hi_tph << "; torque "
               << torque_section_N_m << " N m per section, LIGGGHTS about " << liggghts_N_m);
-    CHECK(p.Q_tph >= liggghts_lo_tph / 1.1);
-    CHECK(p.Q_tph <= liggghts_hi_tph * 1.1);
+    CHECK(p.Q_tph >= liggghts_lo_tph);
+    CHECK(p.Q_tph <= liggghts_hi_tph);
     CHECK(torque_section_N_m >= liggghts_N_m / 1.8);
     CHECK(torque_section_N_m <= liggghts_N_m * 1.2);
     return;
