@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <utility>
 
 #include <toml++/toml.h>
 
+#include "auger/toml_check.hpp"
 #include "auger/units.hpp"
 
 namespace auger::logger {
@@ -66,6 +69,17 @@ class Reader {
     return v;
   }
 
+  /// A number within [lo, hi] (documented limits: docs/logger.md).
+  double bounded(const std::string& key, double fallback, double lo, double hi, const char* unit) const {
+    const double v = number(key, false, fallback, -1e300);
+    if (v < lo || v > hi) {
+      std::ostringstream os;
+      os << "must be within " << lo << " .. " << hi << " " << unit << " (is " << v << ")";
+      fail(find(key), key, os.str());
+    }
+    return v;
+  }
+
   std::string text(const std::string& key, bool required) const {
     const toml::node* n = find(key);
     if (n == nullptr) {
@@ -114,6 +128,26 @@ PlantConfig parse_plant(const std::string& text, const std::string& path) {
     throw PlantError(path + ":" + std::to_string(e.source().begin.line) + ": " +
                      std::string(e.description()));
   }
+  // Unknown keys and sections are errors, as in the DEM scenario files: a misspelt
+  // `flow_dealy_s` or `[monitr]` would otherwise be silently replaced by a default.
+  using Known = std::set<std::string>;
+  toml_check::unknown_keys<PlantError>(root, path, "the top level",
+                                       Known{"name", "dbc", "table", "geometry", "operation", "signals", "monitor",
+                                             "suggestion"});
+  const std::pair<const char*, Known> sections[] = {
+      {"geometry", {"D_mm", "d_mm", "s_mm", "L_m"}},
+      {"operation", {"required_flow_tph", "min_speed_rpm", "max_speed_rpm"}},
+      {"signals", {"speed", "power", "torque", "flow", "hopper_level", "hours"}},
+      {"monitor", {"sample_period_s", "flow_delay_s", "smoothing_s", "Q_band_tph", "P_band_kW", "band_hold_s", "stale_s"}},
+      {"suggestion", {"send", "signal", "period_s"}},
+  };
+  for (const auto& [name, known] : sections) {
+    const toml::node* n = root.get(name);
+    if (n == nullptr) continue;
+    const toml::table* t = n->as_table();
+    if (t == nullptr) throw PlantError(toml_check::where(path, *n) + ": " + name + " must be a section ([" + name + "])");
+    toml_check::unknown_keys<PlantError>(*t, path, std::string("[") + name + "]", known);
+  }
   Reader r(root, path);
   PlantConfig c;
   c.path = path;
@@ -144,16 +178,30 @@ PlantConfig parse_plant(const std::string& text, const std::string& path) {
   if (c.power.empty() && c.torque.empty()) {
     throw PlantError(path + ": signals: needs power, or torque (with speed)");
   }
-  c.sample_period_s = r.number("monitor.sample_period_s", false, 0.1, 0);
-  c.flow_delay_s = r.number("monitor.flow_delay_s", false, 0.0, -1e-300);
-  c.smoothing_s = r.number("monitor.smoothing_s", false, 2.0, -1e-300);
+  // The times size the sample grid and the monitor's history: limits keep a replay's memory and
+  // time bounded (a 1e-9 s period would make 1e9 samples per second of log).
+  c.sample_period_s = r.bounded("monitor.sample_period_s", 0.1, kMinSamplePeriod_s, kMaxPlantTime_s, "s");
+  c.flow_delay_s = r.bounded("monitor.flow_delay_s", 0.0, 0.0, kMaxPlantTime_s, "s");
+  c.smoothing_s = r.bounded("monitor.smoothing_s", 2.0, 0.0, kMaxPlantTime_s, "s");
   c.flow_band_kg_s = tph_to_kg_s(r.number("monitor.Q_band_tph", false, 0.0, -1e-300));
   c.power_band_W = kW_to_W(r.number("monitor.P_band_kW", false, 0.0, -1e-300));
-  c.band_hold_s = r.number("monitor.band_hold_s", false, 5.0, -1e-300);
-  c.stale_s = r.number("monitor.stale_s", false, 2.0, 0);
+  c.band_hold_s = r.bounded("monitor.band_hold_s", 5.0, 0.0, kMaxPlantTime_s, "s");
+  c.stale_s = r.bounded("monitor.stale_s", 2.0, kMinSamplePeriod_s, kMaxStale_s, "s");
+  if (c.stale_s < c.sample_period_s) {
+    r.fail(r.find("monitor.stale_s"), "monitor.stale_s", "must be at least sample_period_s");
+  }
+  if (c.stale_s / c.sample_period_s > kMaxSamplesPerGap) {
+    r.fail(r.find("monitor.stale_s"), "monitor.stale_s",
+           "must be at most " + std::to_string(static_cast<long long>(kMaxSamplesPerGap)) +
+               " sample periods (a gap shorter than stale_s is filled with samples)");
+  }
+  if (c.flow_delay_s / c.sample_period_s > kMaxDelaySamples) {
+    r.fail(r.find("monitor.flow_delay_s"), "monitor.flow_delay_s",
+           "must be at most " + std::to_string(static_cast<long long>(kMaxDelaySamples)) + " sample periods");
+  }
   c.send_suggestion = r.boolean("suggestion.send", false);
   c.suggestion_signal = r.signal("suggestion.signal");
-  c.suggestion_period_s = r.number("suggestion.period_s", false, 1.0, 0);
+  c.suggestion_period_s = r.bounded("suggestion.period_s", 1.0, kMinSamplePeriod_s, kMaxPlantTime_s, "s");
   if (c.send_suggestion && c.suggestion_signal.empty()) {
     throw PlantError(path + ": suggestion.signal: needed when suggestion.send = true");
   }

@@ -95,3 +95,23 @@ TEST_CASE("errors name the file, the line and the key") {
   CHECK(error_of("name = \"x\"\n[geometry\n").find("dir/plant.toml:2:") == 0);  // TOML syntax
   CHECK_THROWS_WITH_AS(load_plant("/nonexistent/p.toml"), doctest::Contains("p.toml"), PlantError);
 }
+
+TEST_CASE("unknown keys and misspelt sections of a plant file are refused, naming them") {
+  CHECK(error_of(replace(kPlant, "flow_delay_s = 2.5", "flow_dealy_s = 2.5")).find("dir/plant.toml:22: unknown key 'flow_dealy_s' in [monitor]") == 0);
+  CHECK(error_of(replace(kPlant, "[monitor]", "[monitr]")).find("dir/plant.toml:21: unknown key 'monitr' (a section) in the top level") == 0);
+  CHECK(error_of(replace(kPlant, "name = \"test\"", "nmae = \"test\"")).find("unknown key 'nmae'") != std::string::npos);
+  CHECK(error_of(replace(kPlant, "[geometry]", "geometry = 3\n[geometry2]")).find("unknown key 'geometry2'") != std::string::npos);
+}
+
+TEST_CASE("plant times outside their documented limits are refused with file, line and key") {
+  const std::string m = "flow_delay_s = 2.5";
+  CHECK(error_of(replace(kPlant, m, m + "\nsample_period_s = 1e-9")).find("dir/plant.toml:23: monitor.sample_period_s: must be within") == 0);
+  CHECK(error_of(replace(kPlant, m, m + "\nsample_period_s = 1e9")).find("monitor.sample_period_s: must be within") != std::string::npos);
+  CHECK(error_of(replace(kPlant, m, m + "\nstale_s = 1e9")).find("dir/plant.toml:23: monitor.stale_s: must be within") == 0);
+  CHECK(error_of(replace(kPlant, m, m + "\nstale_s = nan")).find("monitor.stale_s: must be finite") != std::string::npos);
+  CHECK(error_of(replace(kPlant, m, m + "\nsample_period_s = 0.001\nstale_s = 1000")).find("monitor.stale_s: must be at most 100000 sample periods") != std::string::npos);
+  CHECK(error_of(replace(kPlant, m, "flow_delay_s = 1e7")).find("monitor.flow_delay_s: must be within") != std::string::npos);
+  CHECK(error_of(replace(kPlant, m, m + "\nsmoothing_s = inf")).find("monitor.smoothing_s: must be finite") != std::string::npos);
+  CHECK(error_of(replace(kPlant, "send = true", "send = true\nperiod_s = 1e-12")).find("suggestion.period_s: must be within") != std::string::npos);
+  CHECK(error_of(replace(kPlant, m, m + "\nsample_period_s = 0.001\nstale_s = 2")) == "no error");
+}

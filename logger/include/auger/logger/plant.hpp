@@ -23,6 +23,14 @@ struct SignalRef {
   std::string text() const { return message + "." + signal; }
 };
 
+/// Limits of the plant file's times (s), checked when it is read: they size the sample grid,
+/// the monitor's speed history and what a replay holds in memory (docs/logger.md).
+constexpr double kMinSamplePeriod_s = 1e-3;   ///< sample_period_s, stale_s, period_s at least
+constexpr double kMaxPlantTime_s = 3600.0;    ///< every time key at most
+constexpr double kMaxStale_s = 3600.0;        ///< stale_s at most
+constexpr double kMaxSamplesPerGap = 1e5;     ///< stale_s / sample_period_s at most
+constexpr double kMaxDelaySamples = 1e6;      ///< flow_delay_s / sample_period_s at most
+
 struct PlantConfig {
   std::string path;        ///< the plant file, for messages
   std::string name;
