@@ -289,6 +289,30 @@ void Monitor::emit_sample(double t_s, std::vector<Sample>* samples, std::vector<
 }
 
 void Monitor::on_frame(const CanFrame& frame, std::vector<Sample>* samples, std::vector<Event>* events) {
+  const double t = frame.ts_s;
+  if (have_held_) {
+    have_held_ = false;
+    if (std::isfinite(t) && t < held_.ts_s - plant_.stale_s) {
+      ++counters_.frames;
+      ++counters_.time_outliers;
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "frame id 0x%X stamped %.6f s, %.3f s ahead of the record, left out",
+                    static_cast<unsigned>(held_.id), held_.ts_s, held_.ts_s - last_frame_s_);
+      events->push_back(Event{last_frame_s_, "time_outlier", buf});
+      ++counters_.events;
+    } else {
+      process(held_, samples, events);
+    }
+  }
+  if (clock_started_ && std::isfinite(t) && t - last_frame_s_ > plant_.stale_s) {
+    held_ = frame;
+    have_held_ = true;
+    return;
+  }
+  process(frame, samples, events);
+}
+
+void Monitor::process(const CanFrame& frame, std::vector<Sample>* samples, std::vector<Event>* events) {
   ++counters_.frames;
   const double t = frame.ts_s;
   if (!std::isfinite(t)) return;

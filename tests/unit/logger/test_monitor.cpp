@@ -257,3 +257,48 @@ TEST_CASE("error frames become bus events with their classes") {
   CHECK_FALSE(w.on_frame(f, &e));
   CHECK(w.error_frames() == 2);
 }
+
+TEST_CASE("a frame stamped far in the future is left out and reported; a real gap is kept") {
+  Model model;
+  const DbcDatabase db = parse_dbc(kDbc, "m.dbc");
+  const DbcMessage& drive = *db.find("Drive");
+  const DbcSignal& speed = drive.signals[static_cast<std::size_t>(drive.find_signal("Speed"))];
+  auto feed = [&](Monitor& m, Run& r, double t0, double t1) {
+    for (double t = t0; t < t1 - 1e-9; t += 0.05) {
+      CanFrame d;
+      d.ts_s = t;
+      d.id = 256;
+      d.len = 8;
+      REQUIRE(insert_raw(speed, physical_to_raw(speed, 50.0), d.data, d.len));
+      m.on_frame(d, &r.samples, &r.events);
+    }
+  };
+  Run base, odd, gap;
+  {
+    Monitor m(plant(0.0), db, model.estimator);
+    feed(m, base, 100.0, 120.0);
+  }
+  {
+    Monitor m(plant(0.0), db, model.estimator);
+    feed(m, odd, 100.0, 110.0);
+    CanFrame far;
+    far.ts_s = 1e6;  // an unknown id with a wrong clock
+    far.id = 0x7FF;
+    far.len = 0;
+    m.on_frame(far, &odd.samples, &odd.events);
+    feed(m, odd, 110.0, 120.0);
+    CHECK(m.counters().time_outliers == 1);
+  }
+  CHECK(odd.samples.size() == base.samples.size());
+  bool reported = false;
+  for (const Event& e : odd.events) reported = reported || e.kind == "time_outlier";
+  CHECK(reported);
+  {
+    Monitor m(plant(0.0), db, model.estimator);
+    feed(m, gap, 100.0, 110.0);
+    feed(m, gap, 200.0, 210.0);
+    CHECK(m.counters().time_outliers == 0);
+    CHECK(gap.samples.size() >= base.samples.size() - 2);
+    CHECK(gap.samples.back().t_s > 209.0);
+  }
+}

@@ -68,6 +68,9 @@ struct MonitorCounters {
   std::size_t bad_values = 0;       ///< role values that were NaN, infinite or outside [min, max]
   std::size_t samples = 0;
   std::size_t events = 0;
+  /// Frames whose time stamp leapt ahead of the record (by more than stale_s) while the frames
+  /// after them went on from before the leap: a bad clock, not a gap; left out, with an event.
+  std::size_t time_outliers = 0;
 };
 
 class Monitor {
@@ -76,7 +79,10 @@ class Monitor {
   /// that does not fit the DBC.
   Monitor(const PlantConfig& plant, const DbcDatabase& dbc, const Estimator& estimator);
 
-  /// Feeds one frame in arrival order; appends finished samples and events.
+  /// Feeds one frame in arrival order; appends finished samples and events. A frame more than
+  /// stale_s ahead of the last one is held until the next frame tells a gap in the record (the
+  /// next frame follows it: both are used) from a wrong time stamp (the next frame goes on from
+  /// before: the held frame is left out, counted in time_outliers and reported as an event).
   void on_frame(const CanFrame& frame, std::vector<Sample>* samples, std::vector<Event>* events);
 
   /// The suggestion for the required flow at the latest hopper level and hours.
@@ -117,6 +123,7 @@ class Monitor {
     bool alarmed = false;
   };
 
+  void process(const CanFrame& frame, std::vector<Sample>* samples, std::vector<Event>* events);
   void emit_sample(double t_s, std::vector<Sample>* samples, std::vector<Event>* events);
   void watch_band(Band* band, double t_s, double smoothed, double limit, const char* what,
                   const char* unit, double to_unit, std::vector<Event>* events);
@@ -132,6 +139,8 @@ class Monitor {
   bool clock_started_ = false;
   long long next_sample_index_ = 0;
   double last_frame_s_ = 0.0;
+  bool have_held_ = false;
+  CanFrame held_;  // a frame that leapt ahead, until the next one says what it was
   double last_suggest_s_ = -1e300;
   Smoother q_filter_, p_filter_;
   Band q_band_, p_band_;
