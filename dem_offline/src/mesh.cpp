@@ -107,6 +107,19 @@ bool looks_ascii(const std::string& bytes) {
   return true;
 }
 
+void check_stl_coordinates(const TriangleMesh& mesh, const std::string& name) {
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const double v = mesh.vertices[i][k];
+      if (std::isfinite(v) && std::fabs(v) <= kMaxStlCoordinate_m) continue;
+      std::ostringstream msg;
+      msg << name << ": triangle " << i / 3 + 1 << ", vertex " << i % 3 + 1 << ": coordinate " << "xyz"[k] << " = "
+          << v << " m" << (std::isfinite(v) ? "" : " is not finite") << "; coordinates must be finite and within +-"
+          << kMaxStlCoordinate_m << " m after scaling";
+      throw std::runtime_error(msg.str());
+    }
+}
+
 }  // namespace
 
 TriangleMesh parse_stl(const std::string& bytes, const std::string& name, double scale) {
@@ -155,6 +168,7 @@ TriangleMesh parse_stl(const std::string& bytes, const std::string& name, double
     }
   }
   if (mesh.triangle_count() == 0) throw std::runtime_error(name + ": no triangles");
+  check_stl_coordinates(mesh, name);
   Vec3 lo, hi;
   mesh.bounds(lo, hi);
   mesh.weld(1e-9 * std::max(1e-3, norm(hi - lo)));
@@ -210,12 +224,34 @@ MeshBins::MeshBins(const TriangleMesh& mesh, double margin_m, double cell_m) : m
   mesh.bounds(lo, hi);
   lo -= Vec3{margin_m, margin_m, margin_m};
   hi += Vec3{margin_m, margin_m, margin_m};
-  // Keep the grid under ~2^24 cells.
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(lo[k]) || !std::isfinite(hi[k]))
+      throw std::invalid_argument("MeshBins: the mesh has a coordinate that is not finite");
+  // Keep the grid under ~2^24 cells and the bin lists under ~2^25 entries (about 200 MB in
+  // all), whatever the triangles' sizes: large triangles make the cells coarser.
+  const std::size_t nt_all = mesh.triangle_count();
+  auto entries = [&](double cell) {
+    double sum = 0.0;
+    for (std::size_t t = 0; t < nt_all && sum < 1e300; ++t) {
+      double n = 1.0;
+      for (int k = 0; k < 3; ++k) {
+        double a = 1e300, b = -1e300;
+        for (int c = 0; c < 3; ++c) {
+          const double v = mesh.vertices[mesh.triangles[3 * t + c]][k];
+          a = std::min(a, v);
+          b = std::max(b, v);
+        }
+        n *= std::floor((b - a + 2.0 * margin_m) / cell) + 2.0;
+      }
+      sum += n;
+    }
+    return sum;
+  };
   double cell = cell_m;
   for (;;) {
     double cells = 1.0;
     for (int k = 0; k < 3; ++k) cells *= std::floor((hi[k] - lo[k]) / cell) + 1.0;
-    if (cells < 16.0e6) break;
+    if (cells < 16.0e6 && entries(cell) < 32.0e6) break;
     cell *= 1.25;
   }
   lo_ = lo;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <fstream>
 #include <random>
 #include <set>
@@ -126,4 +128,38 @@ TEST_CASE("periodic weld gives images across the period one topology id") {
   CHECK(m.topology[m.triangles[0]] == m.topology[m.triangles[4]]);
   CHECK(m.topology[m.triangles[2]] == m.topology[m.triangles[5]]);
   CHECK(m.topology[m.triangles[1]] != m.topology[m.triangles[0]]);
+}
+
+TEST_CASE("STL: a coordinate that is not finite or absurdly large is refused with file and triangle") {
+  auto ascii = [](const std::string& z) {
+    return "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
+           "  endloop\n endfacet\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 " +
+           z + "\n  endloop\n endfacet\nendsolid x\n";
+  };
+  for (const char* z : {"3e38", "-2e4"}) {
+    CAPTURE(z);
+    try {
+      parse_stl(ascii(z), "odd.stl");
+      FAIL("no error");
+    } catch (const std::runtime_error& e) {
+      const std::string w = e.what();
+      CHECK(w.find("odd.stl") != std::string::npos);
+      CHECK(w.find("triangle 2") != std::string::npos);
+    }
+  }
+  // Binary, one float +inf or NaN.
+  for (const float odd : {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN()}) {
+    std::string bin(84 + 50, '\0');
+    const std::uint32_t n = 1;
+    std::memcpy(&bin[80], &n, 4);
+    const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, odd};
+    std::memcpy(&bin[84 + 12], v, sizeof v);
+    CHECK_THROWS_WITH_AS(parse_stl(bin, "inf.stl"), doctest::Contains("triangle 1"), std::runtime_error);
+  }
+  // A large (but finite and allowed) mesh with huge triangles keeps its bins bounded.
+  TriangleMesh big;
+  for (int k = 0; k < 200; ++k) big.add_triangle({-9e3, -9e3, -9e3 + k}, {9e3, -9e3, 9e3}, {0, 9e3, 0});
+  big.weld(1e-9);
+  const MeshBins bins(big, 0.001, 0.001);
+  CHECK(bins.bytes() < 400u * 1024u * 1024u);
 }

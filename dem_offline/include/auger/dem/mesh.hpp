@@ -33,9 +33,14 @@ struct TriangleMesh {
   void translate(const Vec3& d);
 };
 
+/// The largest coordinate an STL may have after scaling (m): a conveyor is metres long, and
+/// the contact bins are sized from the mesh's bounds.
+constexpr double kMaxStlCoordinate_m = 1.0e4;
+
 /// Reads an STL file, ASCII or binary, plain or gzip-compressed. Coordinates are multiplied by
 /// scale (e.g. 1e-3 for a file in mm). Throws std::runtime_error naming the file and, for ASCII,
-/// the line on a parse error.
+/// the line on a parse error; naming the file, triangle and vertex for a coordinate that is not
+/// finite or beyond +-kMaxStlCoordinate_m.
 TriangleMesh read_stl(const std::string& path, double scale = 1.0);
 /// Parses STL bytes (see read_stl); `name` is used in error messages.
 TriangleMesh parse_stl(const std::string& bytes, const std::string& name, double scale = 1.0);
@@ -86,7 +91,9 @@ inline Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& 
 class MeshBins {
  public:
   MeshBins() = default;
-  /// Builds the bins, cell edge about cell_m (m). O(triangles x cells per triangle).
+  /// Builds the bins, cell edge about cell_m (m), coarser where needed to keep the grid under
+  /// 16e6 cells and the bin lists under 32e6 entries (bounded memory whatever the mesh).
+  /// Throws std::invalid_argument for a non-finite coordinate. O(triangles x cells per triangle).
   MeshBins(const TriangleMesh& mesh, double margin_m, double cell_m);
   /// The triangles of the bin that holds p (mesh frame), or an empty range outside the grid.
   void query(const Vec3& p, const TriangleIndex*& begin, const TriangleIndex*& end) const;
