@@ -17,6 +17,7 @@
 
 #include "auger/dem/conveyor_case.hpp"
 #include "auger/dem/ref160.hpp"
+#include "auger/dem/run_limits.hpp"
 #include "auger/dem/scenario.hpp"
 #include "auger/dem/scenario_file.hpp"
 #include "auger/dem/sweep.hpp"
@@ -87,7 +88,8 @@ int main(int argc, char** argv) {
   bench->add_option("--case-dir", bench_case, "REF-160 folder (default: <source root>/../shared/cases/REF-160)");
   bench->add_option("--steps", bench_steps, "timed steps per run")->check(CLI::PositiveNumber);
   bench->add_option("--warmup", bench_warmup, "steps before timing");
-  bench->add_option("--threads", bench_threads, "thread counts, e.g. 1,2")->delimiter(',');
+  bench->add_option("--threads", bench_threads, "thread counts, e.g. 1,2")->delimiter(',')
+      ->check(CLI::Range(1, auger::dem::kMaxThreads));
   bench->add_option("--repeats", bench_repeats, "runs per thread count (median reported)")->check(CLI::PositiveNumber);
   bench->add_flag("--json", bench_json, "print JSON");
   bench->add_option("--skin-mm", bench_skin_mm, "neighbour-list skin, mm (default 0.25 x radius)");
@@ -102,7 +104,8 @@ int main(int argc, char** argv) {
   run->add_option("--measure-s", measure_override, "measurement time, s");
   run->add_option("--warmup-s", warmup_override, "warm-up time, s");
   run->add_option("--speed-rpm", rpm_override, "screw speed, rpm");
-  run->add_option("--threads", run_threads, "OpenMP threads");
+  run->add_option("--threads", run_threads, "OpenMP threads (0: the default; at most 1024)")
+      ->check(CLI::Range(0, auger::dem::kMaxThreads));
   run->add_option("--restart", restart_path, "continue the run from this checkpoint file");
   run->add_option("--checkpoint", checkpoint_override, "checkpoint file (overrides [output] checkpoint)");
 

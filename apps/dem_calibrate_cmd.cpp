@@ -74,6 +74,7 @@ void CalibrateCommand::run(std::ostream& out, std::ostream& progress) const {
   require(rolling_max_ > rolling_min_, "--rolling-max", rolling_max_, "must be > --rolling-min");
   require(grid_ >= 2, "--grid", static_cast<double>(grid_), "must be >= 2");
   require(threads_ >= 1, "--threads", threads_, "must be >= 1");
+  require(threads_ <= 1024, "--threads", threads_, "must be at most 1024");
   if (angle_measure_ != "cone" && angle_measure_ != "line")
     throw std::invalid_argument("--angle: '" + angle_measure_ + "' is not cone or line");
   if (floor_ != "bed" && floor_ != "wall") throw std::invalid_argument("--floor: '" + floor_ + "' is not bed or wall");

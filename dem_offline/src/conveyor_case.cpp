@@ -1,5 +1,7 @@
 #include "auger/dem/conveyor_case.hpp"
 
+#include "auger/dem/run_limits.hpp"
+
 #include <cmath>
 #include <ostream>
 #include <set>
@@ -82,6 +84,8 @@ ConveyorCase read_conveyor_case(const SweepSpec& spec) {
   c.threads = static_cast<int>(number(spec, t, "threads", 0));
   c.sample_every_steps = static_cast<std::uint64_t>(number(spec, t, "sample_every_steps", 10));
   c.dt_s = number(spec, t, "dt_s", 0.0);
+  check_dt(c.dt_s, spec.source + ": [case]");
+  check_threads(c.threads, spec.source + ": [case]");
   SteadyStateOptions& s = c.steady;
   s.block_s = number(spec, t, "block_s", 0.1);
   s.window_blocks = static_cast<std::size_t>(number(spec, t, "window_blocks", 10));

@@ -94,9 +94,9 @@ void read_pour(const Keys& k, PourOptions& p) {
 
 template <class Spec>
 void read_run(const Keys& k, Spec& s, double abs_flow_kg_s) {
-  s.threads = static_cast<int>(k.integer("threads", 0));
-  s.dt_s = k.number("dt_s", 0.0);
-  s.rayleigh_fraction = k.positive("rayleigh_fraction", 0.2);
+  s.threads = k.threads("threads");
+  s.dt_s = k.dt("dt_s");
+  s.rayleigh_fraction = k.rayleigh_fraction("rayleigh_fraction", 0.2);
   s.max_overlap_fraction = k.positive("max_overlap_fraction", 0.3);
   s.sample_every_steps = static_cast<std::uint64_t>(k.integer("sample_every_steps", 10, 1));
   SteadyStateOptions& o = s.steady;

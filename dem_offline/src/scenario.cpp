@@ -16,8 +16,10 @@
 #include "auger/dem/checkpoint.hpp"
 #include "auger/dem/fill_profile.hpp"
 #include "auger/dem/ref160.hpp"
+#include "auger/dem/run_limits.hpp"
 #include "auger/dem/vtk.hpp"
 #include "auger/units.hpp"
+#include "toml_keys.hpp"
 
 namespace auger::dem {
 
@@ -127,14 +129,9 @@ void check_keys(const toml::table& t, const std::string& file, const std::string
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
-    throw std::runtime_error(os.str());
-  }
+  const toml::table root = tomlkeys::parse_file(path);
+  // An empty file would silently run the default case: say so instead.
+  if (root.empty()) throw std::runtime_error(path + ": no sections or keys; nothing to run (see dem_offline/scenarios/)");
   Scenario sc;
   sc.source = path;
   check_keys(root, path, "top level", {"case", "run", "output", "measure"});
@@ -157,6 +154,11 @@ Scenario load_scenario(const std::string& path) {
     if (sc.warmup_s < 0.0 || !(sc.measure_s > 0.0))
       throw std::runtime_error(path + ": [run] needs warmup_s >= 0 and measure_s > 0");
     if (sc.sample_every_steps == 0) throw std::runtime_error(path + ": [run] sample_every_steps must be >= 1");
+    if (const toml::node* n = r->get("dt_s")) check_dt(sc.dt_s, where(path, *n) + ": [run]");
+    if (const toml::node* n = r->get("threads")) check_threads(static_cast<long long>(sc.threads), where(path, *n) + ": [run]");
+    for (const char* k : {"speed_rpm", "warmup_s", "measure_s"})
+      if (const toml::node* n = r->get(k); n && n->is_number() && !std::isfinite(*n->value<double>()))
+        throw std::runtime_error(where(path, *n) + ": [run] " + k + " must be a finite number");
   }
   if (const toml::table* o = root["output"].as_table()) {
     check_keys(*o, path, "output",

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "auger/dem/fill_profile.hpp"
@@ -74,9 +75,9 @@ GeneralScenario load_general_scenario(const std::string& path) {
              "skin_m", "max_radius_m"});
     SystemConfig& c = sc.config;
     c.gravity_m_s2 = k.vec3("gravity_m_s2", c.gravity_m_s2);
-    c.dt_s = k.number("dt_s", 0.0);
-    c.rayleigh_fraction = k.positive("rayleigh_fraction", 0.2);
-    c.threads = static_cast<int>(k.integer("threads", 0));
+    c.dt_s = k.dt("dt_s");
+    c.rayleigh_fraction = k.rayleigh_fraction("rayleigh_fraction", 0.2);
+    c.threads = k.threads("threads");
     c.skin_m = k.number("skin_m", 0.0);
     c.max_radius_m = k.number("max_radius_m", 0.0);
     const std::string ax = k.choice("periodic_axis", "none", {"none", "x", "y", "z"});
@@ -279,7 +280,24 @@ GeneralSystem build_general_system(const GeneralScenario& sc) {
   for (const auto& o : sc.outlets) sys.add_outlet(o);
   for (const auto& in : sc.inlets) sys.add_inlet(in);
   for (const auto& f : sc.flow_planes) sys.add_flow_plane(f);
-  for (const auto& s : sc.inserts) g.inserted.push_back(sys.insert(s));
+  for (std::size_t i = 0; i < sc.inserts.size(); ++i) {
+    const InsertSpec& s = sc.inserts[i];
+    g.inserted.push_back(sys.insert(s));
+    const InsertReport& r = g.inserted.back();
+    // A one-shot insertion that cannot reach its target would run a different case than the
+    // file describes: refused, saying how far it got.
+    if (!r.complete) {
+      std::ostringstream os;
+      os << sc.source << ": [[insert]] #" << i + 1 << ": placed " << r.inserted << " particles (" << r.mass_kg
+         << " kg, packing fraction " << r.packing_fraction << ") and found no free place for the next in "
+         << s.max_attempts << " tries; the target (";
+      if (s.count > 0) os << "count " << s.count << " ";
+      if (s.mass_kg > 0.0) os << "mass " << s.mass_kg << " kg ";
+      if (s.packing_fraction > 0.0) os << "packing fraction " << s.packing_fraction << " ";
+      os << ") does not fit: random placement fills a region to about 0.3 .. 0.4; lower the target or enlarge the region";
+      throw std::runtime_error(os.str());
+    }
+  }
   return g;
 }
 

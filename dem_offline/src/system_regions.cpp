@@ -1,12 +1,15 @@
 // System: insertion, inlets, outlets, flow planes and checkpoints (system.hpp, regions.hpp).
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 
 #include "auger/dem/checkpoint.hpp"
 #include "auger/dem/system.hpp"
 #include "system_regions.hpp"
+
+#include "auger/dem/run_limits.hpp"
 
 namespace auger::dem {
 
@@ -160,6 +163,21 @@ void check_spec(const InsertSpec& s, bool need_target) {
 
 InsertReport System::insert(const InsertSpec& spec) {
   check_spec(spec, true);
+  {
+    // The least number of particles each target needs (every particle the largest): beyond
+    // kMaxParticles the run would only exhaust memory.
+    const double density = materials_.material(spec.material).density_kg_m3;
+    const double v_big = sphere_volume(spec.sizes.largest_m());
+    double least = static_cast<double>(spec.count);
+    if (spec.mass_kg > 0.0) least = std::max(least, spec.mass_kg / (density * v_big));
+    if (spec.packing_fraction > 0.0) least = std::max(least, spec.packing_fraction * spec.region.volume_m3() / v_big);
+    if (!(least <= kMaxParticles)) {
+      std::ostringstream os;
+      os << "insertion: the target needs at least " << least << " particles; at most " << kMaxParticles
+         << " may be inserted (a smaller count, mass, packing fraction or region)";
+      throw std::invalid_argument(os.str());
+    }
+  }
   if (initialized_ && spec.sizes.largest_m() > max_radius_m())
     throw std::invalid_argument("insertion: radii above the " + std::to_string(max_radius_m()) +
                                 " m the lists were built for (set SystemConfig::max_radius_m)");

@@ -1,7 +1,29 @@
 #include "toml_keys.hpp"
 
+#include "auger/dem/run_limits.hpp"
+#include "auger/toml_check.hpp"
+
+#include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
+
+namespace auger::dem {
+
+void check_dt(double dt_s, const std::string& where) {
+  if (dt_s == 0.0 || (dt_s >= kMinDt_s && dt_s <= kMaxDt_s)) return;
+  std::ostringstream os;
+  os << where << ": dt_s must be 0 (automatic) or within " << kMinDt_s << " .. " << kMaxDt_s << " s (is " << dt_s << ")";
+  throw std::runtime_error(os.str());
+}
+
+void check_threads(long long threads, const std::string& where) {
+  if (threads >= 0 && threads <= kMaxThreads) return;
+  throw std::runtime_error(where + ": threads must be within 0 .. " + std::to_string(kMaxThreads) + " (is " +
+                           std::to_string(threads) + ")");
+}
+
+}  // namespace auger::dem
 
 namespace auger::dem::tomlkeys {
 
@@ -24,10 +46,7 @@ std::string Keys::at(const char* key) const {
 void Keys::fail(const char* key, const std::string& what) const { throw std::runtime_error(at(key) + " " + what); }
 
 void Keys::allow(std::initializer_list<const char*> known) const {
-  std::set<std::string> k(known.begin(), known.end());
-  for (const auto& [name, node] : t_)
-    if (!k.count(std::string(name.str())))
-      throw std::runtime_error(line_of(file_, node) + ": unknown key '" + std::string(name.str()) + "' in " + section_);
+  toml_check::unknown_keys(t_, file_, section_, std::set<std::string>(known.begin(), known.end()));
 }
 
 const toml::node* Keys::need(const char* key) const {
@@ -41,7 +60,9 @@ double Keys::number(const char* key, double fallback) const { return has(key) ? 
 double Keys::number(const char* key) const {
   const toml::node* n = need(key);
   if (!n->is_number()) fail(key, "must be a number");
-  return *n->value<double>();
+  const double v = *n->value<double>();
+  if (!std::isfinite(v)) fail(key, "must be a finite number (is " + std::to_string(v) + ")");
+  return v;
 }
 
 double Keys::positive(const char* key, std::optional<double> fallback) const {
@@ -100,6 +121,7 @@ Vec3 Keys::vec3(const char* key) const {
   for (std::size_t i = 0; i < 3; ++i) {
     if (!(*a)[i].is_number()) fail(key, "must be an array of 3 numbers");
     v[i] = *(*a)[i].value<double>();
+    if (!std::isfinite(v[i])) fail(key, "must hold finite numbers (is " + std::to_string(v[i]) + ")");
   }
   return {v[0], v[1], v[2]};
 }
@@ -113,6 +135,7 @@ std::vector<double> Keys::numbers(const char* key) const {
   for (const toml::node& e : *a) {
     if (!e.is_number()) fail(key, "must hold numbers only");
     out.push_back(*e.value<double>());
+    if (!std::isfinite(out.back())) fail(key, "must hold finite numbers (is " + std::to_string(out.back()) + ")");
   }
   return out;
 }
@@ -138,6 +161,9 @@ std::vector<const toml::table*> Keys::tables(const char* key) const {
 }
 
 toml::table parse_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path + ": is a folder, not a scenario file");
+  if (!std::filesystem::exists(path, ec)) throw std::runtime_error(path + ": no such file");
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {
@@ -145,6 +171,32 @@ toml::table parse_file(const std::string& path) {
     os << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
     throw std::runtime_error(os.str());
   }
+}
+
+double Keys::dt(const char* key) const {
+  const double v = number(key, 0.0);
+  if (v != 0.0 && !(v >= kMinDt_s && v <= kMaxDt_s)) {
+    std::ostringstream os;
+    os << "must be 0 (automatic) or within " << kMinDt_s << " .. " << kMaxDt_s << " s (is " << v << ")";
+    fail(key, os.str());
+  }
+  return v;
+}
+
+int Keys::threads(const char* key) const {
+  const std::int64_t v = integer(key, 0);
+  if (v > kMaxThreads) fail(key, "must be at most " + std::to_string(kMaxThreads) + " (is " + std::to_string(v) + ")");
+  return static_cast<int>(v);
+}
+
+double Keys::rayleigh_fraction(const char* key, double fallback) const {
+  const double v = positive(key, fallback);
+  if (v < kMinRayleighFraction || v > kMaxRayleighFraction) {
+    std::ostringstream os;
+    os << "must be within " << kMinRayleighFraction << " .. " << kMaxRayleighFraction << " (is " << v << ")";
+    fail(key, os.str());
+  }
+  return v;
 }
 
 std::string case_kind(const toml::table& root, const std::string& file) {

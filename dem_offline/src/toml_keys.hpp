@@ -33,6 +33,12 @@ class Keys {
   std::string string(const char* key) const;  ///< required
   /// One of `choices`.
   std::string choice(const char* key, const std::string& fallback, std::initializer_list<const char*> choices) const;
+  /// A timestep: 0 (automatic, the fallback) or within kMinDt_s .. kMaxDt_s (run_limits.hpp).
+  double dt(const char* key) const;
+  /// A thread count: 0 (the default) .. kMaxThreads.
+  int threads(const char* key) const;
+  /// A fraction of the Rayleigh time within kMinRayleighFraction .. kMaxRayleighFraction.
+  double rayleigh_fraction(const char* key, double fallback) const;
   Vec3 vec3(const char* key, const Vec3& fallback) const;
   Vec3 vec3(const char* key) const;  ///< required
   std::vector<double> numbers(const char* key) const;  ///< empty when absent
@@ -54,7 +60,8 @@ class Keys {
   const toml::node* need(const char* key) const;
 };
 
-/// Parses a file; a syntax error becomes std::runtime_error "file:line:column: what".
+/// Parses a file; a syntax error becomes std::runtime_error "file:line:column: what"; a folder
+/// or a missing file is refused by name.
 toml::table parse_file(const std::string& path);
 
 /// The [case] kind of a scenario file ("ref160" when there is no [case] or no kind).

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "auger/dem/scenario.hpp"
 #include "auger/dem/scenario_file.hpp"
 #include "auger/dem/scenario_general.hpp"
 #include "auger/dem/screw_geometry.hpp"
@@ -199,4 +200,74 @@ TEST_CASE("general scenario: screw segments of both hands convey both halves to 
   const double after = spread();
   MESSAGE("mean distance from the middle: " << before * 1e3 << " mm -> " << after * 1e3 << " mm");
   CHECK(after < before - 0.005);
+}
+
+TEST_CASE("general scenario: absurd run values are refused where the file is read") {
+  const std::string box = std::string(kMaterials) + R"(
+[[plane]]
+name = "floor"
+point_m = [0, 0, 0]
+normal = [0, 0, 1]
+material = "steel"
+[run]
+measure_s = 0.1
+)";
+  CHECK(error_of("dem_gen_nan_g.toml", box + "[system]\ngravity_m_s2 = [0, 0, nan]\n").find("must hold finite numbers") !=
+        std::string::npos);
+  CHECK(error_of("dem_gen_inf_dt.toml", box + "[system]\ndt_s = inf\n").find("finite") != std::string::npos);
+  CHECK(error_of("dem_gen_tiny_dt.toml", box + "[system]\ndt_s = 1e-300\n").find("dt_s must be 0 (automatic) or within") !=
+        std::string::npos);
+  CHECK(error_of("dem_gen_threads.toml", box + "[system]\nthreads = 100000\n").find("threads must be at most 1024") !=
+        std::string::npos);
+  CHECK(error_of("dem_gen_rayleigh.toml", box + "[system]\nrayleigh_fraction = 1e-300\n").find("rayleigh_fraction") !=
+        std::string::npos);
+  CHECK(error_of("dem_gen_dt_ok.toml", box + "[system]\ndt_s = 1e-5\nthreads = 2\n") == "");
+}
+
+TEST_CASE("general scenario: insertion targets that cannot be reached are refused") {
+  const std::string head = std::string(kMaterials) + R"(
+[[plane]]
+name = "floor"
+point_m = [0, 0, 0]
+normal = [0, 0, 1]
+material = "steel"
+[run]
+measure_s = 0.1
+[[insert]]
+radius_m = 0.003
+material = "glass"
+seed = 3
+)";
+  auto build_error = [](const std::string& name, const std::string& text) {
+    const std::string path = write(name, text);
+    try {
+      const GeneralScenario sc = load_general_scenario(path);
+      (void)build_general_system(sc);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string small = "region = { shape = \"box\", lo_m = [-0.03, -0.03, 0.01], hi_m = [0.03, 0.03, 0.08] }\n";
+  // A count far beyond what the box holds: placed what fits, then refused, saying so.
+  const std::string full = build_error("dem_gen_full.toml", head + small + "count = 100000\n");
+  MESSAGE(full);
+  CHECK(full.find("[[insert]] #1: placed") != std::string::npos);
+  CHECK(full.find("does not fit") != std::string::npos);
+  // A count (or packing fraction of a huge box) that would exhaust memory: refused at once.
+  CHECK(build_error("dem_gen_huge.toml", head + small + "count = 10000000000\n").find("at most") != std::string::npos);
+  const std::string km = "region = { shape = \"box\", lo_m = [-1000, -1000, 0.01], hi_m = [1000, 1000, 2000] }\n";
+  CHECK(build_error("dem_gen_km.toml", head + km + "packing_fraction = 0.5\n").find("at most") != std::string::npos);
+  CHECK(build_error("dem_gen_fits.toml", head + small + "count = 50\n") == "");
+}
+
+TEST_CASE("scenario files: a folder or an empty file is refused, not run as the default case") {
+  CHECK_THROWS_WITH_AS(scenario_file_kind(std::string(AUGER_BINARY_DIR)), doctest::Contains("is a folder"),
+                       std::runtime_error);
+  const std::string empty = write("dem_empty.toml", "");
+  CHECK(scenario_file_kind(empty) == "ref160");
+  CHECK_THROWS_WITH_AS(load_scenario(empty), doctest::Contains("nothing to run"), std::runtime_error);
+  const std::string comments = write("dem_comments.toml", "# only a comment\n\n");
+  CHECK_THROWS_WITH_AS(load_scenario(comments), doctest::Contains("nothing to run"), std::runtime_error);
+  CHECK_THROWS_WITH_AS(load_scenario(std::string(AUGER_BINARY_DIR)), doctest::Contains("is a folder"), std::runtime_error);
 }
