@@ -1,8 +1,10 @@
 #include "auger/dem/ref160.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "auger/dem/gzip_io.hpp"
 #include "auger/dem/mesh.hpp"
@@ -14,6 +16,7 @@ std::vector<Vec3> read_xyz(const std::string& path) {
   std::istringstream in(text);
   std::string line;
   std::vector<Vec3> out;
+  std::unordered_map<long long, int> first_line;
   int line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
@@ -24,6 +27,12 @@ std::vector<Vec3> read_xyz(const std::string& path) {
     Vec3 p;
     if (!(ls >> id >> p.x >> p.y >> p.z))
       throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected 'id x y z', got '" + line + "'");
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": a coordinate that is not finite");
+    const auto [at, fresh] = first_line.emplace(id, line_no);
+    if (!fresh)
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": sphere id " + std::to_string(id) +
+                               " given twice (first on line " + std::to_string(at->second) + ")");
     out.push_back(p);
   }
   if (out.empty()) throw std::runtime_error(path + ": no particles");
@@ -72,7 +81,12 @@ Ref160System make_ref160(const Ref160Options& o) {
   screw.name = "screw";
   out.screw_wall = sys.add_mesh(std::move(screw));
   out.tube_wall = sys.add_cylinder({{0, 0, 0}, {1, 0, 0}, Ref160::kTubeRadius_m, true, steel, "tube"});
-  for (const Vec3& p : read_xyz(o.case_dir + "/settled_xyz.txt.gz"))
+  const std::string settled = o.case_dir + "/settled_xyz.txt.gz";
+  const std::vector<Vec3> start = read_xyz(settled);
+  if (start.size() != Ref160::kSettledSpheres)
+    throw std::runtime_error(settled + ": holds " + std::to_string(start.size()) + " spheres; the REF-160 start state has " +
+                             std::to_string(Ref160::kSettledSpheres) + " (its README): truncated, or not that file");
+  for (const Vec3& p : start)
     if (p.z < o.keep_below_z_m) sys.add_particle(p, {}, Ref160::kParticleRadius_m, cement);
   return out;
 }

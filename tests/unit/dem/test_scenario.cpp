@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "auger/dem/measure.hpp"
 #include "auger/dem/ref160.hpp"
@@ -132,4 +134,27 @@ TEST_CASE("VTK snapshots hold every particle and triangle") {
   std::remove(vtu.c_str());
   std::remove(vtp.c_str());
   CHECK_THROWS_AS(write_particles_vtu(sys, "/nonexistent/dir/x.vtu"), std::runtime_error);
+}
+
+TEST_CASE("a truncated REF-160 start state, a non-finite coordinate or a repeated sphere id is refused") {
+  const std::string shared = std::string(AUGER_SOURCE_DIR) + "/../shared/cases/REF-160";
+  const std::string dir = std::string(AUGER_BINARY_DIR) + "/dem_truncated_ref160";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(shared + "/screw.stl.gz", dir + "/screw.stl.gz",
+                             std::filesystem::copy_options::overwrite_existing);
+  {
+    // The first 4998 spheres of the shared start, as a plain file under the gzip name.
+    const std::vector<Vec3> all = read_xyz(shared + "/settled_xyz.txt.gz");
+    std::ofstream out(dir + "/settled_xyz.txt.gz");
+    out.precision(17);
+    for (std::size_t i = 0; i < 4998; ++i) out << i + 1 << " " << all[i].x << " " << all[i].y << " " << all[i].z << "\n";
+  }
+  Ref160Options o;
+  o.case_dir = dir;
+  CHECK_THROWS_WITH_AS(make_ref160(o), doctest::Contains("holds 4998 spheres; the REF-160 start state has 19076"),
+                       std::runtime_error);
+  CHECK_THROWS_WITH_AS(read_xyz(write("dem_twice.xyz", "1 0.1 0.2 0.3\n2 0.1 0.2 0.4\n1 0.2 0.2 0.3\n")),
+                       doctest::Contains("dem_twice.xyz:3: sphere id 1 given twice"), std::runtime_error);
+  CHECK_THROWS_WITH_AS(read_xyz(write("dem_nan.xyz", "1 0.1 nan 0.3\n")), doctest::Contains("dem_nan.xyz:1"),
+                       std::runtime_error);
 }

@@ -22,6 +22,9 @@ struct Ref160 {
   static constexpr double kOmega50rpm_rad_s = -5.23599;  ///< 50 rpm, conveying toward +x
   static constexpr double kDt_s = 2.66e-5;
   static constexpr double kConveyorLength_m = 4.0;
+  /// Spheres in the shared settled start state (its README): a file with another count is
+  /// truncated or not the REF-160 start, and is refused.
+  static constexpr std::size_t kSettledSpheres = 19076;
 };
 
 /// Options to build the case.
@@ -43,10 +46,12 @@ struct Ref160System {
 };
 
 /// Loads the mesh and start state from options.case_dir and builds the system. Throws
-/// std::runtime_error naming the file and line on bad input.
+/// std::runtime_error naming the file and line on bad input, and naming the file when the start
+/// state does not hold Ref160::kSettledSpheres spheres.
 Ref160System make_ref160(const Ref160Options& options);
 
-/// Reads "id x y z" lines (m; '#' comments), plain or gzip. Throws naming file and line.
+/// Reads "id x y z" lines (m; '#' comments), plain or gzip. Throws naming file and line, also for
+/// a coordinate that is not finite and for an id given twice.
 std::vector<Vec3> read_xyz(const std::string& path);
 
 /// The REF-160 folder: the first of `candidates`, then <source root>/../shared/cases/REF-160,
