@@ -34,6 +34,8 @@ void require_positive(const std::string& what, const std::string& name, double v
 
 void require_at_least(const std::string& what, const std::string& name, int v, int least) {
   if (v < least) bad(what, name, v, "must be >= " + std::to_string(least));
+  // Counts size the mesh: a bound keeps a typo (1e9 segments) from taking the machine's memory.
+  if (v > kMaxMeshDivisions) bad(what, name, v, "must be at most " + std::to_string(kMaxMeshDivisions));
 }
 
 // Collects triangles, each turned so that its normal has a positive component along a wanted
@@ -44,6 +46,9 @@ class Builder {
   void tri(const Vec3& a, const Vec3& b, const Vec3& c, Want&& want) {
     const Vec3 n = cross(b - a, c - a);
     if (norm2(n) == 0.0) return;  // a degenerate corner of a clipped strip: no surface there
+    if (mesh_.triangle_count() >= kMaxMeshTriangles)
+      throw std::invalid_argument("mesh: more than " + std::to_string(kMaxMeshTriangles) +
+                                  " triangles; use fewer segments or divisions, or a larger spacing");
     if (dot(n, want((a + b + c) * (1.0 / 3.0))) >= 0.0)
       mesh_.add_triangle(a, b, c);
     else
@@ -87,7 +92,14 @@ std::vector<double> divide(double a, double b, long n) {
   return out;
 }
 
-long divisions(double length, double spacing) { return std::max(1L, std::lround(length / spacing)); }
+long divisions(double length, double spacing) {
+  const double n = length / spacing;
+  if (!(n <= static_cast<double>(kMaxMeshDivisions)))
+    throw std::invalid_argument("mesh: " + num(n) + " elements along one edge (length " + num(length) + " m, spacing " +
+                                num(spacing) + " m); at most " + std::to_string(kMaxMeshDivisions) +
+                                ": use a larger spacing");
+  return std::max(1L, std::lround(n));
+}
 
 Vec3 radial(const Vec3& p) { return {0.0, p.y, p.z}; }
 
@@ -152,6 +164,7 @@ std::vector<Flight> plan_flights(const ScrewParams& p) {
 
   std::vector<Flight> flights;
   double theta = p.start_angle_rad, x = p.x_start_m;
+  double all_turns = 0.0;
   for (std::size_t i = 0; i < p.segments.size(); ++i) {
     const ScrewSegment& s = p.segments[i];
     const std::string n = "segments[" + std::to_string(i) + "].";
@@ -169,6 +182,11 @@ std::vector<Flight> plan_flights(const ScrewParams& p) {
     } else {
       require_positive(w, n + "turns", s.turns);
     }
+    // Rows are made per angular step before any triangle: bound them here.
+    if (!(turns * p.segments_per_turn <= static_cast<double>(kMaxMeshDivisions)))
+      bad(w, n + "turns", turns,
+          "times segments_per_turn is more than " + std::to_string(kMaxMeshDivisions) + " angular steps");
+    all_turns += turns;
     const int hand = s.hand == Hand::kRight ? 1 : -1;
     bool new_flight = flights.empty();
     if (!new_flight) {
@@ -208,6 +226,12 @@ std::vector<Flight> plan_flights(const ScrewParams& p) {
     if (p.outer_diameter_end_m > 0.0 && p.outer_diameter_end_m != p.outer_diameter_m)
       bad(w, "outer_diameter_end_m", p.outer_diameter_end_m, "must be <= 0 or equal outer_diameter_m when periodic");
   }
+  // Both faces and the rim, per angular step: a bound on the triangles before any row is made.
+  const double estimate = all_turns * p.segments_per_turn * (4.0 * p.radial_divisions + 2.0 * p.rim_divisions);
+  if (estimate > static_cast<double>(kMaxMeshTriangles))
+    throw std::invalid_argument("screw: about " + num(estimate) + " triangles, more than " +
+                                std::to_string(kMaxMeshTriangles) +
+                                "; use fewer segments_per_turn, radial_divisions or rim_divisions");
   return flights;
 }
 

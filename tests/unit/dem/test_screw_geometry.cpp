@@ -458,3 +458,37 @@ TEST_CASE("a sphere resting inside a generated tube feels the analytic CylinderW
   CHECK(std::abs(fm.x) < 1e-9 * hertz);
   CHECK(std::abs(fm.y) < 1e-9 * hertz);
 }
+
+TEST_CASE("mesh generators refuse counts that would take the machine's memory") {
+  {
+    ScrewParams p = ref160_params(3.0);
+    p.segments_per_turn = 1000000000;
+    CHECK_THROWS_WITH_AS(make_screw(p), doctest::Contains("segments_per_turn"), std::invalid_argument);
+  }
+  {
+    ScrewParams p = ref160_params(3.0);
+    p.radial_divisions = 1000000000;
+    CHECK_THROWS_WITH_AS(make_screw(p), doctest::Contains("radial_divisions"), std::invalid_argument);
+  }
+  {
+    ScrewParams p = ref160_params(3.0);
+    p.segments.front().turns = 1e9;
+    CHECK_THROWS_WITH_AS(make_screw(p), doctest::Contains("turns"), std::invalid_argument);
+  }
+  {
+    // Within each limit but too many triangles in all: refused too.
+    ScrewParams p = ref160_params(3.0);
+    p.segments_per_turn = 30000;
+    p.radial_divisions = 1000;
+    CHECK_THROWS_WITH_AS(make_screw(p), doctest::Contains("triangles"), std::invalid_argument);
+  }
+  TubeParams t;
+  t.axial_spacing_m = 1e-12;
+  CHECK_THROWS_WITH_AS(make_tube(t), doctest::Contains("at most"), std::invalid_argument);
+  TroughParams tr;
+  tr.segments_per_turn = 2000000000;
+  CHECK_THROWS_AS(make_trough(tr), std::invalid_argument);
+  HopperParams h;
+  h.element_size_m = 1e-9;
+  CHECK_THROWS_AS(make_hopper(h), std::invalid_argument);
+}

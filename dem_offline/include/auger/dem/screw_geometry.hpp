@@ -5,6 +5,7 @@
 ///
 /// Every generator checks its parameters and throws std::invalid_argument naming the parameter
 /// and its value. The meshes come welded (TriangleMesh::weld), ready for RotatingMesh.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -12,6 +13,13 @@
 #include "auger/dem/vec3.hpp"
 
 namespace auger::dem {
+
+/// Limits of the generated meshes (docs/dem.md): any count or division (segments_per_turn,
+/// radial_divisions, rim_divisions, elements along an edge) at most kMaxMeshDivisions, and a
+/// mesh at most kMaxMeshTriangles triangles (about 300 MB); beyond, std::invalid_argument.
+constexpr int kMaxMeshDivisions = 100000;
+constexpr std::size_t kMaxMeshTriangles = 4000000;
+
 
 enum class Hand : std::uint8_t { kRight, kLeft };
 
