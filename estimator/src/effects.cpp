@@ -226,8 +226,30 @@ Status parse_effect(const char* text, std::size_t length, Effect* effect) {
   }
   for (std::size_t i = 0; i < spec.param_count; ++i)
     if (!seen[i]) return Status::kBadEffect;
+  if (effect_problem(e) != nullptr) return Status::kBadEffect;
   *effect = e;
   return Status::kOk;
+}
+
+const char* effect_problem(const Effect& e) {
+  if (e.kind >= EffectKind::kCount) return "not a catalogue effect";
+  const EffectSpec& spec = effect_spec(e.kind);
+  for (std::size_t i = 0; i < spec.param_count; ++i)
+    if (!(e.params[i] - e.params[i] == 0.0)) return "a parameter is not finite";
+  const double* p = e.params;
+  switch (e.kind) {
+    case EffectKind::kFillLevel: return p[0] > 0.0 ? nullptr : "f must be > 0 (a trough cannot hold less than nothing)";
+    case EffectKind::kInletLimit:
+      if (!(p[0] >= 0.0)) return "n_c_rpm must be >= 0";
+      return p[1] >= 0.0 ? nullptr : "beta must be >= 0";
+    case EffectKind::kMaterialChange: return p[1] > 0.0 ? nullptr : "m must be > 0";
+    case EffectKind::kDriveLosses: return p[0] > 0.0 ? nullptr : "eta must be > 0";
+    case EffectKind::kScaleGain: return p[0] > 0.0 ? nullptr : "g must be > 0";
+    case EffectKind::kScaleLag:
+      if (!(p[0] >= 0.0)) return "tau_s must be >= 0";
+      return p[1] >= 0.0 ? nullptr : "T_s must be >= 0";
+    default: return nullptr;
+  }
 }
 
 bool format_effect(const Effect& effect, char* out, std::size_t capacity) {

@@ -10,7 +10,7 @@ const char* status_message(Status status) {
     case Status::kBadVersion: return "unsupported .augtab format version";
     case Status::kBadChecksum: return "corrupt: CRC-32 mismatch";
     case Status::kBadLayout: return "corrupt: inconsistent sizes or offsets";
-    case Status::kTooManyAxes: return "too many axes";
+    case Status::kTooManyAxes: return "no axes, or more axes than the build allows";
     case Status::kTooManyChannels: return "too many channels";
     case Status::kNotMonotonic: return "axis values are not strictly increasing";
     case Status::kNonFinite: return "NaN or infinite value in the table";

@@ -1,10 +1,14 @@
 #include "auger/estimator/table.hpp"
 
+#include "auger/estimator/effects.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -156,7 +160,56 @@ void validate_table(const Table& t, const std::string& source) {
   if (t.values.size() != t.point_count() * t.channels.size())
     fail(source, 0, "table holds " + std::to_string(t.values.size()) + " values, its grid needs " +
                         std::to_string(t.point_count() * t.channels.size()));
+  // Effect lines of an extended model: each must read as a catalogue effect that can be.
+  for (const auto& kv : t.metadata) {
+    if (kv.first != "effect") continue;
+    Effect e;
+    if (parse_effect(kv.second.data(), kv.second.size(), &e) == Status::kOk) continue;
+    std::size_t end = kv.second.find(' ');
+    const std::string name = kv.second.substr(0, end);
+    EffectKind kind;
+    std::string why = "not 'name p=v ...' with every parameter of a catalogue effect";
+    if (!effect_kind_from_name(name.data(), name.size(), &kind)) {
+      why = "'" + name + "' is not a catalogue effect";
+    } else {
+      // Read it again without the plausibility check, to say which value cannot be.
+      Effect loose;
+      loose.kind = kind;
+      const EffectSpec& spec = effect_spec(kind);
+      bool complete = true;
+      for (std::size_t i = 0; i < spec.param_count; ++i) {
+        const std::string key = std::string(" ") + spec.params[i] + "=";
+        const std::size_t at = (" " + kv.second).find(key);
+        if (at == std::string::npos) { complete = false; break; }
+        loose.params[i] = std::strtod(kv.second.c_str() + at + key.size() - 1, nullptr);
+      }
+      if (complete && effect_problem(loose) != nullptr) why = effect_problem(loose);
+    }
+    fail(source, 0, "effect '" + kv.second + "': " + why);
+  }
+  // The conveyor length the power is for: a number in a range that a conveyor can have.
+  for (const auto& kv : t.metadata) {
+    if (kv.first != "L_m") continue;
+    char* end = nullptr;
+    const double L = std::strtod(kv.second.c_str(), &end);
+    if (kv.second.empty() || end != kv.second.c_str() + kv.second.size() || !(L >= kMinTableLength_m && L <= kMaxTableLength_m))
+      fail(source, 0, "L_m: '" + kv.second + "' must be a length in m within " + format_number(kMinTableLength_m) + " .. " +
+                          format_number(kMaxTableLength_m));
+  }
+  const int q_channel = t.find_channel("Q_tph"), p_channel = t.find_channel("P_kW");
   for (std::size_t i = 0; i < t.values.size(); ++i) {
+    const std::size_t ch = i % t.channels.size();
+    if (std::isfinite(t.values[i]) && t.values[i] < 0.0 &&
+        (static_cast<int>(ch) == q_channel || static_cast<int>(ch) == p_channel)) {
+      std::vector<std::size_t> index(t.axes.size());
+      std::size_t flat = i / t.channels.size();
+      for (std::size_t a = t.axes.size(); a-- > 0;) {
+        index[a] = flat % t.axes[a].values.size();
+        flat /= t.axes[a].values.size();
+      }
+      fail(source, 0, "negative " + t.channels[ch].name + " (" + format_number(t.values[i]) + ") at " +
+                          describe_point(t, index) + ": flow and power cannot be below zero");
+    }
     if (!std::isfinite(t.values[i])) {
       std::vector<std::size_t> index(t.axes.size());
       std::size_t flat = i / t.channels.size();
@@ -177,6 +230,8 @@ using CsvRows = TableRows;
 }  // namespace
 
 TableRows parse_table_rows(std::string_view text, const std::string& source) {
+  // A UTF-8 byte order mark (spreadsheet exports write one) is not part of the first line.
+  if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.remove_prefix(3);
   CsvRows out;
   out.source = source;
   std::vector<std::string> header;
@@ -501,6 +556,8 @@ Table table_from_view(const TableView& v) {
 }
 
 std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw TableError(path + ": is a folder, not a table file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw TableError(path + ": cannot open: " + std::strerror(errno));
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

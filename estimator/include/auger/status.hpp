@@ -10,7 +10,7 @@ enum class Status : int {
   kBadVersion,       ///< format version this build cannot read
   kBadChecksum,      ///< CRC-32 mismatch: corrupt data
   kBadLayout,        ///< offsets or sizes inconsistent
-  kTooManyAxes,      ///< more axes than limits.hpp allows
+  kTooManyAxes,      ///< no axes, or more axes than limits.hpp allows
   kTooManyChannels,  ///< more channels than limits.hpp allows
   kNotMonotonic,     ///< axis values not strictly increasing
   kNonFinite,        ///< NaN or infinity in the table

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <doctest/doctest.h>
 #include <initializer_list>
+#include <string>
 
 #include "auger/estimator/effects.hpp"
 
@@ -139,4 +140,28 @@ TEST_CASE("LagFilter: dead time tau, then a first-order rise with time constant 
     if (std::fabs(t - 6.0) < 1e-9) CHECK(y == doctest::Approx(10.0 * (1.0 - std::exp(-1.0))).epsilon(0.02));
   }
   CHECK(y == doctest::Approx(10.0 * (1.0 - std::exp(-18.0 / 4.0))).epsilon(0.02));
+}
+
+TEST_CASE("effects whose parameters cannot be are refused when read") {
+  auto reads = [](const char* text) {
+    Effect e;
+    return parse_effect(text, std::strlen(text), &e) == Status::kOk;
+  };
+  CHECK_FALSE(reads("fill_level f=-3"));
+  CHECK_FALSE(reads("fill_level f=0"));
+  CHECK_FALSE(reads("fill_level f=1e999"));
+  CHECK_FALSE(reads("scale_gain g=-1 b_tph=0"));
+  CHECK_FALSE(reads("material_change t0_s=10 m=0"));
+  CHECK_FALSE(reads("drive_losses eta=-0.8 P0_kW=0 k_kW_per_rpm=0"));
+  CHECK_FALSE(reads("inlet_limit n_c_rpm=-5 beta=0.3"));
+  CHECK_FALSE(reads("inlet_limit n_c_rpm=50 beta=-0.3"));
+  CHECK_FALSE(reads("scale_lag tau_s=2 T_s=-1"));
+  CHECK(reads("fill_level f=0.8"));
+  CHECK(reads("drive_losses eta=0.85 P0_kW=-0.01 k_kW_per_rpm=0"));
+  Effect ok;
+  ok.kind = EffectKind::kFillLevel;
+  ok.params[0] = -1.0;
+  CHECK(std::string(effect_problem(ok)).find("f must be > 0") == 0);
+  ok.params[0] = 1.0;
+  CHECK(effect_problem(ok) == nullptr);
 }

@@ -187,3 +187,24 @@ TEST_CASE("merge joins the partial tables of a sweep's shards and names gaps and
   save_table(m, dir + "/merged.augtab");
   CHECK(merge_table_files({dir + "/merged.augtab", a}).values == m.values);
 }
+
+TEST_CASE("metadata and values that cannot be are refused: L_m, negative power, impossible effects") {
+  const std::string rows = "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n160,70,75,20,1.71,0.102\n160,70,75,50,4.28,0.256\n";
+  for (const char* L : {"abc", "0", "-4", "1e-300", "1e9", "4 m"}) {
+    CAPTURE(L);
+    CHECK(error_of(std::string("# L_m: ") + L + "\n" + rows).find("L_m: '") != std::string::npos);
+  }
+  CHECK(error_of("# L_m: 0.32\n" + rows) == "");
+  CHECK(error_of("D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n160,70,75,20,1.71,-0.102\n")
+            .find("negative P_kW (-0.102) at D_mm=160, d_mm=70, s_mm=75, n_rpm=20") != std::string::npos);
+  CHECK(error_of("D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n160,70,75,20,-1,0.1\n").find("negative Q_tph") != std::string::npos);
+  // Effects: the line and the reason.
+  CHECK(error_of("# effect: fill_level f=-3\n" + rows).find("effect 'fill_level f=-3': f must be > 0") != std::string::npos);
+  CHECK(error_of("# effect: fill_level f=0\n" + rows).find("f must be > 0") != std::string::npos);
+  CHECK(error_of("# effect: drive_losses eta=0 P0_kW=0.1 k_kW_per_rpm=0\n" + rows).find("eta must be > 0") !=
+        std::string::npos);
+  CHECK(error_of("# effect: scale_lag tau_s=-1 T_s=2\n" + rows).find("tau_s must be >= 0") != std::string::npos);
+  CHECK(error_of("# effect: fill_levle f=1.1\n" + rows).find("'fill_levle' is not a catalogue effect") != std::string::npos);
+  CHECK(error_of("# effect: fill_level g=1.1\n" + rows).find("effect 'fill_level g=1.1'") != std::string::npos);
+  CHECK(error_of("# effect: fill_level f=1.1\n" + rows) == "");
+}

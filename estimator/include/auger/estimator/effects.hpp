@@ -93,6 +93,10 @@ class LagFilter {
 
 /// Reads effect lines "name p1=v1 p2=v2" (the value of an "effect" metadata key).
 Status parse_effect(const char* text, std::size_t length, Effect* effect);
+/// Why an effect's parameters cannot be (a static sentence: "f must be > 0"), or nullptr when
+/// they can: every parameter finite; f, eta, g, m > 0; n_c_rpm, beta, tau_s, T_s >= 0.
+/// parse_effect refuses such an effect (kBadEffect). O(1), no allocation.
+const char* effect_problem(const Effect& effect);
 /// Writes one effect line into `out` (capacity bytes, NUL-terminated). Returns false if short.
 bool format_effect(const Effect& effect, char* out, std::size_t capacity);
 

@@ -14,6 +14,10 @@
 
 namespace auger {
 
+/// The conveyor length a table's power is for ("# L_m: 4"), when given: within these (m).
+constexpr double kMinTableLength_m = 0.01;
+constexpr double kMaxTableLength_m = 1000.0;
+
 class TableError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -111,8 +115,10 @@ std::string describe_table(const Table& table);
 std::string format_c_header(const std::vector<std::uint8_t>& blob, const std::string& symbol,
                             const std::string& source_name);
 
-/// Checks a table: names, units, monotonic axes, full grid, finite values, limits.
-/// Throws TableError naming `source` and the problem.
+/// Checks a table: names, units, monotonic axes, full grid, finite values, limits; Q_tph and
+/// P_kW not negative; an "L_m" within kMinTableLength_m .. kMaxTableLength_m; every "effect"
+/// line a catalogue effect whose parameters can be (effect_problem). Throws TableError naming
+/// `source` and the problem (for an effect, the line and why).
 void validate_table(const Table& table, const std::string& source);
 
 }  // namespace auger
