@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 namespace auger::logger {
 
@@ -322,13 +324,14 @@ class Parser {
       return;
     }
     const std::uint32_t key = key_of(m.id, m.extended);
-    for (const DbcMessage& other : db_.messages) {
-      if (key_of(other.id, other.extended) == key) {
-        fail(kw, "message " + m.name + " has the same id as " + other.name + " (line " +
-                     std::to_string(other.line) + ")");
-      }
+    // Indexed, not searched: a DBC of many messages and signals parses in linear time.
+    const auto [at, fresh] = message_of_key_.emplace(key, db_.messages.size());
+    if (!fresh) {
+      const DbcMessage& other = db_.messages[at->second];
+      fail(kw, "message " + m.name + " has the same id as " + other.name + " (line " + std::to_string(other.line) + ")");
     }
     db_.messages.push_back(std::move(m));
+    signal_of_name_.emplace_back();
     current_ = static_cast<int>(db_.messages.size()) - 1;
   }
 
@@ -413,7 +416,8 @@ class Parser {
       warn(kw.line, "signal " + s.name + " reaches byte " + std::to_string(s.bytes_needed) +
                         " but message " + m.name + " has " + std::to_string(m.size) + " bytes");
     }
-    if (m.find_signal(s.name) >= 0) fail(kw, "signal " + s.name + " appears twice in " + m.name);
+    auto& names = signal_of_name_[static_cast<std::size_t>(current_)];
+    if (!names.emplace(s.name, m.signals.size()).second) fail(kw, "signal " + s.name + " appears twice in " + m.name);
     if (s.mux == MuxRole::kMultiplexor) {
       if (m.multiplexor >= 0) fail(kw, "message " + m.name + " has two multiplexor signals (M)");
       m.multiplexor = static_cast<int>(m.signals.size());
@@ -425,10 +429,10 @@ class Parser {
                          const char* section) {
     const bool ext = (raw_id & 0x80000000ull) != 0;
     const std::uint32_t key = key_of(static_cast<std::uint32_t>(raw_id & 0x1FFFFFFFull), ext);
-    for (DbcMessage& m : db_.messages) {
-      if (key_of(m.id, m.extended) != key) continue;
-      const int i = m.find_signal(name);
-      if (i >= 0) return &m.signals[static_cast<std::size_t>(i)];
+    if (const auto it = message_of_key_.find(key); it != message_of_key_.end()) {
+      DbcMessage& m = db_.messages[it->second];
+      const auto& names = signal_of_name_[it->second];
+      if (const auto si = names.find(std::string(name)); si != names.end()) return &m.signals[si->second];
       warn(at.line, std::string(section) + " for signal " + std::string(name) +
                         " that message " + m.name + " does not have");
       return nullptr;
@@ -492,12 +496,11 @@ class Parser {
     expect_punct(';');
     const bool ext = (raw_id & 0x80000000ull) != 0;
     const std::uint32_t key = key_of(static_cast<std::uint32_t>(raw_id & 0x1FFFFFFFull), ext);
-    for (DbcMessage& m : db_.messages) {
-      if (key_of(m.id, m.extended) == key) {
-        if (ms < 0) fail(name, "negative cycle time for " + m.name);
-        m.cycle_time_s = ms * 1e-3;
-        return;
-      }
+    if (const auto it = message_of_key_.find(key); it != message_of_key_.end()) {
+      DbcMessage& m = db_.messages[it->second];
+      if (ms < 0) fail(name, "negative cycle time for " + m.name);
+      m.cycle_time_s = ms * 1e-3;
+      return;
     }
     warn(name.line, "GenMsgCycleTime for message id " + std::to_string(raw_id) +
                         " that the file does not define");
@@ -518,6 +521,8 @@ class Parser {
 
   Lexer lex_;
   DbcDatabase db_;
+  std::unordered_map<std::uint32_t, std::size_t> message_of_key_;                  // key_of -> message
+  std::vector<std::unordered_map<std::string, std::size_t>> signal_of_name_;       // per message
   int current_ = -1;
   bool pseudo_ = false;
 };
@@ -544,10 +549,14 @@ void DbcDatabase::index() {
 }
 
 DbcDatabase parse_dbc(std::string_view text, const std::string& source) {
+  // A UTF-8 byte order mark (editors on Windows write one) is not part of the first keyword.
+  if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.remove_prefix(3);
   return Parser(text, source).run();
 }
 
 DbcDatabase load_dbc(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw DbcError(path + ": is a folder, not a DBC file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DbcError(path + ": cannot open DBC file: " + std::strerror(errno));
   std::ostringstream text;

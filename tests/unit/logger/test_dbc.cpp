@@ -2,6 +2,7 @@
 // extended ids; errors with line numbers; warnings for what a decoder can live with.
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <string>
 
 #include "auger/logger/dbc.hpp"
@@ -146,4 +147,29 @@ TEST_CASE("things a decoder can live with are warnings with line numbers") {
 
 TEST_CASE("missing DBC file") {
   CHECK_THROWS_WITH_AS(load_dbc("/nonexistent/x.dbc"), doctest::Contains("x.dbc"), DbcError);
+}
+
+TEST_CASE("a UTF-8 byte order mark is accepted; a folder is not a DBC") {
+  const DbcDatabase db = parse_dbc("\xEF\xBB\xBF" "BO_ 256 Drive: 8 A\n SG_ Speed : 0|16@1+ (0.1,0) [0|6553.5] \"rpm\" B\n", "bom.dbc");
+  REQUIRE(db.messages.size() == 1);
+  CHECK(db.messages[0].name == "Drive");
+  CHECK_THROWS_WITH_AS(load_dbc(AUGER_BINARY_DIR), doctest::Contains("is a folder"), DbcError);
+}
+
+TEST_CASE("a DBC of 200000 signals parses in linear time") {
+  // 200000 messages (29-bit ids) of one signal each, and comments that look signals up.
+  std::string text;
+  text.reserve(200000 * 80);
+  for (int m = 0; m < 200000; ++m) {
+    const std::string id = std::to_string(0x80000000u + static_cast<unsigned>(m));
+    text += "BO_ " + id + " M" + std::to_string(m) + ": 8 A\n SG_ S : 0|8@1+ (1,0) [0|255] \"\" B\n";
+  }
+  for (int m = 0; m < 200000; m += 7) text += "CM_ SG_ " + std::to_string(0x80000000u + static_cast<unsigned>(m)) + " S \"c\";\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  const DbcDatabase db = parse_dbc(text, "big.dbc");
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(db.messages.size() == 200000);
+  CHECK(db.messages.back().signals.size() == 1);
+  MESSAGE("200000 signals parsed in " << s << " s");
+  CHECK(s < 5.0);
 }
