@@ -103,10 +103,44 @@ void resolve_geometry(const MeasuredRecord& r, const DiagnoseOptions& o, double*
   }
 }
 
-Diagnosis diagnose(const Table& model, const MeasuredRecord& rec, const DiagnoseOptions& o) {
+MeasuredRecord usable_samples(const MeasuredRecord& rec, const SpeedCurve& curve, Excluded* ex) {
+  MeasuredRecord out = rec;
+  out.t_s.clear();
+  out.n_rpm.clear();
+  out.P_kW.clear();
+  out.Q_tph.clear();
+  out.hopper_level.clear();
+  out.hours.clear();
+  const double lo = curve.min_rpm() - 1e-9 * std::fabs(curve.min_rpm());
+  const double hi = curve.max_rpm() + 1e-9 * std::fabs(curve.max_rpm());
+  for (std::size_t i = 0; i < rec.size(); ++i) {
+    const double n = rec.n_rpm[i];
+    if (std::fabs(n) < kStandstill_rpm) {
+      ++ex->standstill;
+    } else if (!(n >= lo && n <= hi)) {
+      ++ex->outside_grid;
+    } else {
+      out.push(rec.t_s[i], n, rec.P_kW[i], rec.Q_tph[i], rec.hopper_level[i], rec.hours[i]);
+    }
+  }
+  return out;
+}
+
+Diagnosis diagnose(const Table& model, const MeasuredRecord& all, const DiagnoseOptions& o) {
   double D = 0.0, dd = 0.0, s = 0.0;
-  resolve_geometry(rec, o, &D, &dd, &s);
+  resolve_geometry(all, o, &D, &dd, &s);
   const SpeedCurve curve = SpeedCurve::from_table(model, D, dd, s);
+  // Standstill and speeds beyond the model's grid are no evidence about the model: left out,
+  // counted, and the run refused when too few remain.
+  Excluded excluded;
+  const MeasuredRecord rec = usable_samples(all, curve, &excluded);
+  if (rec.size() < 50) {
+    throw MeasuredError(all.source + ": " + std::to_string(rec.size()) + " of " + std::to_string(all.size()) +
+                        " samples usable (" + std::to_string(excluded.standstill) + " at standstill, " +
+                        std::to_string(excluded.outside_grid) + " outside the model's speeds " +
+                        fmt("%g..%g rpm", curve.min_rpm(), curve.max_rpm()) +
+                        "); the diagnosis needs at least 50");
+  }
   EffectSet fixed;
   for (const auto& kv : model.metadata) {
     if (kv.first != "effect") continue;
@@ -124,6 +158,7 @@ Diagnosis diagnose(const Table& model, const MeasuredRecord& rec, const Diagnose
     throw MeasuredError(rec.source + ": too few samples before or after the hold-out split at t = " +
                         std::to_string(t_split) + " s");
   Diagnosis out;
+  out.excluded = excluded;
   out.holdout_fraction = o.holdout_fraction;
   out.stride = std::max<std::size_t>(1, (n_fit + o.max_fit_samples - 1) / std::max<std::size_t>(o.max_fit_samples, 1));
   const FitData fd = make_fit_data(rec, curve, fixed, 0, n_fit, out.stride);
@@ -214,6 +249,7 @@ std::string diagnosis_json(const Diagnosis& dg) {
                   {"Q_rmse_after_tph", dg.holdout.Q_after_tph},
                   {"P_rmse_before_kW", dg.holdout.P_before_kW},
                   {"P_rmse_after_kW", dg.holdout.P_after_kW}};
+  j["excluded"] = {{"standstill", dg.excluded.standstill}, {"outside_grid", dg.excluded.outside_grid}};
   j["extended_model"] = dg.extended_model;
   return j.dump(2) + "\n";
 }

@@ -139,3 +139,36 @@ TEST_CASE("bad input is refused with the reason") {
   o.s_mm = 160.0;
   CHECK_THROWS_WITH_AS(diagnose(table, r, o), doctest::Contains("D_mm = 300 is outside"), TableError);
 }
+
+TEST_CASE("standstill and outside-grid samples are left out and counted; too few left is refused") {
+  const Table table = synthetic_table();  // 0..120 rpm
+  const SpeedCurve curve = SpeedCurve::from_table(table, 160.0, 60.0, 160.0);
+  const MeasuredRecord clean = generate_measured(curve, scenario_config("inlet_limit", 3));
+  const Diagnosis plain = diagnose(table, clean, DiagnoseOptions());
+  REQUIRE(plain.cause == "inlet_limit");
+  CHECK(plain.excluded.standstill == 0);
+  CHECK(plain.excluded.outside_grid == 0);
+  // Every fifth sample at standstill (speed, power and flow zero), a few at 500 rpm.
+  MeasuredRecord odd = clean;
+  std::size_t stopped = 0, fast = 0;
+  for (std::size_t i = 0; i < odd.size(); ++i) {
+    if (i % 5 == 0) {
+      odd.n_rpm[i] = odd.P_kW[i] = odd.Q_tph[i] = 0.0;
+      ++stopped;
+    } else if (i % 97 == 1) {
+      odd.n_rpm[i] = 500.0;
+      ++fast;
+    }
+  }
+  const Diagnosis d = diagnose(table, odd, DiagnoseOptions());
+  CHECK(d.cause == "inlet_limit");
+  CHECK(d.excluded.standstill == stopped);
+  CHECK(d.excluded.outside_grid == fast);
+  const nlohmann::json j = nlohmann::json::parse(diagnosis_json(d));
+  CHECK(j.at("excluded").at("standstill") == stopped);
+  CHECK(j.at("excluded").at("outside_grid") == fast);
+  // Nothing at speed: refused, saying why.
+  MeasuredRecord still = clean;
+  for (std::size_t i = 0; i < still.size(); ++i) still.n_rpm[i] = still.P_kW[i] = still.Q_tph[i] = 0.0;
+  CHECK_THROWS_WITH_AS(diagnose(table, still, DiagnoseOptions()), doctest::Contains("at standstill"), MeasuredError);
+}

@@ -39,8 +39,22 @@ struct Rmse {
   double Q_before_tph = 0.0, Q_after_tph = 0.0, P_before_kW = 0.0, P_after_kW = 0.0;
 };
 
+/// Samples that the diagnosis leaves out, and why (the JSON's "excluded").
+struct Excluded {
+  std::size_t standstill = 0;    ///< screw at rest (|n| below kStandstill_rpm): no model applies
+  std::size_t outside_grid = 0;  ///< speed outside the model's speeds: `auger predict` refuses those too
+};
+
+/// Below this speed (rpm) a sample is a standstill and is left out of the diagnosis.
+constexpr double kStandstill_rpm = 0.5;
+
+/// The samples of `record` that the model can be compared with: at speed and within the
+/// curve's speeds (a relative 1e-9 beyond its ends allowed). Counts the rest in `excluded`.
+MeasuredRecord usable_samples(const MeasuredRecord& record, const SpeedCurve& curve, Excluded* excluded);
+
 struct Diagnosis {
   std::string cause = "none";      ///< the main named cause
+  Excluded excluded;               ///< samples left out (standstill, outside the grid)
   std::string evidence;            ///< the main cause's sentence (or why none)
   std::vector<NamedEffect> effects;
   EffectSet fitted;                ///< every effect of the extended model (the model's own too)
@@ -53,7 +67,7 @@ struct Diagnosis {
 
 /// Runs the diagnosis of `record` against `model` (a table; its own effect lines are kept
 /// fixed). Throws MeasuredError / TableError for unusable input (no geometry, geometry outside
-/// the table, too few samples).
+/// the table, too few samples once standstill and outside-grid samples are left out).
 Diagnosis diagnose(const Table& model, const MeasuredRecord& record, const DiagnoseOptions& options);
 
 /// Geometry the diagnosis uses: the options' when given, else the record's; throws when neither.
