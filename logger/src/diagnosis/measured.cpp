@@ -80,6 +80,8 @@ void MeasuredRecord::push(double t, double n, double P, double Q, double level, 
 MeasuredRecord parse_measured_csv(std::string_view text, const std::string& source) {
   MeasuredRecord r;
   r.source = source;
+  // A UTF-8 byte order mark (spreadsheet exports write one) is not part of the header.
+  if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.remove_prefix(3);
   enum Col { kT, kN, kP, kQ, kLevel, kHours, kD, kd, ks, kCols };
   static const char* const kNames[kCols] = {"t_s", "n_rpm", "P_kW", "Q_tph", "hopper_level",
                                             "hours", "D_mm", "d_mm", "s_mm"};
@@ -127,6 +129,12 @@ MeasuredRecord parse_measured_csv(std::string_view text, const std::string& sour
                                   std::string(fields[static_cast<std::size_t>(where[c])]) +
                                   "' is not a finite number");
     }
+    // A row repeated (a CSV written twice over, an export that doubled its rows): kept once.
+    if (r.size() > 0 && r.t_s.back() == v[kT] && r.n_rpm.back() == v[kN] && r.P_kW.back() == v[kP] &&
+        r.Q_tph.back() == v[kQ] && r.hopper_level.back() == v[kLevel] && r.hours.back() == v[kHours]) {
+      ++r.duplicates_dropped;
+      continue;
+    }
     if (r.has_geometry) {
       if (r.size() == 0) {
         r.D_mm = v[kD];
@@ -155,6 +163,33 @@ struct Stmt {
   ~Stmt() { sqlite3_finalize(stmt); }
 };
 
+// Opens a database read-only. A WAL database on read-only media (no -shm file, and no right to
+// make one) cannot be read through the normal read-only open ("attempt to write a readonly
+// database"): then it is opened again as immutable (file:PATH?immutable=1), which reads the
+// main file as it is. Returns an SQLite code; *db is set either way (close it).
+int open_read_only_db(const std::string& path, sqlite3** db) {
+  int rc = sqlite3_open_v2(path.c_str(), db, SQLITE_OPEN_READONLY, nullptr);
+  if (rc == SQLITE_OK) rc = sqlite3_exec(*db, "PRAGMA schema_version", nullptr, nullptr, nullptr);
+  const int primary = rc & 0xFF;
+  if (rc == SQLITE_OK || (primary != SQLITE_READONLY && primary != SQLITE_CANTOPEN && primary != SQLITE_IOERR &&
+                          primary != SQLITE_BUSY))
+    return rc;
+  sqlite3_close(*db);
+  *db = nullptr;
+  std::string uri = "file:";
+  for (const char c : path) {
+    if (c == '?' || c == '#' || c == '%') {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", static_cast<unsigned char>(c));
+      uri += hex;
+    } else {
+      uri += c;
+    }
+  }
+  uri += "?immutable=1";
+  return sqlite3_open_v2(uri.c_str(), db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+}
+
 [[noreturn]] void sql_fail(const std::string& path, sqlite3* db, const std::string& what) {
   throw MeasuredError(path + ": " + what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
 }
@@ -174,8 +209,7 @@ MeasuredRecord read_measured_sqlite(const std::string& path) {
   MeasuredRecord r;
   r.source = path;
   Db db;
-  if (sqlite3_open_v2(path.c_str(), &db.db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK)
-    sql_fail(path, db.db, "cannot open the database");
+  if (open_read_only_db(path, &db.db) != SQLITE_OK) sql_fail(path, db.db, "cannot open the database");
   {
     Stmt st;
     if (sqlite3_prepare_v2(db.db, "SELECT key, value FROM plant", -1, &st.stmt, nullptr) == SQLITE_OK) {
@@ -219,13 +253,33 @@ MeasuredRecord read_measured_sqlite(const std::string& path) {
   while ((rc = sqlite3_step(st.stmt)) == SQLITE_ROW) {
     ++row;
     double v[6];
-    for (int c = 0; c < 6; ++c) v[c] = sqlite3_column_double(st.stmt, c);
+    static const char* const kNames[6] = {"t_s", "n_rpm", "P_kW", "Q_tph", "hopper_level", "hours"};
     for (int c = 0; c < 6; ++c) {
-      if (!std::isfinite(v[c])) {
-        static const char* const kNames[6] = {"t_s", "n_rpm", "P_kW", "Q_tph", "hopper_level", "hours"};
-        throw MeasuredError(path + ": table samples, row " + std::to_string(row) + ": field '" +
-                            kNames[c] + "' is not finite");
+      // Only numbers: sqlite3_column_double would read TEXT ('fast', 'nan') and a NULL time as 0.
+      // A NULL hopper level or hours is a missing signal and reads as 0 (as the logger writes it).
+      const int type = sqlite3_column_type(st.stmt, c);
+      const bool nullable = c >= 4;
+      if (type == SQLITE_NULL && nullable) {
+        v[c] = 0.0;
+        continue;
       }
+      if (type != SQLITE_INTEGER && type != SQLITE_FLOAT) {
+        const char* text = reinterpret_cast<const char*>(sqlite3_column_text(st.stmt, c));
+        throw MeasuredError(path + ": table samples, row " + std::to_string(row) + ", column '" + kNames[c] + "': " +
+                            (type == SQLITE_NULL ? std::string("NULL") : "'" + std::string(text ? text : "") + "'") +
+                            " is not a number");
+      }
+      v[c] = sqlite3_column_double(st.stmt, c);
+      if (!std::isfinite(v[c])) {
+        throw MeasuredError(path + ": table samples, row " + std::to_string(row) + ", column '" + kNames[c] +
+                            "' is not finite");
+      }
+    }
+    // The same sample twice (a log replayed twice into one database): kept once.
+    if (r.size() > 0 && r.t_s.back() == v[0] && r.n_rpm.back() == v[1] && r.P_kW.back() == v[2] &&
+        r.Q_tph.back() == v[3] && r.hopper_level.back() == v[4] && r.hours.back() == v[5]) {
+      ++r.duplicates_dropped;
+      continue;
     }
     r.push(v[0], v[1], v[2], v[3], v[4], v[5]);
     check_sample(r, path + ": table samples, row " + std::to_string(row));

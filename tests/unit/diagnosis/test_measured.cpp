@@ -74,3 +74,50 @@ TEST_CASE("the logger's SQLite database reads like the CSV") {
   CHECK(r.model_hint == "t.augtab");
   std::remove(path.c_str());
 }
+
+TEST_CASE("measured CSV: a UTF-8 byte order mark is accepted, repeated rows are kept once and counted") {
+  const std::string rows = "t_s,n_rpm,P_kW,Q_tph\n0,50,0.25,4.2\n1,60,0.3,5.0\n";
+  const MeasuredRecord bom = parse_measured_csv("\xEF\xBB\xBF" + rows, "bom.csv");
+  CHECK(bom.size() == 2);
+  const MeasuredRecord twice =
+      parse_measured_csv("t_s,n_rpm,P_kW,Q_tph\n0,50,0.25,4.2\n0,50,0.25,4.2\n1,60,0.3,5.0\n1,60,0.3,5.0\n", "twice.csv");
+  CHECK(twice.size() == 2);
+  CHECK(twice.duplicates_dropped == 2);
+  CHECK(parse_measured_csv(rows, "once.csv").duplicates_dropped == 0);
+}
+
+TEST_CASE("the logger's SQLite database: TEXT, NULL or non-finite numbers are refused with table, row and column") {
+  const std::string path = std::string(AUGER_BINARY_DIR) + "/test_diag_measured_types.sqlite";
+  auto make = [&path](const std::string& rows) {
+    std::remove(path.c_str());
+    sqlite3* db = nullptr;
+    REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+    const std::string sql =
+        "CREATE TABLE samples (t_s REAL, n_rpm REAL, P_kW REAL, Q_tph REAL, hopper_level REAL, hours REAL);"
+        "INSERT INTO samples VALUES " + rows + ";";
+    REQUIRE(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK);
+    sqlite3_close(db);
+  };
+  auto error = [&path]() {
+    try {
+      (void)load_measured(path);
+    } catch (const MeasuredError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  make("(0, 50, 0.25, 4.2, 0.5, 10), (1, 'fast', 0.3, 5.0, 0.5, 10)");
+  CHECK(error().find("table samples, row 2, column 'n_rpm': 'fast' is not a number") != std::string::npos);
+  make("(NULL, 50, 0.25, 4.2, 0.5, 10)");
+  CHECK(error().find("column 't_s': NULL is not a number") != std::string::npos);
+  make("('nan', 50, 0.25, 4.2, 0.5, 10)");
+  CHECK(error().find("column 't_s': 'nan'") != std::string::npos);
+  make("(0, 50, 9e999, 4.2, 0.5, 10)");
+  CHECK(error().find("column 'P_kW' is not finite") != std::string::npos);
+  make("(0, 50, 0.25, 4.2, NULL, NULL), (0, 50, 0.25, 4.2, NULL, NULL), (1, 60, 0.3, 5.0, NULL, NULL)");
+  CHECK(error() == "");
+  const MeasuredRecord r = load_measured(path);
+  CHECK(r.size() == 2);
+  CHECK(r.duplicates_dropped == 1);
+  std::remove(path.c_str());
+}

@@ -31,16 +31,23 @@ struct MeasuredRecord {
   double D_mm = 0.0, d_mm = 0.0, s_mm = 0.0;
   std::string model_hint;            ///< the logger's `plant.table` entry, when read from SQLite
   std::string source;                ///< file name for messages
+  /// Rows that repeated the row before them exactly (same time and values), left out; the
+  /// caller warns about them.
+  std::size_t duplicates_dropped = 0;
 
   std::size_t size() const { return t_s.size(); }
   /// Appends one sample (hopper level and hours may be zero when absent).
   void push(double t, double n, double P, double Q, double level, double h);
 };
 
-/// Parses the measured-data CSV. Throws MeasuredError naming `source`, line and column.
+/// Parses the measured-data CSV (a leading UTF-8 byte order mark is skipped; a row equal to the
+/// one before it is dropped and counted). Throws MeasuredError naming `source`, line and column.
 MeasuredRecord parse_measured_csv(std::string_view text, const std::string& source);
 /// Reads the logger's database (sqlite3 prepared statements, read-only). Rows with a NULL
-/// n_rpm, P_kW or Q_tph are skipped (the logger writes them when a signal is missing).
+/// n_rpm, P_kW or Q_tph are skipped (the logger writes them when a signal is missing); a NULL
+/// t_s, or TEXT or a BLOB in any of the columns, is refused naming the table, row and column; a
+/// NULL hopper_level or hours reads as 0; a sample equal to the one before it is dropped and
+/// counted.
 MeasuredRecord read_measured_sqlite(const std::string& path);
 /// Reads a CSV or an SQLite database, told apart by the first 16 bytes.
 MeasuredRecord load_measured(const std::string& path);
