@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 namespace auger::cli {
@@ -93,5 +94,19 @@ double parse_number(const std::string& text, const std::string& what) {
 }
 
 std::string format_value(double value) { return format_number(value); }
+
+void refuse_overwriting_inputs(const std::string& output, const std::string& out_flag,
+                               const std::vector<std::pair<std::string, std::string>>& inputs) {
+  if (output.empty()) return;
+  namespace fs = std::filesystem;
+  for (const auto& [flag, path] : inputs) {
+    if (path.empty()) continue;
+    std::error_code ec;
+    bool same = fs::weakly_canonical(output, ec) == fs::weakly_canonical(path, ec) && !ec;
+    if (!same && fs::exists(output, ec) && fs::exists(path, ec)) same = fs::equivalent(output, path, ec) && !ec;
+    if (same || output == path)
+      throw std::invalid_argument(out_flag + " '" + output + "' is the " + flag + " file: an input is not overwritten");
+  }
+}
 
 }  // namespace auger::cli

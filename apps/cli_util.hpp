@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers shared by the `auger` commands.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace auger::cli {
@@ -20,6 +21,12 @@ std::vector<double> parse_range(const std::string& text, const std::string& opti
 
 /// One finite number; throws std::invalid_argument "<what>: '<text>' is not a number".
 double parse_number(const std::string& text, const std::string& what);
+
+/// Throws std::invalid_argument "<out_flag> '<output>' is the <flag> file: an input is not
+/// overwritten" when `output` names the same file as one of `inputs` ({flag, path}; empty paths
+/// are skipped). Same file: the same path, or std::filesystem::equivalent when both exist.
+void refuse_overwriting_inputs(const std::string& output, const std::string& out_flag,
+                               const std::vector<std::pair<std::string, std::string>>& inputs);
 
 /// The shortest text that reads back as exactly `value` ("160", "0.359", "1e-05").
 std::string format_value(double value);

@@ -16,6 +16,7 @@
 #include "auger/diagnosis/report.hpp"
 #include "auger/estimator/theory.hpp"
 #include "auger/estimator/theory_table.hpp"
+#include "cli_util.hpp"
 #include "commands.hpp"
 
 namespace auger::cli {
@@ -73,6 +74,9 @@ void print_diagnosis(const diagnosis::Diagnosis& dg) {
   std::printf("hold-out Q rmse %.4g -> %.4g t/h, P rmse %.4g -> %.4g kW (last %.0f %% in time, never fitted)\n",
               dg.holdout.Q_before_tph, dg.holdout.Q_after_tph, dg.holdout.P_before_kW, dg.holdout.P_after_kW,
               100.0 * dg.holdout_fraction);
+  if (dg.excluded.standstill + dg.excluded.outside_grid > 0)
+    std::printf("left out: %zu samples at standstill, %zu at speeds outside the model's grid\n", dg.excluded.standstill,
+                dg.excluded.outside_grid);
 }
 
 void write_file(const std::string& path, const std::string& text) {
@@ -93,7 +97,15 @@ void run_diagnose(const DiagnoseCli& c) {
     throw std::invalid_argument("give the model as one of --table FILE or --theory METHOD");
   diagnosis::DiagnoseOptions o = c.options;
   parse_geometry(c.geometry, &o.D_mm, &o.d_mm, &o.s_mm);
+  // The outputs never replace an input (nor each other).
+  const std::string extended = c.extended.empty() ? default_extended(c.json) : c.extended;
+  refuse_overwriting_inputs(c.json, "--json", {{"--measured", c.measured}, {"--table", c.table}});
+  refuse_overwriting_inputs(extended, "--extended",
+                            {{"--measured", c.measured}, {"--table", c.table}, {"--json", c.json}});
   const diagnosis::MeasuredRecord rec = diagnosis::load_measured(c.measured);
+  if (rec.duplicates_dropped > 0)
+    std::fprintf(stderr, "warning: %s: %zu samples repeated the one before them exactly and were left out\n",
+                 c.measured.c_str(), rec.duplicates_dropped);
   Table model;
   std::string model_name = c.table;
   if (!c.table.empty()) {
@@ -108,7 +120,7 @@ void run_diagnose(const DiagnoseCli& c) {
     model_name = theory_source(p);
   }
   diagnosis::Diagnosis dg = diagnosis::diagnose(model, rec, o);
-  dg.extended_model = c.extended.empty() ? default_extended(c.json) : c.extended;
+  dg.extended_model = extended;
   save_table(diagnosis::extended_model(model, dg), dg.extended_model);
   write_file(c.json, diagnosis::diagnosis_json(dg));
   print_diagnosis(dg);

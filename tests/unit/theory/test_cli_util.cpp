@@ -1,7 +1,10 @@
 // The value lists of the command line (apps/cli_util.cpp).
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
+#include <string>
 
 #include "cli_util.hpp"
 
@@ -37,4 +40,19 @@ TEST_CASE("bad value lists name the text and the problem") {
                        std::invalid_argument);
   CHECK(format_value(0.359) == "0.359");
   CHECK(format_value(160) == "160");
+}
+
+TEST_CASE("an output that is an input is refused, by path or by the file it names") {
+  const std::string dir = std::string(AUGER_BINARY_DIR) + "/test_cli_util_overwrite";
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir + "/rec.csv") << "t_s,n_rpm,P_kW,Q_tph\n"; }
+  CHECK_THROWS_WITH_AS(auger::cli::refuse_overwriting_inputs(dir + "/rec.csv", "--json", {{"--measured", dir + "/rec.csv"}}),
+                       doctest::Contains("is the --measured file"), std::invalid_argument);
+  CHECK_THROWS_AS(auger::cli::refuse_overwriting_inputs(dir + "/./rec.csv", "--json", {{"--measured", dir + "/rec.csv"}}),
+                  std::invalid_argument);
+  std::filesystem::remove(dir + "/link.csv");
+  std::filesystem::create_symlink(dir + "/rec.csv", dir + "/link.csv");
+  CHECK_THROWS_AS(auger::cli::refuse_overwriting_inputs(dir + "/link.csv", "--extended", {{"--table", dir + "/rec.csv"}}),
+                  std::invalid_argument);
+  CHECK_NOTHROW(auger::cli::refuse_overwriting_inputs(dir + "/out.json", "--json", {{"--measured", dir + "/rec.csv"}, {"--table", ""}}));
 }
