@@ -1,6 +1,8 @@
 // The plant logger's commands: decode, replay, status, log (live SocketCAN), logger-bench,
 // sample-plant. Each parses its options, calls auger::logger and prints.
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -22,6 +24,28 @@ namespace auger::cli {
 namespace {
 
 using namespace auger::logger;
+
+// Set by SIGINT/SIGTERM during a replay: the replay commits what it read and prints its summary.
+std::atomic<bool> g_stop_replay{false};
+
+extern "C" void on_stop_signal(int) { g_stop_replay.store(true); }
+
+// Catches SIGINT and SIGTERM while it lives, restoring the previous handlers after.
+struct StopSignals {
+  using Handler = void (*)(int);
+  Handler old_int, old_term;
+  StopSignals() {
+    g_stop_replay.store(false);
+    old_int = std::signal(SIGINT, on_stop_signal);
+    old_term = std::signal(SIGTERM, on_stop_signal);
+  }
+  ~StopSignals() {
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+};
 
 struct StoreFlags {
   double retention_age_h = 0.0;
@@ -91,7 +115,7 @@ void register_decode(CLI::App& app) {
 void register_replay(CLI::App& app) {
   struct Opts {
     std::string log, plant, db;
-    bool realtime = false, send = false, quiet = false;
+    bool realtime = false, send = false, quiet = false, no_resume = false;
     double rate = 1.0, print_period_s = 5.0;
     StoreFlags store;
   };
@@ -107,6 +131,8 @@ void register_replay(CLI::App& app) {
   cmd->add_option("--print-period-s", o->print_period_s, "log seconds between printed samples")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", o->quiet, "only the summary");
+  cmd->add_flag("--no-resume", o->no_resume,
+                "refuse a database that holds frames already (default: resume after its last time stamp)");
   o->store.add(cmd);
   cmd->callback([o] {
     std::unique_ptr<PlantRuntime> plant;
@@ -122,10 +148,14 @@ void register_replay(CLI::App& app) {
       throw PlantError((o->plant.empty() ? std::string("--send-suggestion") : o->plant) +
                        ": suggestion.signal: needed to send the suggested speed");
     }
+    ro.resume = !o->no_resume;
+    const StopSignals signals;
+    ro.stop = &g_stop_replay;
     const ReplaySummary summary = replay_file(o->log, &store, plant.get(), ro);
     store.close();
     print_replay_summary(summary, std::cout);
     std::cout << "database: " << o->db << "\n";
+    if (summary.interrupted) throw CommandExit{130};
   });
 }
 
@@ -236,15 +266,16 @@ void register_bench(CLI::App& app) {
   struct Opts {
     std::size_t frames = 2000000;
     std::string db = "logger-bench.sqlite";
-    bool no_live = false;
+    bool no_live = false, force = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("logger-bench", "benchmark: candump parsing and SQLite ingest (frames/s, lost)");
   cmd->add_option("--frames", o->frames, "frames per benchmark (default 2000000)");
-  cmd->add_option("--db", o->db, "scratch database (replaced)");
+  cmd->add_option("--db", o->db, "scratch database (replaced when an earlier bench wrote it)");
   cmd->add_flag("--no-live", o->no_live, "skip the socket-pair live path");
+  cmd->add_flag("--force", o->force, "replace --db even when it is not a bench database");
   cmd->callback([o] {
-    const BenchResult r = run_logger_bench(o->frames, o->db, !o->no_live);
+    const BenchResult r = run_logger_bench(o->frames, o->db, !o->no_live, o->force);
     print_bench(r, std::cout);
     if (r.ingest_lost != 0 || r.live_lost != 0) throw CommandExit{2};
   });
@@ -253,15 +284,17 @@ void register_bench(CLI::App& app) {
 void register_sample(CLI::App& app) {
   struct Opts {
     std::string out = "logger/sample", table;
+    bool force = false;
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand("sample-plant",
                                      "write the sample DBC, plant file, table and candump log of a conveyor");
   cmd->add_option("--out", o->out, "folder (default logger/sample)");
   cmd->add_option("--table", o->table, "table to generate from (default: a synthetic sample_table.augtab)");
+  cmd->add_flag("--force", o->force, "overwrite files that differ from the sample (an edited plant file)");
   cmd->callback([o] {
     const SampleSpec spec;
-    const SampleFiles f = write_sample(o->out, o->table, spec);
+    const SampleFiles f = write_sample(o->out, o->table, spec, o->force);
     std::cout << "wrote " << o->out << "/conveyor.dbc, plant.toml, conveyor.log (" << f.frames << " frames)"
               << (o->table.empty() ? ", sample_table.augtab" : "") << "\n";
   });

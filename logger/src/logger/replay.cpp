@@ -1,6 +1,7 @@
 #include "auger/logger/replay.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <thread>
@@ -82,25 +83,48 @@ void Pipeline::print_sample(const Sample& s) {
     << cell(s.P_pred_kW, 8, 3) << cell(s.P_resid_kW, 7, 3) << cell(s.n_suggested_rpm, 8, 1) << "\n";
 }
 
+bool Pipeline::already_stored(const CanFrame& frame) const {
+  if (resume_.empty() || !(frame.ts_s <= resume_.last_frame_s)) return false;
+  return frame.ts_s < resume_.last_frame_s || seen_at_last_ < resume_.frames_at_last;
+}
+
+void Pipeline::resume_after(const StoredEnd& end) {
+  resume_ = end;
+  seen_at_last_ = 0;
+}
+
 void Pipeline::on_frame(const CanFrame& frame) {
+  const bool skip = already_stored(frame);
+  if (skip && frame.ts_s == resume_.last_frame_s) ++seen_at_last_;
   if (!have_origin_) {
     have_origin_ = true;
     origin_s_ = frame.ts_s;
-    if (!start_kind_.empty()) event(frame.ts_s, start_kind_, start_detail_);
   }
-  ++counters_.frames;
-  store_->add_frame(frame);
-  Event bus_event;
-  if (bus_.on_frame(frame, &bus_event)) {
-    ++counters_.error_frames;
-    event(bus_event.t_s, bus_event.kind, bus_event.detail);
+  if (skip) {
+    ++counters_.skipped;
+  } else {
+    if (!start_recorded_) {
+      start_recorded_ = true;
+      if (!start_kind_.empty()) event(frame.ts_s, start_kind_, start_detail_);
+    }
+    ++counters_.frames;
+    store_->add_frame(frame);
+    Event bus_event;
+    if (bus_.on_frame(frame, &bus_event)) {
+      ++counters_.error_frames;
+      event(bus_event.t_s, bus_event.kind, bus_event.detail);
+    }
   }
   if (plant_ != nullptr) {
     samples_.clear();
     events_.clear();
     Monitor& m = plant_->monitor();
     m.on_frame(frame, &samples_, &events_);
+    // Resumed: the samples and events up to the stored ones are there already.
+    const double sample_floor = resume_.empty() ? -1e300 : resume_.last_sample_s;
+    const double event_floor = resume_.empty() ? -1e300 : resume_.last_event_s;
     for (const Sample& s : samples_) {
+      if (s.t_s <= sample_floor) continue;
       store_->add_sample(s);
       ++counters_.samples;
       if (options_.out != nullptr) {
@@ -121,7 +145,10 @@ void Pipeline::on_frame(const CanFrame& frame) {
         }
       }
     }
-    for (const Event& e : events_) event(e.t_s, e.kind, e.detail);
+    for (const Event& e : events_) {
+      if (skip && e.t_s <= event_floor) continue;
+      event(e.t_s, e.kind, e.detail);
+    }
   }
   store_->commit_if_due();
 }
@@ -158,41 +185,75 @@ SourceStats read_frames(const std::string& path, const std::function<void(const 
   return st;
 }
 
+namespace {
+struct Stopped {};  // thrown out of the frame source when ReplayOptions::stop is set
+}  // namespace
+
 ReplaySummary replay_file(const std::string& path, Store* store, PlantRuntime* plant,
                           const ReplayOptions& options) {
   ReplaySummary summary;
   summary.source = path;
   summary.have_plant = plant != nullptr;
   Pipeline pipeline(store, plant, options.pipeline);
+  const StoredEnd end = store->stored_end();
+  if (!end.empty()) {
+    if (!options.resume) {
+      throw StoreError(store->path() + ": holds " + std::to_string(end.frames) +
+                       " frames already; a replay into it would store them twice");
+    }
+    summary.resumed = true;
+    summary.resumed_after_s = end.last_frame_s;
+    pipeline.resume_after(end);
+  }
+  auto stopping = [&] { return options.stop != nullptr && options.stop->load(); };
   const auto wall_start = std::chrono::steady_clock::now();
-  double first_ts = 0.0;
-  bool have_first = false;
+  // Realtime pacing on a virtual clock that advances by the frames' steps, each at most
+  // kMaxRealtimePause_s (of wall time) and never backwards: a leap of the time stamps costs
+  // one short pause, not the leap, and a step back does not speed up what follows.
+  double virtual_s = 0.0, prev_ts = 0.0;
+  bool have_prev = false;
+  const double rate = options.rate > 0 ? options.rate : 1.0;
   auto feed = [&](const CanFrame& f) {
-    if (options.realtime) {
-      if (!have_first) {
-        have_first = true;
-        first_ts = f.ts_s;
+    if (stopping()) throw Stopped{};
+    if (options.realtime && !pipeline.already_stored(f) && std::isfinite(f.ts_s)) {
+      if (have_prev) {
+        const double step = (f.ts_s - prev_ts) / rate;
+        virtual_s += std::min(std::max(step, 0.0), kMaxRealtimePause_s);
       }
-      const double due = (f.ts_s - first_ts) / (options.rate > 0 ? options.rate : 1.0);
+      have_prev = true;
+      prev_ts = f.ts_s;
       const auto target = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                           std::chrono::duration<double>(due));
-      if (due > 0 && std::chrono::steady_clock::now() < target) std::this_thread::sleep_until(target);
+                                           std::chrono::duration<double>(virtual_s));
+      // Sleep in slices: commit what is pending (at least every commit interval) and see a stop.
+      while (std::chrono::steady_clock::now() < target) {
+        if (stopping()) throw Stopped{};
+        store->commit_if_due();
+        std::this_thread::sleep_until(std::min(target, std::chrono::steady_clock::now() + std::chrono::milliseconds(100)));
+      }
     }
     pipeline.on_frame(f);
   };
-  pipeline.set_start_event("config", "replay of " + path + (plant ? " with plant " + plant->plant().path : ""));
+  pipeline.set_start_event("config", "replay of " + path + (plant ? " with plant " + plant->plant().path : "") +
+                                         (summary.resumed ? " (resumed after the stored frames)" : ""));
   if (plant != nullptr) plant->write_plant_keys(store);
   double last_ts = 0.0;
-  const SourceStats st = read_frames(path, [&](const CanFrame& f) {
-    last_ts = f.ts_s;
-    feed(f);
-  });
+  SourceStats st;
+  try {
+    st = read_frames(path, [&](const CanFrame& f) {
+      last_ts = f.ts_s;
+      feed(f);
+    });
+  } catch (const Stopped&) {
+    summary.interrupted = true;
+    pipeline.event(last_ts, "stop", "replay interrupted after " + std::to_string(pipeline.counters().frames) +
+                                        " frames");
+  }
   summary.bad_lines = st.bad_lines;
   summary.duplicates = st.duplicates;
   summary.backward = st.backward;
   summary.issues = st.issues;
   summary.bad_rows = st.bad_rows;
-  if (st.bad_lines > 0 || st.duplicates > 0 || st.backward > 0 || st.bad_rows > 0) {
+  if ((st.bad_lines > 0 || st.duplicates > 0 || st.backward > 0 || st.bad_rows > 0) && pipeline.counters().frames > 0) {
     pipeline.event(last_ts, "log_issues",
                    std::to_string(st.bad_lines) + " bad lines, " + std::to_string(st.duplicates) +
                        " duplicates, " + std::to_string(st.backward) + " backward time stamps, " +
@@ -215,6 +276,11 @@ void print_replay_summary(const ReplaySummary& s, std::ostream& out) {
       << " s";
   if (s.wall_s > 0) out << " (" << cell(static_cast<double>(s.frames) / s.wall_s, 0, 0) << " frames/s)";
   out << "\n";
+  if (s.interrupted) out << "  interrupted: what was read is committed\n";
+  if (s.resumed) {
+    out << "  the database held frames up to t = " << number_text(s.resumed_after_s) << " s: "
+        << s.pipeline.skipped << " frames of the log were there already and were not stored again\n";
+  }
   out << "  bad lines " << s.bad_lines << ", duplicates " << s.duplicates << ", backward time stamps "
       << s.backward << ", error frames " << s.pipeline.error_frames;
   if (s.bad_rows > 0) out << ", unreadable rows " << s.bad_rows;
@@ -227,12 +293,16 @@ void print_replay_summary(const ReplaySummary& s, std::ostream& out) {
   if (!s.have_plant) return;
   out << "  decoded frames " << s.monitor.decoded_frames << ", unknown ids " << s.monitor.unknown_ids
       << ", wrong length " << s.monitor.wrong_length << ", cut-off signals " << s.monitor.cut_off_signals
-      << ", bad values " << s.monitor.bad_values << "\n";
+      << ", bad values " << s.monitor.bad_values;
+  if (s.monitor.time_outliers > 0) out << ", time stamps far ahead (left out) " << s.monitor.time_outliers;
+  out << "\n";
   out << "  samples " << s.pipeline.samples << ", events " << s.pipeline.events;
   if (s.pipeline.sent > 0) out << ", suggestion frames sent " << s.pipeline.sent;
   out << "\n";
   const SpeedSuggestion& g = s.suggestion;
-  if (s.suggestion_status == Status::kOk) {
+  if (s.pipeline.samples == 0) {
+    out << "suggested speed: none (no samples were made from this log)\n";
+  } else if (s.suggestion_status == Status::kOk) {
     out << "suggested speed: " << cell(rad_s_to_rpm(g.speed_rad_s), 0, 1) << " rpm (Q "
         << cell(kg_s_to_tph(g.flow_kg_s), 0, 3) << " t/h, P " << cell(W_to_kW(g.power_W), 0, 3)
         << " kW, " << cell(J_per_kg_to_kWh_per_t(g.specific_energy_J_per_kg), 0, 4) << " kWh/t)\n";

@@ -50,6 +50,33 @@ std::string column_text(sqlite3_stmt* stmt, int index) {
   return t == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(t));
 }
 
+// Opens a database read-only. A WAL database on read-only media (no -shm file, and no right to
+// make one) cannot be read through the normal read-only open ("attempt to write a readonly
+// database"): then it is opened again as immutable (file:PATH?immutable=1), which reads the
+// main file as it is. Returns an SQLite code; *db is set either way (close it).
+int open_read_only_db(const std::string& path, sqlite3** db) {
+  int rc = sqlite3_open_v2(path.c_str(), db, SQLITE_OPEN_READONLY, nullptr);
+  if (rc == SQLITE_OK) rc = sqlite3_exec(*db, "PRAGMA schema_version", nullptr, nullptr, nullptr);
+  const int primary = rc & 0xFF;
+  if (rc == SQLITE_OK || (primary != SQLITE_READONLY && primary != SQLITE_CANTOPEN && primary != SQLITE_IOERR &&
+                          primary != SQLITE_BUSY))
+    return rc;
+  sqlite3_close(*db);
+  *db = nullptr;
+  std::string uri = "file:";
+  for (const char c : path) {
+    if (c == '?' || c == '#' || c == '%') {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", static_cast<unsigned char>(c));
+      uri += hex;
+    } else {
+      uri += c;
+    }
+  }
+  uri += "?immutable=1";
+  return sqlite3_open_v2(uri.c_str(), db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+}
+
 // A read-only connection for the readers, closed by its destructor.
 struct ReadOnlyDb {
   sqlite3* db = nullptr;
@@ -58,7 +85,7 @@ struct ReadOnlyDb {
     if (access(p.c_str(), R_OK) != 0) {
       throw StoreError(p + ": cannot read database: " + std::strerror(errno));
     }
-    const int rc = sqlite3_open_v2(p.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+    const int rc = open_read_only_db(p, &db);
     if (rc != SQLITE_OK) {
       const std::string why = rc_text(db, rc);
       sqlite3_close(db);
@@ -78,6 +105,12 @@ struct ReadOnlyDb {
       throw StoreError(path + ": not a logger database (" + rc_text(db, rc) + ")");
     }
     return stmt;
+  }
+  // Finalizes a statement stepped to its end: anything but SQLITE_DONE (a malformed file, an
+  // I/O error) is an error, not a short answer.
+  void finish(sqlite3_stmt* stmt, int rc) {
+    sqlite3_finalize(stmt);
+    if (rc != SQLITE_DONE) throw StoreError(path + ": " + rc_text(db, rc));
   }
   bool has_table(const char* name) {
     sqlite3_stmt* stmt = prepare("SELECT 1 FROM sqlite_master WHERE type='table' AND name=?1");
@@ -199,6 +232,39 @@ void Store::finalize_statements() {
     sqlite3_finalize(*stmt);
     *stmt = nullptr;
   }
+}
+
+StoredEnd Store::stored_end() {
+  commit();
+  auto query = [this](const char* sql, double* a, double* b) {
+    sqlite3_stmt* stmt = nullptr;
+    int rc = sqlite3_prepare_v2(db_, sql, -1, &stmt, nullptr);
+    if (rc != SQLITE_OK) fail(rc, std::string("cannot read where the data ends (") + sql + ")");
+    rc = sqlite3_step(stmt);
+    if (rc == SQLITE_ROW) {
+      *a = column_real(stmt, 0);
+      if (b != nullptr) *b = column_real(stmt, 1);
+    }
+    sqlite3_finalize(stmt);
+    if (rc != SQLITE_ROW && rc != SQLITE_DONE) fail(rc, "cannot read where the data ends");
+  };
+  StoredEnd e;
+  double n = 0.0, last = kNaN;
+  query("SELECT COUNT(*), MAX(ts) FROM messages", &n, &last);
+  e.frames = static_cast<std::uint64_t>(n);
+  e.last_frame_s = last;
+  if (e.frames > 0 && std::isfinite(last)) {
+    sqlite3_stmt* stmt = nullptr;
+    int rc = sqlite3_prepare_v2(db_, "SELECT COUNT(*) FROM messages WHERE ts = ?1", -1, &stmt, nullptr);
+    if (rc != SQLITE_OK) fail(rc, "cannot read where the data ends");
+    sqlite3_bind_double(stmt, 1, last);
+    rc = sqlite3_step(stmt);
+    if (rc == SQLITE_ROW) e.frames_at_last = static_cast<std::uint64_t>(sqlite3_column_int64(stmt, 0));
+    sqlite3_finalize(stmt);
+  }
+  query("SELECT MAX(t_s) FROM samples", &e.last_sample_s, nullptr);
+  query("SELECT MAX(t_s) FROM events", &e.last_event_s, nullptr);
+  return e;
 }
 
 void Store::fail(int rc, const std::string& what) {
@@ -427,7 +493,7 @@ MessagesReader::MessagesReader(const std::string& path) : path_(path) {
   if (access(path.c_str(), R_OK) != 0) {
     throw StoreError(path + ": cannot read database: " + std::strerror(errno));
   }
-  int rc = sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr);
+  int rc = open_read_only_db(path, &db_);
   if (rc == SQLITE_OK) {
     rc = sqlite3_prepare_v2(db_,
                             "SELECT ts, arbitration_id, extended, remote, error, dlc, data FROM "
@@ -453,7 +519,14 @@ bool MessagesReader::next(CanFrame* out) {
     if (rc == SQLITE_DONE) return false;
     if (rc != SQLITE_ROW) throw StoreError(path_ + ": " + rc_text(db_, rc));
     CanFrame f;
+    // A time stamp that is not a finite number (NULL, TEXT such as 'nan', inf) would read as 0
+    // or as infinity: an unreadable row, counted.
+    const int ts_type = sqlite3_column_type(select_, 0);
     f.ts_s = sqlite3_column_double(select_, 0);
+    if ((ts_type != SQLITE_FLOAT && ts_type != SQLITE_INTEGER) || !std::isfinite(f.ts_s)) {
+      ++bad_rows_;
+      continue;
+    }
     const std::int64_t id = sqlite3_column_int64(select_, 1);
     const bool ext = sqlite3_column_int(select_, 2) != 0;
     const bool remote = sqlite3_column_int(select_, 3) != 0;
@@ -517,10 +590,19 @@ StoreSummary summarize_store(const std::string& path, std::size_t latest_samples
   StoreSummary out;
   out.user_version = static_cast<int>(db.scalar("PRAGMA user_version"));
   if (!db.has_table("messages")) throw StoreError(path + ": no messages table: not a logger database");
+  {
+    // A damaged file must not read as a short, healthy one.
+    sqlite3_stmt* check = db.prepare("PRAGMA quick_check(1)");
+    const int rc = sqlite3_step(check);
+    const std::string verdict = rc == SQLITE_ROW ? column_text(check, 0) : rc_text(db.db, rc);
+    sqlite3_finalize(check);
+    if (verdict != "ok") throw StoreError(path + ": the database is damaged (" + verdict + ")");
+  }
   if (db.has_table("plant")) {
     sqlite3_stmt* stmt = db.prepare("SELECT key, value FROM plant ORDER BY key");
-    while (sqlite3_step(stmt) == SQLITE_ROW) out.plant.emplace_back(column_text(stmt, 0), column_text(stmt, 1));
-    sqlite3_finalize(stmt);
+    int rc;
+    while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) out.plant.emplace_back(column_text(stmt, 0), column_text(stmt, 1));
+    db.finish(stmt, rc);
   }
   out.frames = static_cast<std::uint64_t>(db.scalar("SELECT COUNT(*) FROM messages"));
   out.error_frames = static_cast<std::uint64_t>(db.scalar("SELECT COUNT(*) FROM messages WHERE error != 0"));
@@ -536,18 +618,20 @@ StoreSummary summarize_store(const std::string& path, std::size_t latest_samples
                             " FROM samples ORDER BY rowid DESC LIMIT ?1";
     sqlite3_stmt* stmt = db.prepare(sql.c_str());
     sqlite3_bind_int64(stmt, 1, static_cast<sqlite3_int64>(latest_samples));
-    while (sqlite3_step(stmt) == SQLITE_ROW) out.latest_samples.insert(out.latest_samples.begin(), read_sample_row(stmt));
-    sqlite3_finalize(stmt);
+    int rc;
+    while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) out.latest_samples.insert(out.latest_samples.begin(), read_sample_row(stmt));
+    db.finish(stmt, rc);
   }
   if (db.has_table("events")) {
     out.events = static_cast<std::uint64_t>(db.scalar("SELECT COUNT(*) FROM events"));
     sqlite3_stmt* stmt = db.prepare("SELECT t_s, kind, detail FROM events ORDER BY rowid DESC LIMIT ?1");
     sqlite3_bind_int64(stmt, 1, static_cast<sqlite3_int64>(latest_events));
-    while (sqlite3_step(stmt) == SQLITE_ROW) {
+    int rc;
+    while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) {
       out.latest_events.insert(out.latest_events.begin(),
                                Event{column_real(stmt, 0), column_text(stmt, 1), column_text(stmt, 2)});
     }
-    sqlite3_finalize(stmt);
+    db.finish(stmt, rc);
   }
   return out;
 }
@@ -557,8 +641,9 @@ std::vector<Sample> read_samples(const std::string& path) {
   const std::string sql = std::string("SELECT ") + kSampleColumns + " FROM samples ORDER BY t_s, rowid";
   sqlite3_stmt* stmt = db.prepare(sql.c_str());
   std::vector<Sample> out;
-  while (sqlite3_step(stmt) == SQLITE_ROW) out.push_back(read_sample_row(stmt));
-  sqlite3_finalize(stmt);
+  int rc;
+  while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) out.push_back(read_sample_row(stmt));
+  db.finish(stmt, rc);
   return out;
 }
 
@@ -566,10 +651,11 @@ std::vector<Event> read_events(const std::string& path) {
   ReadOnlyDb db(path);
   sqlite3_stmt* stmt = db.prepare("SELECT t_s, kind, detail FROM events ORDER BY rowid");
   std::vector<Event> out;
-  while (sqlite3_step(stmt) == SQLITE_ROW) {
+  int rc;
+  while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) {
     out.push_back(Event{column_real(stmt, 0), column_text(stmt, 1), column_text(stmt, 2)});
   }
-  sqlite3_finalize(stmt);
+  db.finish(stmt, rc);
   return out;
 }
 

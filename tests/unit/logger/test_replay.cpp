@@ -2,7 +2,11 @@
 // against the effects the sample was made with; bad lines; python-can databases as input.
 #include <doctest/doctest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <fstream>
+#include <thread>
 #include <sstream>
 #include <string>
 
@@ -133,4 +137,113 @@ TEST_CASE("real-time pacing follows the time stamps") {
   const ReplaySummary s = replay_file(log, &store, nullptr, o);
   CHECK(s.wall_s >= 0.29);
   CHECK(s.wall_s < 2.0);
+}
+
+TEST_CASE("a second replay into the same database resumes after the stored frames, never duplicates") {
+  ScratchDir dir("replay");
+  SampleSpec spec;
+  spec.steps_rpm = {40, 80};
+  spec.step_s = 20.0;
+  write_sample(dir.path, "", spec);
+  const std::string db = dir.file("twice.sqlite");
+  ReplaySummary first, second;
+  {
+    PlantRuntime plant(load_plant(dir.file("plant.toml")));
+    Store store(db);
+    first = replay_file(dir.file("conveyor.log"), &store, &plant, ReplayOptions{});
+    store.close();
+  }
+  const std::size_t samples_once = read_samples(db).size();
+  const StoreSummary once = summarize_store(db, 0, 0);
+  {
+    PlantRuntime plant(load_plant(dir.file("plant.toml")));
+    Store store(db);
+    second = replay_file(dir.file("conveyor.log"), &store, &plant, ReplayOptions{});
+    store.close();
+  }
+  CHECK(second.resumed);
+  CHECK(second.frames == 0);
+  CHECK(second.pipeline.skipped == first.frames);
+  CHECK(read_samples(db).size() == samples_once);
+  CHECK(summarize_store(db, 0, 0).frames == once.frames);
+  CHECK(summarize_store(db, 0, 0).events == once.events);
+  std::ostringstream text;
+  print_replay_summary(second, text);
+  CHECK(text.str().find("were not stored again") != std::string::npos);
+
+  // Half a log first (as after kill -9), then the whole: the result is one replay's.
+  const std::string log = dir.file("conveyor.log");
+  const std::string half_log = dir.file("half.log");
+  {
+    std::ifstream in(log);
+    std::ofstream out(half_log);
+    std::string line;
+    std::size_t n = 0;
+    while (std::getline(in, line) && n++ < first.frames / 2) out << line << "\n";
+  }
+  const std::string db2 = dir.file("resumed.sqlite");
+  {
+    PlantRuntime plant(load_plant(dir.file("plant.toml")));
+    Store store(db2);
+    replay_file(half_log, &store, &plant, ReplayOptions{});
+    store.close();
+  }
+  {
+    PlantRuntime plant(load_plant(dir.file("plant.toml")));
+    Store store(db2);
+    const ReplaySummary rest = replay_file(log, &store, &plant, ReplayOptions{});
+    store.close();
+    CHECK(rest.resumed);
+    CHECK(rest.frames + rest.pipeline.skipped == first.frames);
+  }
+  CHECK(summarize_store(db2, 0, 0).frames == once.frames);
+  CHECK(read_samples(db2).size() == samples_once);
+
+  // Refusing instead of resuming, when asked.
+  Store store(db);
+  ReplayOptions refuse;
+  refuse.resume = false;
+  std::string refused;
+  try {
+    replay_file(log, &store, nullptr, refuse);
+  } catch (const StoreError& e) {
+    refused = e.what();
+  }
+  CHECK(refused.find("would store them twice") != std::string::npos);
+}
+
+TEST_CASE("a realtime replay paces a leap of the time stamps briefly and stops cleanly on request") {
+  ScratchDir dir("replay");
+  const std::string log = dir.file("leap.log");
+  auger::logger::test::write_text(log, "(10.000000) can0 100#01\n(1210.000000) can0 100#02\n(10.100000) can0 100#03\n");
+  {
+    Store store(dir.file("leap.sqlite"));
+    ReplayOptions o;
+    o.realtime = true;
+    const ReplaySummary s = replay_file(log, &store, nullptr, o);
+    CHECK(s.frames == 3);
+    CHECK(s.wall_s < kMaxRealtimePause_s + 2.0);
+  }
+  // A stop while pacing: what was read is committed, the summary says so.
+  const std::string slow = dir.file("slow.log");
+  auger::logger::test::write_text(slow, "(10.000000) can0 100#01\n(10.100000) can0 100#02\n(14.000000) can0 100#03\n");
+  std::atomic<bool> stop{false};
+  std::thread stopper([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    stop = true;
+  });
+  ReplaySummary s;
+  {
+    Store store(dir.file("slow.sqlite"));
+    ReplayOptions o;
+    o.realtime = true;
+    o.stop = &stop;
+    s = replay_file(slow, &store, nullptr, o);
+    store.close();
+  }
+  stopper.join();
+  CHECK(s.interrupted);
+  CHECK(s.frames == 2);
+  CHECK(s.wall_s < 2.5);
+  CHECK(summarize_store(dir.file("slow.sqlite"), 0, 0).frames == 2);
 }

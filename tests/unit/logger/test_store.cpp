@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <utility>
@@ -318,4 +319,94 @@ TEST_CASE("a read-only file or folder is a clear error") {
   { Store s(path); }
   chmod(path.c_str(), 0444);
   CHECK_THROWS_WITH_AS(Store{path}, doctest::Contains("read-only"), StoreError);
+}
+
+TEST_CASE("python-can rows whose time stamp is NULL, TEXT or not finite are unreadable rows, not time 0") {
+  ScratchDir dir("badts");
+  const std::string path = dir.file("pycan.db");
+  sqlite3* db = nullptr;
+  REQUIRE(sqlite3_open(path.c_str(), &db) == SQLITE_OK);
+  REQUIRE(sqlite3_exec(db,
+                       "CREATE TABLE messages (ts REAL, arbitration_id INTEGER, extended INTEGER, remote INTEGER,"
+                       " error INTEGER, dlc INTEGER, data BLOB);"
+                       "INSERT INTO messages VALUES (1.5, 256, 0, 0, 0, 1, x'01'), (NULL, 256, 0, 0, 0, 1, x'02'),"
+                       " ('nan', 256, 0, 0, 0, 1, x'03'), (9e999, 256, 0, 0, 0, 1, x'04'), (2.5, 256, 0, 0, 0, 1, x'05');",
+                       nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(db);
+  MessagesReader reader(path);
+  CanFrame f;
+  std::vector<double> ts;
+  while (reader.next(&f)) ts.push_back(f.ts_s);
+  CHECK(ts == std::vector<double>{1.5, 2.5});
+  CHECK(reader.bad_rows() == 3);
+}
+
+TEST_CASE("stored_end says where the data of a database ends") {
+  ScratchDir dir("end");
+  Store s(dir.file("end.sqlite"));
+  CHECK(s.stored_end().empty());
+  CanFrame f;
+  f.id = 1;
+  for (double t : {1.0, 2.0, 2.0}) {
+    f.ts_s = t;
+    s.add_frame(f);
+  }
+  Sample x;
+  x.t_s = 1.5;
+  s.add_sample(x);
+  const StoredEnd e = s.stored_end();
+  CHECK(e.frames == 3);
+  CHECK(e.last_frame_s == 2.0);
+  CHECK(e.frames_at_last == 2);
+  CHECK(e.last_sample_s == 1.5);
+}
+
+TEST_CASE("a WAL database in a folder that cannot be written is read read-only") {
+  ScratchDir dir("rowal");
+  const std::string sub = dir.file("media");
+  REQUIRE(mkdir(sub.c_str(), 0755) == 0);
+  const std::string path = sub + "/log.sqlite";
+  {
+    Store s(path);
+    CanFrame f;
+    f.ts_s = 1.0;
+    f.id = 1;
+    s.add_frame(f);
+    s.close();
+  }
+  if (geteuid() == 0) {
+    MESSAGE("skipped the read-only folder check: running as root, which may write any folder");
+    return;
+  }
+  chmod(sub.c_str(), 0555);
+  CHECK(summarize_store(path, 1, 1).frames == 1);
+  MessagesReader reader(path);
+  CanFrame f;
+  CHECK(reader.next(&f));
+  chmod(sub.c_str(), 0755);
+}
+
+TEST_CASE("a damaged database is an error for status, not a short summary") {
+  ScratchDir dir("damaged");
+  const std::string path = dir.file("damaged.sqlite");
+  {
+    Store s(path);
+    CanFrame f;
+    f.id = 1;
+    for (int i = 0; i < 5000; ++i) {
+      f.ts_s = i;
+      s.add_frame(f);
+    }
+    s.close();
+  }
+  {
+    // Overwrite pages in the middle of the file with garbage.
+    std::FILE* fp = std::fopen(path.c_str(), "r+b");
+    REQUIRE(fp != nullptr);
+    std::fseek(fp, 3 * 4096, SEEK_SET);
+    const std::string junk(8192, '\x5a');
+    std::fwrite(junk.data(), 1, junk.size(), fp);
+    std::fclose(fp);
+  }
+  CHECK_THROWS_AS(summarize_store(path, 1, 1), StoreError);
 }

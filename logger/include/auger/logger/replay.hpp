@@ -2,6 +2,7 @@
 /// Replay of recorded CAN traffic (candump logs, python-can SQLite logs) through the same
 /// pipeline as the live logger: raw frames to the store, error frames to bus events, and with a
 /// plant file the monitor's samples, residual events and suggested speed.
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -56,6 +57,7 @@ struct PipelineOptions {
 
 struct PipelineCounters {
   std::size_t frames = 0;
+  std::size_t skipped = 0;  ///< frames already in the database (a resumed replay), not stored again
   std::size_t error_frames = 0;
   std::size_t samples = 0;
   std::size_t events = 0;
@@ -74,6 +76,12 @@ class Pipeline {
   void flush();
   /// An event recorded at the time of the first frame (e.g. the configuration of a replay).
   void set_start_event(const std::string& kind, const std::string& detail);
+  /// Resumes after what a database already holds: frames up to `end` (by time stamp, and by
+  /// count at the last time stamp) still feed the monitor, so that its state is as in one
+  /// replay, but neither they nor their samples and events are stored again.
+  void resume_after(const StoredEnd& end);
+  /// True when `frame` is one that resume_after() leaves out (does not count it).
+  bool already_stored(const CanFrame& frame) const;
   const PipelineCounters& counters() const { return counters_; }
 
  private:
@@ -91,6 +99,9 @@ class Pipeline {
   bool header_printed_ = false;
   long long last_print_slot_ = -1;
   std::string start_kind_, start_detail_;
+  bool start_recorded_ = false;
+  StoredEnd resume_;
+  std::uint64_t seen_at_last_ = 0;
   PipelineCounters counters_;
 };
 
@@ -106,9 +117,19 @@ struct SourceStats {
 /// the file's first bytes), in file order. Throws on I/O errors; bad lines are counted.
 SourceStats read_frames(const std::string& path, const std::function<void(const CanFrame&)>& sink);
 
+/// The longest wait between two frames of a --realtime replay (s of wall time): a forward leap
+/// of the time stamps (a gap in the record, or a wrong clock) is shortened to this.
+constexpr double kMaxRealtimePause_s = 5.0;
+
 struct ReplayOptions {
   bool realtime = false;  ///< pace the frames by their time stamps
   double rate = 1.0;      ///< with realtime: 2 = twice as fast
+  /// Set (e.g. by a SIGINT/SIGTERM handler) to stop the replay: what was read is committed and
+  /// summarised (ReplaySummary::interrupted). Polled at every frame and while pacing.
+  const std::atomic<bool>* stop = nullptr;
+  /// Into a database that holds frames already: resume after its last time stamp (true), or
+  /// refuse (false: StoreError).
+  bool resume = true;
   PipelineOptions pipeline;
 };
 
@@ -126,6 +147,9 @@ struct ReplaySummary {
   SpeedSuggestion suggestion;
   Status suggestion_status = Status::kBadArgument;
   double wall_s = 0.0;
+  bool interrupted = false;     ///< stopped by ReplayOptions::stop
+  bool resumed = false;         ///< the database held frames; those were not stored again
+  double resumed_after_s = kNaN;
 };
 
 /// Replays a candump log or a python-can SQLite log (told apart by the file's first bytes)

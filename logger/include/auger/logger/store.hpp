@@ -65,6 +65,16 @@ struct StoreOptions {
   bool synchronous_full = true;      ///< fsync the WAL at every commit (power-loss safe)
 };
 
+/// Where the data already in a database ends (for a replay that resumes).
+struct StoredEnd {
+  std::uint64_t frames = 0;         ///< frames stored
+  double last_frame_s = kNaN;       ///< the latest frame time stamp
+  std::uint64_t frames_at_last = 0; ///< frames stored with exactly that time stamp
+  double last_sample_s = kNaN;      ///< the latest sample time (NaN: none)
+  double last_event_s = kNaN;       ///< the latest event time (NaN: none)
+  bool empty() const { return frames == 0; }
+};
+
 struct StoreCounters {
   std::uint64_t frames_committed = 0;
   std::uint64_t samples_committed = 0;
@@ -100,6 +110,9 @@ class Store {
 
   /// Deletes rows by age and size now (normally done by commit()).
   void apply_retention();
+
+  /// Where the committed data ends (frames, samples, events). Throws StoreError.
+  StoredEnd stored_end();
 
   const StoreCounters& counters() const { return counters_; }
   const std::string& path() const { return path_; }
