@@ -70,6 +70,31 @@ std::uint64_t count_rows(const std::string& path) {
   return n;
 }
 
+// True when `path` is absent, or a database that an earlier bench wrote (its plant key
+// written_by = logger-bench): the only files the bench may replace without --force.
+bool bench_may_replace(const std::string& path) {
+  if (access(path.c_str(), F_OK) != 0) return true;
+  sqlite3* db = nullptr;
+  bool ours = false;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    sqlite3_stmt* s = nullptr;
+    if (sqlite3_prepare_v2(db, "SELECT value FROM plant WHERE key = 'written_by'", -1, &s, nullptr) == SQLITE_OK &&
+        sqlite3_step(s) == SQLITE_ROW) {
+      const unsigned char* v = sqlite3_column_text(s, 0);
+      ours = v != nullptr && std::strcmp(reinterpret_cast<const char*>(v), "logger-bench") == 0;
+    }
+    sqlite3_finalize(s);
+  }
+  sqlite3_close(db);
+  return ours;
+}
+
+void refuse_foreign(const std::string& path, bool force) {
+  if (force || bench_may_replace(path)) return;
+  throw std::runtime_error(path + ": exists and is not a logger-bench scratch database; not replaced "
+                           "(pick another --db, or --force to replace it)");
+}
+
 void remove_db(const std::string& path) {
   std::remove(path.c_str());
   std::remove((path + "-wal").c_str());
@@ -78,7 +103,9 @@ void remove_db(const std::string& path) {
 
 }  // namespace
 
-BenchResult run_logger_bench(std::size_t frames, const std::string& db_path, bool live) {
+BenchResult run_logger_bench(std::size_t frames, const std::string& db_path, bool live, bool force) {
+  refuse_foreign(db_path, force);
+  if (live) refuse_foreign(db_path + "-live", force);
   BenchResult r;
   r.frames = frames;
   // Parse: a log in memory, as the file reader hands it over in chunks.
@@ -113,6 +140,7 @@ BenchResult run_logger_bench(std::size_t frames, const std::string& db_path, boo
   remove_db(db_path);
   {
     Store store(db_path);
+    store.set_plant("written_by", "logger-bench");
     const auto t0 = Clock::now();
     for (std::size_t i = 0; i < frames; ++i) {
       store.add_frame(bench_frame(i));
@@ -140,6 +168,7 @@ BenchResult run_logger_bench(std::size_t frames, const std::string& db_path, boo
     setsockopt(sv[1], SOL_SOCKET, SO_RCVBUF, &big, sizeof big);
     {
       Store store(live_path);
+      store.set_plant("written_by", "logger-bench");
       PipelineOptions po;
       Pipeline pipeline(&store, nullptr, po);
       LiveOptions lo;

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <random>
 #include <stdexcept>
 
@@ -295,13 +296,27 @@ SampleFiles make_sample(const Estimator& estimator, const SampleSpec& spec_in,
   return out;
 }
 
-SampleFiles write_sample(const std::string& folder, const std::string& table_path, const SampleSpec& spec) {
+namespace {
+
+// The bytes of a file, or nullopt when it cannot be read (absent).
+bool read_whole(const std::string& path, std::string* out) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return false;
+  std::ostringstream text;
+  text << f.rdbuf();
+  *out = text.str();
+  return true;
+}
+
+}  // namespace
+
+SampleFiles write_sample(const std::string& folder, const std::string& table_path, const SampleSpec& spec,
+                         bool force) {
   const std::string dir = folder.empty() ? std::string(".") : folder;
   Table table;
   std::string plant_table;
   if (table_path.empty()) {
     table = make_sample_table(spec);
-    save_table(table, dir + "/sample_table.augtab");
     plant_table = "sample_table.augtab";
   } else {
     table = load_table(table_path);
@@ -318,6 +333,22 @@ SampleFiles write_sample(const std::string& folder, const std::string& table_pat
   if (s == Status::kOk) s = est.open(&view);
   if (s != Status::kOk) throw std::runtime_error("sample: table: " + std::string(status_message(s)));
   SampleFiles files = make_sample(est, spec, plant_table);
+  // An existing file that differs from what would be written (an edited plant file, say) is
+  // not overwritten unless asked: the same sample again is harmless.
+  std::vector<std::pair<std::string, std::string>> outputs = {
+      {"conveyor.dbc", files.dbc}, {"plant.toml", files.plant_toml}, {"conveyor.log", files.candump}};
+  if (table_path.empty()) outputs.emplace_back("sample_table.augtab", std::string(blob.begin(), blob.end()));
+  if (!force) {
+    for (const auto& [name, text] : outputs) {
+      std::string old;
+      const std::string path = dir + "/" + name;
+      if (read_whole(path, &old) && old != text) {
+        throw std::runtime_error(path + ": exists and differs from the sample; not overwritten "
+                                 "(another --out, or --force to overwrite)");
+      }
+    }
+  }
+  if (table_path.empty()) save_table(table, dir + "/sample_table.augtab");
   auto write = [&](const std::string& name, const std::string& text) {
     const std::string path = dir + "/" + name;
     std::ofstream f(path, std::ios::binary | std::ios::trunc);

@@ -22,8 +22,10 @@ struct BenchResult {
 };
 
 /// Runs the benchmarks on `frames` generated frames (a mix of 11-bit, 29-bit and CAN FD);
-/// the databases go to `db_path` and `db_path`-live (replaced). Lost = sent - rows stored.
-BenchResult run_logger_bench(std::size_t frames, const std::string& db_path, bool live);
+/// the databases go to `db_path` and `db_path`-live, replaced only when absent or written by an
+/// earlier bench (plant key written_by = logger-bench), or with `force`; any other file is
+/// refused (std::runtime_error naming it). Lost = sent - rows stored.
+BenchResult run_logger_bench(std::size_t frames, const std::string& db_path, bool live, bool force = false);
 
 /// Prints a result, one line per benchmark, with frames/s and frames lost.
 void print_bench(const BenchResult& result, std::ostream& out);

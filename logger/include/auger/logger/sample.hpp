@@ -57,6 +57,9 @@ SampleFiles make_sample(const Estimator& estimator, const SampleSpec& spec,
 
 /// Writes make_sample's files into `folder` (conveyor.dbc, plant.toml, conveyor.log, and the
 /// table as sample_table.augtab when `table_path` is empty). Throws on I/O errors.
-SampleFiles write_sample(const std::string& folder, const std::string& table_path, const SampleSpec& spec);
+/// An existing file that differs from what would be written is refused (std::runtime_error
+/// naming it) unless `force`: an edited plant file is not lost to a second sample-plant.
+SampleFiles write_sample(const std::string& folder, const std::string& table_path, const SampleSpec& spec,
+                         bool force = false);
 
 }  // namespace auger::logger
