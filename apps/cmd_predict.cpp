@@ -42,6 +42,21 @@ void run_predict(const PredictOptions& o) {
   q.hopper_level = o.hopper_level;
   q.hours = o.hours;
   q.time_s = o.t_s;
+  // Every --axis must name one of the table's further axes: a misspelt name would be ignored.
+  for (const std::string& kv : o.extra) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--axis '" + kv + "': not NAME=VALUE");
+    std::string names;
+    bool known = false;
+    for (std::size_t i = 0; i < est.extra_axis_count(); ++i) {
+      const std::string name = view.axis_name(est.extra_axis(i));
+      known = known || kv.substr(0, eq) == name;
+      names += (names.empty() ? "" : ", ") + name;
+    }
+    if (!known)
+      throw std::invalid_argument("--axis '" + kv.substr(0, eq) + "': " + o.table + " has no such axis" +
+                                  (names.empty() ? std::string(" (it has no further axes)") : " (its further axes: " + names + ")"));
+  }
   for (std::size_t i = 0; i < est.extra_axis_count(); ++i) {
     const std::string name = view.axis_name(est.extra_axis(i));
     bool found = false;

@@ -61,3 +61,24 @@ add_test(NAME cli_table_roundtrip
          COMMAND ${CMAKE_COMMAND} -DAUGER=$<TARGET_FILE:auger> -DDIR=${cli_dir}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/table_roundtrip.cmake)
 set_tests_properties(cli_table_roundtrip PROPERTIES LABELS cli)
+
+# Bad input that once gave a cryptic message or was ignored (issue 18), and outputs that would
+# replace inputs or foreign files.
+auger_cli_test(predict_table_folder ARGS predict --table . --D 160 --d 70 --s 75 --n 45 PASS "is a folder, not a table file")
+auger_cli_test(predict_unknown_axis ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 45 --axis fil=0.8
+               PASS "--axis 'fil': speed.csv has no such axis")
+if(TARGET auger_diagnosis)
+  file(WRITE ${cli_dir}/rec18.csv "t_s,n_rpm,P_kW,Q_tph\n0,45,0.2,4.5\n")
+  auger_cli_test(diagnose_json_onto_measured ARGS diagnose --table speed.csv --measured rec18.csv --json rec18.csv
+                 PASS "--json 'rec18.csv' is the --measured file")
+  auger_cli_test(diagnose_extended_onto_table ARGS diagnose --table speed.csv --measured rec18.csv --json out18.json
+                 --extended ./speed.csv PASS "--extended './speed.csv' is the --table file")
+endif()
+if(TARGET auger_logger)
+  file(WRITE ${cli_dir}/foreign18.sqlite "a file the bench did not write\n")
+  auger_cli_test(logger_bench_foreign_db ARGS logger-bench --frames 10 --no-live --db foreign18.sqlite
+                 PASS "foreign18.sqlite: exists and is not a logger-bench scratch database")
+  file(WRITE ${cli_dir}/sample18/plant.toml "# edited by hand\n")
+  auger_cli_test(sample_plant_keeps_edited ARGS sample-plant --out sample18
+                 PASS "sample18/plant.toml: exists and differs from the sample")
+endif()

@@ -1,5 +1,6 @@
 #!/bin/sh
-# Builds the libFuzzer targets of the logger's parsers with clang++ and runs each briefly.
+# Builds the libFuzzer targets of the parsers (candump, DBC, plant file, measured CSV) with
+# clang++ and runs each briefly. The DEM scenario target runs as the test_fuzz_scenario unit test.
 #   tests/fuzz/run.sh [seconds per target, default 20] [build folder, default build-fuzz]
 # Exit status non-zero when a target crashes (the crashing input is left in the build folder).
 set -eu
@@ -12,9 +13,14 @@ CXX=${CXX_FUZZ:-clang++}
 flags="-std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I$root/logger/include -I$root/estimator/include"
 lib="$root/logger/src/logger/frame.cpp $root/logger/src/logger/candump.cpp $root/logger/src/logger/dbc.cpp $root/logger/src/logger/decoder.cpp"
 status=0
-for t in candump dbc; do
+for t in candump dbc plant measured; do
   echo "== fuzz_$t: building"
-  $CXX $flags "$here/fuzz_$t.cpp" $lib -o "$out/fuzz_$t"
+  case $t in
+    plant) sources="$root/logger/src/logger/plant.cpp"; extra="-DTOML_HEADER_ONLY=1" ;;
+    measured) sources="$root/logger/src/diagnosis/measured.cpp"; extra="-lsqlite3" ;;
+    *) sources=$lib; extra="" ;;
+  esac
+  $CXX $flags "$here/fuzz_$t.cpp" $sources $extra -o "$out/fuzz_$t"
   rm -rf "$out/corpus_$t" "$out"/crash_"$t"-*
   mkdir -p "$out/corpus_$t"
   cp "$here/corpus/$t/"* "$out/corpus_$t/"
