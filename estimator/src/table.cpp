@@ -160,6 +160,21 @@ void validate_table(const Table& t, const std::string& source) {
   if (t.values.size() != t.point_count() * t.channels.size())
     fail(source, 0, "table holds " + std::to_string(t.values.size()) + " values, its grid needs " +
                         std::to_string(t.point_count() * t.channels.size()));
+  for (std::size_t i = 0; i < t.values.size(); ++i) {
+    if (!std::isfinite(t.values[i])) {
+      std::vector<std::size_t> index(t.axes.size());
+      std::size_t flat = i / t.channels.size();
+      for (std::size_t a = t.axes.size(); a-- > 0;) {
+        index[a] = flat % t.axes[a].values.size();
+        flat /= t.axes[a].values.size();
+      }
+      fail(source, 0, "NaN or infinite " + t.channels[i % t.channels.size()].name + " at " +
+                          describe_point(t, index));
+    }
+  }
+}
+
+void check_table_values(const Table& t, const std::string& source) {
   // Effect lines of an extended model: each must read as a catalogue effect that can be.
   for (const auto& kv : t.metadata) {
     if (kv.first != "effect") continue;
@@ -209,16 +224,6 @@ void validate_table(const Table& t, const std::string& source) {
       }
       fail(source, 0, "negative " + t.channels[ch].name + " (" + format_number(t.values[i]) + ") at " +
                           describe_point(t, index) + ": flow and power cannot be below zero");
-    }
-    if (!std::isfinite(t.values[i])) {
-      std::vector<std::size_t> index(t.axes.size());
-      std::size_t flat = i / t.channels.size();
-      for (std::size_t a = t.axes.size(); a-- > 0;) {
-        index[a] = flat % t.axes[a].values.size();
-        flat /= t.axes[a].values.size();
-      }
-      fail(source, 0, "NaN or infinite " + t.channels[i % t.channels.size()].name + " at " +
-                          describe_point(t, index));
     }
   }
 }
@@ -432,6 +437,7 @@ Table grid_from_rows(const std::vector<CsvRows>& parts, bool allow_equal_repeats
 Table parse_table_csv(std::string_view text, const std::string& source) {
   Table t = grid_from_rows({parse_table_rows(text, source)}, false);
   validate_table(t, source);
+  check_table_values(t, source);
   return t;
 }
 
@@ -575,6 +581,7 @@ Table load_table(const std::string& path) {
     if (s != Status::kOk) throw TableError(path + ": " + status_message(s));
     Table t = table_from_view(view);
     validate_table(t, path);
+    check_table_values(t, path);
     return t;
   }
   if (std::find(bytes.begin(), bytes.end(), 0) != bytes.end())

@@ -115,10 +115,15 @@ std::string describe_table(const Table& table);
 std::string format_c_header(const std::vector<std::uint8_t>& blob, const std::string& symbol,
                             const std::string& source_name);
 
-/// Checks a table: names, units, monotonic axes, full grid, finite values, limits; Q_tph and
-/// P_kW not negative; an "L_m" within kMinTableLength_m .. kMaxTableLength_m; every "effect"
-/// line a catalogue effect whose parameters can be (effect_problem). Throws TableError naming
-/// `source` and the problem (for an effect, the line and why).
+/// Checks a table: names, units, monotonic axes, full grid, finite values, limits.
+/// Throws TableError naming `source` and the problem.
 void validate_table(const Table& table, const std::string& source);
+/// Checks what a table says against what can be, for the loaders (load_table,
+/// parse_table_csv): Q_tph and P_kW not negative; an "L_m" within kMinTableLength_m ..
+/// kMaxTableLength_m; every "effect" line a catalogue effect whose parameters can be
+/// (effect_problem). Throws TableError naming `source` and the problem (for an effect, the line
+/// and why). The writers do not call it, so that tests can still make tables that controllers
+/// must refuse.
+void check_table_values(const Table& table, const std::string& source);
 
 }  // namespace auger
