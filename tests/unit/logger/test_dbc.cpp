@@ -157,19 +157,29 @@ TEST_CASE("a UTF-8 byte order mark is accepted; a folder is not a DBC") {
 }
 
 TEST_CASE("a DBC of 200000 signals parses in linear time") {
-  // 200000 messages (29-bit ids) of one signal each, and comments that look signals up.
-  std::string text;
-  text.reserve(200000 * 80);
-  for (int m = 0; m < 200000; ++m) {
-    const std::string id = std::to_string(0x80000000u + static_cast<unsigned>(m));
-    text += "BO_ " + id + " M" + std::to_string(m) + ": 8 A\n SG_ S : 0|8@1+ (1,0) [0|255] \"\" B\n";
-  }
-  for (int m = 0; m < 200000; m += 7) text += "CM_ SG_ " + std::to_string(0x80000000u + static_cast<unsigned>(m)) + " S \"c\";\n";
-  const auto t0 = std::chrono::steady_clock::now();
-  const DbcDatabase db = parse_dbc(text, "big.dbc");
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  CHECK(db.messages.size() == 200000);
-  CHECK(db.messages.back().signals.size() == 1);
-  MESSAGE("200000 signals parsed in " << s << " s");
-  CHECK(s < 5.0);
+  // Messages (29-bit ids) of one signal each, and comments that look signals up; the time for
+  // 4x the signals must grow about 4x (quadratic: 16x), whatever the machine's load.
+  auto make = [](int messages) {
+    std::string text;
+    text.reserve(static_cast<std::size_t>(messages) * 80);
+    for (int m = 0; m < messages; ++m) {
+      const std::string id = std::to_string(0x80000000u + static_cast<unsigned>(m));
+      text += "BO_ " + id + " M" + std::to_string(m) + ": 8 A\n SG_ S : 0|8@1+ (1,0) [0|255] \"\" B\n";
+    }
+    for (int m = 0; m < messages; m += 7)
+      text += "CM_ SG_ " + std::to_string(0x80000000u + static_cast<unsigned>(m)) + " S \"c\";\n";
+    return text;
+  };
+  auto seconds = [](const std::string& text, std::size_t expect) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const DbcDatabase db = parse_dbc(text, "big.dbc");
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(db.messages.size() == expect);
+    return s;
+  };
+  const std::string small = make(50000), big = make(200000);
+  const double t_small = seconds(small, 50000), t_big = seconds(big, 200000);
+  MESSAGE("50000 signals in " << t_small << " s, 200000 in " << t_big << " s");
+  CHECK(t_big < 8.0 * t_small + 0.5);
+  CHECK(t_big < 60.0);
 }
