@@ -55,10 +55,11 @@ class Reader {
       return fallback;
     }
     double v = 0.0;
-    if (auto i = n->value<std::int64_t>(); i && n->is_integer()) {
-      v = static_cast<double>(*i);
-    } else if (auto d = n->value<double>(); d && n->is_floating_point()) {
-      v = *d;
+    // The node's kind first: value<int64_t>() of a large float casts it out of range (UB).
+    if (n->is_integer()) {
+      v = static_cast<double>(*n->value<std::int64_t>());
+    } else if (n->is_floating_point()) {
+      v = *n->value<double>();
     } else {
       fail(n, key, "must be a number");
     }
@@ -121,6 +122,7 @@ class Reader {
 }  // namespace
 
 PlantConfig parse_plant(const std::string& text, const std::string& path) {
+  toml_check::refuse_unparseable<PlantError>(text, path);
   toml::table root;
   try {
     root = toml::parse(text, path);

@@ -115,3 +115,14 @@ TEST_CASE("plant times outside their documented limits are refused with file, li
   CHECK(error_of(replace(kPlant, "send = true", "send = true\nperiod_s = 1e-12")).find("suggestion.period_s: must be within") != std::string::npos);
   CHECK(error_of(replace(kPlant, m, m + "\nsample_period_s = 0.001\nstale_s = 2")) == "no error");
 }
+
+TEST_CASE("a NUL byte in a plant file is refused before the TOML parser sees it") {
+  std::string text = kPlant;
+  text[text.find("speed = \"")] = '\0';
+  CHECK(error_of(text).find("dir/plant.toml:17: a NUL byte") == 0);
+}
+
+TEST_CASE("a table header that starts with neither a key nor a quote is refused before toml++ sees it") {
+  CHECK(error_of(replace(kPlant, "[monitor]", "[,monitor]")).find("dir/plant.toml:21: a table header must start with a key") == 0);
+  CHECK(error_of(replace(kPlant, "[monitor]", "[[ =monitor]]")).find("dir/plant.toml:21: a table header") == 0);
+}
