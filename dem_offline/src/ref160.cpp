@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "auger/dem/gzip_io.hpp"
 #include "auger/dem/mesh.hpp"
@@ -16,6 +17,7 @@ std::vector<Vec3> read_xyz(const std::string& path) {
   std::istringstream in(text);
   std::string line;
   std::vector<Vec3> out;
+  std::unordered_map<long long, int> first_line;
   int line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
@@ -26,6 +28,12 @@ std::vector<Vec3> read_xyz(const std::string& path) {
     Vec3 p;
     if (!(ls >> id >> p.x >> p.y >> p.z))
       throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected 'id x y z', got '" + line + "'");
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": a coordinate that is not finite");
+    const auto [at, fresh] = first_line.emplace(id, line_no);
+    if (!fresh)
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": sphere id " + std::to_string(id) +
+                               " given twice (first on line " + std::to_string(at->second) + ")");
     out.push_back(p);
   }
   if (out.empty()) throw std::runtime_error(path + ": no particles");
@@ -78,7 +86,11 @@ Ref160System make_ref160(const Ref160Options& o) {
   out.tube_wall = sys.add_cylinder({{0, 0, 0}, {1, 0, 0}, Ref160::kTubeRadius_m, true, steel, "tube"});
   if (!(o.keep_fraction > 0.0 && o.keep_fraction <= 1.0))
     throw std::invalid_argument("REF-160: keep_fraction must be in (0, 1], got " + std::to_string(o.keep_fraction));
-  const std::vector<Vec3> start = read_xyz(o.case_dir + "/settled_xyz.txt.gz");
+  const std::string settled = o.case_dir + "/settled_xyz.txt.gz";
+  const std::vector<Vec3> start = read_xyz(settled);
+  if (start.size() != Ref160::kSettledSpheres)
+    throw std::runtime_error(settled + ": holds " + std::to_string(start.size()) + " spheres; the REF-160 start state has " +
+                             std::to_string(Ref160::kSettledSpheres) + " (its README): truncated, or not that file");
   // The lowest keep_fraction of the spheres: below the z of the first one left out.
   double z_cut = o.keep_below_z_m;
   if (o.keep_fraction < 1.0) {

@@ -2,8 +2,11 @@
 // against the effects the sample was made with; bad lines; python-can databases as input.
 #include <doctest/doctest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <thread>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -150,10 +153,17 @@ TEST_CASE("real-time pacing follows the time stamps") {
     store.close();
     INFO("rate " << rate);
     CHECK(s.frames == 4);
-    // Frame 3 shares frame 2's stamp: no wait for it.
-    REQUIRE(waits_s.size() == 2);
-    CHECK(waits_s[0] == doctest::Approx(0.3 / rate).epsilon(1e-9));
-    CHECK(waits_s[1] == doctest::Approx(1.0 / rate).epsilon(1e-9));
+    // The replay sleeps in slices of at most 0.1 s (to commit and to see a stop), ending on each
+    // frame's due time; frame 3 shares frame 2's stamp: no wait for it.
+    REQUIRE(!waits_s.empty());
+    std::vector<double> ends;  // where a slice ends on a due time
+    for (std::size_t k = 0; k < waits_s.size(); ++k) {
+      CHECK(waits_s[k] - (k ? waits_s[k - 1] : 0.0) <= 0.1 + 1e-9);
+      if (k + 1 == waits_s.size() || std::abs(waits_s[k] - 0.3 / rate) < 1e-9) ends.push_back(waits_s[k]);
+    }
+    REQUIRE(ends.size() == 2);
+    CHECK(ends[0] == doctest::Approx(0.3 / rate).epsilon(1e-9));
+    CHECK(ends[1] == doctest::Approx(1.0 / rate).epsilon(1e-9));
     CHECK(s.wall_s == doctest::Approx(1.0 / rate).epsilon(1e-9));
   }
   // The real clock: never faster than the time stamps (a lower bound only: no wall-clock limit).
@@ -163,4 +173,113 @@ TEST_CASE("real-time pacing follows the time stamps") {
   o.rate = 4.0;
   const ReplaySummary s = replay_file(log, &store, nullptr, o);
   CHECK(s.wall_s >= 0.25);
+}
+
+TEST_CASE("a second replay into the same database resumes after the stored frames, never duplicates") {
+  ScratchDir dir("replay");
+  SampleSpec spec;
+  spec.steps_rpm = {40, 80};
+  spec.step_s = 20.0;
+  write_sample(dir.path, "", spec);
+  const std::string db = dir.file("twice.sqlite");
+  ReplaySummary first, second;
+  {
+    PlantRuntime plant(load_plant(dir.file("plant.toml")));
+    Store store(db);
+    first = replay_file(dir.file("conveyor.log"), &store, &plant, ReplayOptions{});
+    store.close();
+  }
+  const std::size_t samples_once = read_samples(db).size();
+  const StoreSummary once = summarize_store(db, 0, 0);
+  {
+    PlantRuntime plant(load_plant(dir.file("plant.toml")));
+    Store store(db);
+    second = replay_file(dir.file("conveyor.log"), &store, &plant, ReplayOptions{});
+    store.close();
+  }
+  CHECK(second.resumed);
+  CHECK(second.frames == 0);
+  CHECK(second.pipeline.skipped == first.frames);
+  CHECK(read_samples(db).size() == samples_once);
+  CHECK(summarize_store(db, 0, 0).frames == once.frames);
+  CHECK(summarize_store(db, 0, 0).events == once.events);
+  std::ostringstream text;
+  print_replay_summary(second, text);
+  CHECK(text.str().find("were not stored again") != std::string::npos);
+
+  // Half a log first (as after kill -9), then the whole: the result is one replay's.
+  const std::string log = dir.file("conveyor.log");
+  const std::string half_log = dir.file("half.log");
+  {
+    std::ifstream in(log);
+    std::ofstream out(half_log);
+    std::string line;
+    std::size_t n = 0;
+    while (std::getline(in, line) && n++ < first.frames / 2) out << line << "\n";
+  }
+  const std::string db2 = dir.file("resumed.sqlite");
+  {
+    PlantRuntime plant(load_plant(dir.file("plant.toml")));
+    Store store(db2);
+    replay_file(half_log, &store, &plant, ReplayOptions{});
+    store.close();
+  }
+  {
+    PlantRuntime plant(load_plant(dir.file("plant.toml")));
+    Store store(db2);
+    const ReplaySummary rest = replay_file(log, &store, &plant, ReplayOptions{});
+    store.close();
+    CHECK(rest.resumed);
+    CHECK(rest.frames + rest.pipeline.skipped == first.frames);
+  }
+  CHECK(summarize_store(db2, 0, 0).frames == once.frames);
+  CHECK(read_samples(db2).size() == samples_once);
+
+  // Refusing instead of resuming, when asked.
+  Store store(db);
+  ReplayOptions refuse;
+  refuse.resume = false;
+  std::string refused;
+  try {
+    replay_file(log, &store, nullptr, refuse);
+  } catch (const StoreError& e) {
+    refused = e.what();
+  }
+  CHECK(refused.find("would store them twice") != std::string::npos);
+}
+
+TEST_CASE("a realtime replay paces a leap of the time stamps briefly and stops cleanly on request") {
+  ScratchDir dir("replay");
+  const std::string log = dir.file("leap.log");
+  auger::logger::test::write_text(log, "(10.000000) can0 100#01\n(1210.000000) can0 100#02\n(10.100000) can0 100#03\n");
+  {
+    Store store(dir.file("leap.sqlite"));
+    ReplayOptions o;
+    o.realtime = true;
+    const ReplaySummary s = replay_file(log, &store, nullptr, o);
+    CHECK(s.frames == 3);
+    CHECK(s.wall_s < kMaxRealtimePause_s + 2.0);
+  }
+  // A stop while pacing: what was read is committed, the summary says so.
+  const std::string slow = dir.file("slow.log");
+  auger::logger::test::write_text(slow, "(10.000000) can0 100#01\n(10.100000) can0 100#02\n(14.000000) can0 100#03\n");
+  std::atomic<bool> stop{false};
+  std::thread stopper([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    stop = true;
+  });
+  ReplaySummary s;
+  {
+    Store store(dir.file("slow.sqlite"));
+    ReplayOptions o;
+    o.realtime = true;
+    o.stop = &stop;
+    s = replay_file(slow, &store, nullptr, o);
+    store.close();
+  }
+  stopper.join();
+  CHECK(s.interrupted);
+  CHECK(s.frames == 2);
+  CHECK(s.wall_s < 2.5);
+  CHECK(summarize_store(dir.file("slow.sqlite"), 0, 0).frames == 2);
 }

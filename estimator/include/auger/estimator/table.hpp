@@ -14,6 +14,10 @@
 
 namespace auger {
 
+/// The conveyor length a table's power is for ("# L_m: 4"), when given: within these (m).
+constexpr double kMinTableLength_m = 0.01;
+constexpr double kMaxTableLength_m = 1000.0;
+
 class TableError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -114,5 +118,12 @@ std::string format_c_header(const std::vector<std::uint8_t>& blob, const std::st
 /// Checks a table: names, units, monotonic axes, full grid, finite values, limits.
 /// Throws TableError naming `source` and the problem.
 void validate_table(const Table& table, const std::string& source);
+/// Checks what a table says against what can be, for the loaders (load_table,
+/// parse_table_csv): Q_tph and P_kW not negative; an "L_m" within kMinTableLength_m ..
+/// kMaxTableLength_m; every "effect" line a catalogue effect whose parameters can be
+/// (effect_problem). Throws TableError naming `source` and the problem (for an effect, the line
+/// and why). The writers do not call it, so that tests can still make tables that controllers
+/// must refuse.
+void check_table_values(const Table& table, const std::string& source);
 
 }  // namespace auger
