@@ -28,11 +28,13 @@ endif()
 # and mutations with any compiler (run.sh also builds plant and measured as libFuzzer binaries).
 if(TARGET auger_logger)
   auger_add_test(test_fuzz_plant SOURCES fuzz_plant.cpp fuzz_seed_test.cpp LIBS auger::logger LABELS "unit;fuzz" TIMEOUT 120)
-  target_compile_definitions(test_fuzz_plant PRIVATE AUGER_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus/plant")
+  target_compile_definitions(test_fuzz_plant PRIVATE AUGER_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus/plant"
+    AUGER_FUZZ_MIN_ACCEPTED_PERMILLE=5)
 endif()
 if(TARGET auger_diagnosis)
   auger_add_test(test_fuzz_measured SOURCES fuzz_measured.cpp fuzz_seed_test.cpp LIBS auger::diagnosis LABELS "unit;fuzz" TIMEOUT 120)
-  target_compile_definitions(test_fuzz_measured PRIVATE AUGER_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus/measured")
+  target_compile_definitions(test_fuzz_measured PRIVATE AUGER_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus/measured"
+    AUGER_FUZZ_MIN_ACCEPTED_PERMILLE=5)
 endif()
 if(TARGET auger_dem)
   auger_add_test(test_fuzz_scenario SOURCES fuzz_scenario.cpp fuzz_seed_test.cpp LIBS auger::dem LABELS "unit;fuzz" TIMEOUT 300)

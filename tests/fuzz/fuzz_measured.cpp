@@ -8,6 +8,9 @@
 
 #include "auger/diagnosis/measured.hpp"
 
+// Inputs the reader accepted: the seed test checks that the target does more than reject.
+std::size_t auger_fuzz_accepted = 0;
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
@@ -18,6 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::abort();
       if (i > 0 && r.t_s[i] < r.t_s[i - 1]) std::abort();
     }
+    ++auger_fuzz_accepted;
   } catch (const auger::diagnosis::MeasuredError&) {
   }
   return 0;

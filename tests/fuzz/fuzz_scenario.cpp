@@ -13,6 +13,9 @@
 #include "auger/dem/scenario_file.hpp"
 #include "auger/dem/scenario_general.hpp"
 
+// Inputs the readers accepted: the seed test checks that the target does more than reject.
+std::size_t auger_fuzz_accepted = 0;
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/auger-fuzz-scenario-" + std::to_string(getpid()) + ".toml";
   {
@@ -23,8 +26,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string kind = auger::dem::scenario_file_kind(path);
     if (kind == "general") {
       (void)auger::dem::load_general_scenario(path);
+      ++auger_fuzz_accepted;
     } else if (kind == "ref160") {
       (void)auger::dem::load_scenario(path);
+      ++auger_fuzz_accepted;
     }
   } catch (const std::runtime_error&) {
   } catch (const std::invalid_argument&) {

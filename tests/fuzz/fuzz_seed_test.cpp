@@ -14,11 +14,19 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 extern std::size_t auger_fuzz_accepted;  // inputs the target's parser accepted
 
+// The share of mutants that must still parse, per mille: 50 unless a target's reader is strict
+// enough that most single edits make a file invalid (the plant file, the measured CSV).
+#ifndef AUGER_FUZZ_MIN_ACCEPTED_PERMILLE
+#define AUGER_FUZZ_MIN_ACCEPTED_PERMILLE 50
+#endif
+
 TEST_CASE("the fuzz target survives its corpus and mutations of it") {
   std::vector<std::string> seeds;
+  std::vector<bool> findings;  // crash-*: a past finding, kept to show it is handled, maybe refused
   for (const auto& entry : std::filesystem::directory_iterator(AUGER_FUZZ_CORPUS)) {
     std::ifstream f(entry.path(), std::ios::binary);
     seeds.emplace_back(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+    findings.push_back(entry.path().filename().string().rfind("crash-", 0) == 0);
   }
   REQUIRE(!seeds.empty());
   const unsigned seed = 4242u;
@@ -26,11 +34,12 @@ TEST_CASE("the fuzz target survives its corpus and mutations of it") {
   std::mt19937 rng(seed);
   const char kAlphabet[] = "0123456789ABCDEFabcdef#.()_ RrTM|@+-:;\"\n[],mVBOSG_";
   std::size_t runs = 0, mutants_accepted = 0;
-  for (const std::string& s : seeds) {
-    // Every seed is a valid input: the parser accepts it.
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const std::string& s = seeds[i];
+    // Every seed but a past finding is a valid input: the parser accepts it.
     const std::size_t before = auger_fuzz_accepted;
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
-    CHECK(auger_fuzz_accepted == before + 1);
+    if (!findings[i]) CHECK(auger_fuzz_accepted == before + 1);
     const std::size_t before_mutants = auger_fuzz_accepted;
     for (int k = 0; k < 1500; ++k) {
       std::string m = s;
@@ -61,6 +70,6 @@ TEST_CASE("the fuzz target survives its corpus and mutations of it") {
   // that rejects everything, or a parser that accepts anything, fails here).
   MESSAGE(mutants_accepted << " of " << runs << " mutants accepted");
   CHECK(runs == seeds.size() * 1500);
-  CHECK(mutants_accepted > runs / 20);
+  CHECK(mutants_accepted * 1000 > runs * AUGER_FUZZ_MIN_ACCEPTED_PERMILLE);
   CHECK(mutants_accepted < runs);
 }
