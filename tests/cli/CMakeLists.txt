@@ -61,3 +61,46 @@ add_test(NAME cli_table_roundtrip
          COMMAND ${CMAKE_COMMAND} -DAUGER=$<TARGET_FILE:auger> -DDIR=${cli_dir}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/table_roundtrip.cmake)
 set_tests_properties(cli_table_roundtrip PROPERTIES LABELS cli)
+
+# Bad input that once gave a cryptic message or was ignored (issue 18), and outputs that would
+# replace inputs or foreign files.
+auger_cli_test(predict_table_folder ARGS predict --table . --D 160 --d 70 --s 75 --n 45 PASS "is a folder, not a table file")
+auger_cli_test(predict_unknown_axis ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 45 --axis fil=0.8
+               PASS "--axis 'fil': speed.csv has no such axis")
+if(TARGET auger_diagnosis)
+  file(WRITE ${cli_dir}/rec18.csv "t_s,n_rpm,P_kW,Q_tph\n0,45,0.2,4.5\n")
+  auger_cli_test(diagnose_json_onto_measured ARGS diagnose --table speed.csv --measured rec18.csv --json rec18.csv
+                 PASS "--json 'rec18.csv' is the --measured file")
+  auger_cli_test(diagnose_extended_onto_table ARGS diagnose --table speed.csv --measured rec18.csv --json out18.json
+                 --extended ./speed.csv PASS "--extended './speed.csv' is the --table file")
+endif()
+if(TARGET auger_logger)
+  file(WRITE ${cli_dir}/foreign18.sqlite "a file the bench did not write\n")
+  auger_cli_test(logger_bench_foreign_db ARGS logger-bench --frames 10 --no-live --db foreign18.sqlite
+                 PASS "foreign18.sqlite: exists and is not a logger-bench scratch database")
+  file(WRITE ${cli_dir}/sample18/plant.toml "# edited by hand\n")
+  auger_cli_test(sample_plant_keeps_edited ARGS sample-plant --out sample18
+                 PASS "sample18/plant.toml: exists and differs from the sample")
+endif()
+# auger-dem run: a folder or an empty file is not the default case; absurd run values are refused.
+if(TARGET auger-dem)
+  file(WRITE ${cli_dir}/empty18.toml "")
+  file(WRITE ${cli_dir}/dt18.toml "[run]\ndt_s = 1e-300\n")
+  foreach(t folder empty dt threads)
+    if(t STREQUAL "folder")
+      set(args run ${cli_dir})
+      set(pass "is a folder, not a scenario file")
+    elseif(t STREQUAL "empty")
+      set(args run ${cli_dir}/empty18.toml)
+      set(pass "nothing to run")
+    elseif(t STREQUAL "dt")
+      set(args run ${cli_dir}/dt18.toml)
+      set(pass "dt18.toml:2: \\[run\\]: dt_s must be 0 \\(automatic\\) or within")
+    else()
+      set(args run ${PROJECT_SOURCE_DIR}/dem_offline/scenarios/ref160.toml --threads 100000)
+      set(pass "--threads: Value 100000 not in range 0 to 1024")
+    endif()
+    add_test(NAME cli_dem_run_refuses_${t} COMMAND auger-dem ${args})
+    set_tests_properties(cli_dem_run_refuses_${t} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "${pass}")
+  endforeach()
+endif()
