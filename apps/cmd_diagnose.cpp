@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "auger/diagnosis/bench_suite.hpp"
 #include "auger/diagnosis/diagnose.hpp"
 #include "auger/diagnosis/generator.hpp"
 #include "auger/diagnosis/report.hpp"
@@ -69,14 +70,23 @@ void print_diagnosis(const diagnosis::Diagnosis& dg) {
     for (const auto& p : e.params) std::printf(" %s=%.4g [%.4g, %.4g]", p.name.c_str(), p.value, p.lo, p.hi);
     std::printf("\n");
   }
+  for (const auto& a : dg.alternatives) {
+    std::printf("  alternative (score %.4g, implausibility %.3g):", a.score, a.implausibility);
+    for (const auto& e : a.effects) {
+      std::printf(" %s", e.name.c_str());
+      for (const auto& p : e.params) std::printf(" %s=%.4g", p.name.c_str(), p.value);
+    }
+    std::printf("\n");
+  }
+  if (!dg.separating_test.empty()) std::printf("  to tell them apart: %s\n", dg.separating_test.c_str());
   std::printf("fit      Q rmse %.4g -> %.4g t/h, P rmse %.4g -> %.4g kW\n", dg.fit.Q_before_tph, dg.fit.Q_after_tph,
               dg.fit.P_before_kW, dg.fit.P_after_kW);
   std::printf("hold-out Q rmse %.4g -> %.4g t/h, P rmse %.4g -> %.4g kW (last %.0f %% in time, never fitted)\n",
               dg.holdout.Q_before_tph, dg.holdout.Q_after_tph, dg.holdout.P_before_kW, dg.holdout.P_after_kW,
               100.0 * dg.holdout_fraction);
-  if (dg.excluded.standstill + dg.excluded.outside_grid > 0)
-    std::printf("left out: %zu samples at standstill, %zu at speeds outside the model's grid\n", dg.excluded.standstill,
-                dg.excluded.outside_grid);
+  if (dg.excluded.standstill + dg.excluded.outside_grid + dg.excluded.outliers > 0)
+    std::printf("left out: %zu samples at standstill, %zu at speeds outside the model's grid, %zu isolated spikes\n",
+                dg.excluded.standstill, dg.excluded.outside_grid, dg.excluded.outliers);
 }
 
 void write_file(const std::string& path, const std::string& text) {
@@ -239,7 +249,37 @@ void register_diagnose_commands(CLI::App& app) {
                                        "Benchmark: generate a record (default a day at 10 Hz) and time its diagnosis");
   add_generator_options(bench, bc);
   add_selection_options(bench, bo);
+  static bool suite = false;
+  static std::size_t suite_records = 240, suite_threads = 2;
+  static std::uint64_t suite_seed = 1;
+  bench->add_flag("--suite", suite,
+                  "the harder test set instead: records of 1-3 effects off the catalogue's forms, drift, short "
+                  "records, gaps, spikes, missing columns; prints the confusion matrix and the rates");
+  bench->add_option("--records", suite_records, "--suite: records")->capture_default_str();
+  bench->add_option("--suite-seed", suite_seed, "--suite: seed of the set")->capture_default_str();
+  bench->add_option("--threads", suite_threads, "--suite: threads")->capture_default_str();
   bench->callback([] {
+    if (suite) {
+      Table model;
+      MakeCli c = bc;
+      c.config.sessions = 1;
+      c.config.session_s = 10.0;
+      c.config.rate_hz = 1.0;
+      run_generator(c, &model);  // resolves the geometry and checks the table
+      diagnosis::GeneratorConfig g = c.config;
+      parse_geometry(c.geometry, &g.D_mm, &g.d_mm, &g.s_mm);
+      if (g.D_mm <= 0.0) {
+        g.D_mm = model.axes[static_cast<std::size_t>(model.find_axis("D_mm"))].values[0];
+        g.d_mm = model.axes[static_cast<std::size_t>(model.find_axis("d_mm"))].values[0];
+        g.s_mm = model.axes[static_cast<std::size_t>(model.find_axis("s_mm"))].values[0];
+      }
+      g.gap_s = 86400.0;
+      const diagnosis::SpeedCurve curve = diagnosis::SpeedCurve::from_table(model, g.D_mm, g.d_mm, g.s_mm);
+      const auto cases = diagnosis::make_suite(suite_records, suite_seed, curve, g);
+      const auto summary = diagnosis::run_suite(model, cases, bo, suite_threads);
+      std::printf("%s", diagnosis::format_suite(summary, cases).c_str());
+      return;
+    }
     Table model;
     const auto t0 = std::chrono::steady_clock::now();
     const diagnosis::MeasuredRecord r = run_generator(bc, &model);

@@ -12,6 +12,7 @@ add_library(auger_diagnosis
   src/diagnosis/selection.cpp
   src/diagnosis/diagnose.cpp
   src/diagnosis/report.cpp
+  src/diagnosis/bench_suite.cpp
 )
 add_library(auger::diagnosis ALIAS auger_diagnosis)
 target_include_directories(auger_diagnosis PUBLIC

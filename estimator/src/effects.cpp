@@ -9,15 +9,19 @@ namespace {
 
 // One row per catalogue entry (DESIGN.md), in EffectKind order.
 const EffectSpec kSpecs[] = {
-    {"fill_level", 1, {"f"}, {1.0}},
-    {"inlet_limit", 2, {"n_c_rpm", "beta"}, {1e9, 1.0}},
-    {"flight_wear", 1, {"w_per_kh"}, {0.0}},
-    {"aeration", 1, {"a_per_rpm"}, {0.0}},
-    {"hopper_shear", 1, {"c_kW"}, {0.0}},
-    {"material_change", 2, {"t0_s", "m"}, {0.0, 1.0}},
-    {"drive_losses", 3, {"eta", "P0_kW", "k_kW_per_rpm"}, {1.0, 0.0, 0.0}},
-    {"scale_gain", 2, {"g", "b_tph"}, {1.0, 0.0}},
-    {"scale_lag", 2, {"tau_s", "T_s"}, {0.0, 0.0}},
+    {"fill_level", 1, {"f"}, {1.0}, 1},
+    {"inlet_limit", 2, {"n_c_rpm", "beta"}, {1e9, 1.0}, 2},
+    // h0: the operating hours at which the model was right (the first of the fitted record);
+    // files older than it carry only w_per_kh, i.e. wear since hour zero.
+    // bend: the wear curve's exponent less 1 (0: the catalogue's straight line).
+    {"flight_wear", 3, {"w_per_kh", "h0", "bend"}, {0.0, 0.0, 0.0}, 1},
+    {"aeration", 1, {"a_per_rpm"}, {0.0}, 1},
+    {"feed_head", 2, {"h_q", "h_p"}, {0.0, 0.0}, 2},
+    {"hopper_shear", 1, {"c_kW"}, {0.0}, 1},
+    {"material_change", 2, {"t0_s", "m"}, {0.0, 1.0}, 2},
+    {"drive_losses", 3, {"eta", "P0_kW", "k_kW_per_rpm"}, {1.0, 0.0, 0.0}, 3},
+    {"scale_gain", 2, {"g", "b_tph"}, {1.0, 0.0}, 2},
+    {"scale_lag", 2, {"tau_s", "T_s"}, {0.0, 0.0}, 2},
 };
 static_assert(sizeof kSpecs / sizeof kSpecs[0] == static_cast<std::size_t>(EffectKind::kCount),
               "one catalogue row per effect kind");
@@ -86,9 +90,20 @@ bool apply_effects(const EffectSet& effects, const BaseModel& base, const Effect
         }
         break;
       }
-      case EffectKind::kFlightWear:
-        Q *= 1.0 - param(e, 0) * in.hours / 1000.0;
+      case EffectKind::kFlightWear: {
+        const double x = (in.hours - param(e, 1)) / 1000.0;
+        // A wear curve that is not a line (bend != 0) grows from h0 on; before h0 it is nil.
+        Q *= 1.0 - param(e, 0) * (param(e, 2) == 0.0 ? x : (x > 0.0 ? std::pow(x, 1.0 + param(e, 2)) : 0.0));
         break;
+      }
+      case EffectKind::kFeedHead: {
+        // The head of material over the inlet: flow and power rise with the hopper level, the
+        // power by more (DESIGN.md, feed_head). Without a level sensor the head is a constant.
+        const double L = in.has_hopper_level ? in.hopper_level : 1.0;
+        Q *= 1.0 + param(e, 0) * L;
+        P *= 1.0 + param(e, 1) * L;
+        break;
+      }
       case EffectKind::kAeration: {
         const double k = 1.0 - param(e, 0) * in.n_rpm;
         Q *= k;
@@ -96,7 +111,7 @@ bool apply_effects(const EffectSet& effects, const BaseModel& base, const Effect
         break;
       }
       case EffectKind::kHopperShear:
-        P += param(e, 0) * in.hopper_level;
+        if (in.has_hopper_level) P += param(e, 0) * in.hopper_level;
         break;
       case EffectKind::kMaterialChange:
         if (in.t_s >= param(e, 0)) P *= param(e, 1);
@@ -224,7 +239,7 @@ Status parse_effect(const char* text, std::size_t length, Effect* effect) {
     seen[p] = true;
     pos = vend;
   }
-  for (std::size_t i = 0; i < spec.param_count; ++i)
+  for (std::size_t i = 0; i < spec.required_count; ++i)
     if (!seen[i]) return Status::kBadEffect;
   if (effect_problem(e) != nullptr) return Status::kBadEffect;
   *effect = e;
@@ -243,6 +258,10 @@ const char* effect_problem(const Effect& e) {
       if (!(p[0] >= 0.0)) return "n_c_rpm must be >= 0";
       return p[1] >= 0.0 ? nullptr : "beta must be >= 0";
     case EffectKind::kMaterialChange: return p[1] > 0.0 ? nullptr : "m must be > 0";
+    case EffectKind::kFlightWear: return p[2] > -1.0 ? nullptr : "bend must be > -1 (the exponent 1 + bend > 0)";
+    case EffectKind::kFeedHead:
+      if (!(p[0] > -1.0)) return "h_q must be > -1 (a full hopper cannot stop the flow)";
+      return p[1] > -1.0 ? nullptr : "h_p must be > -1";
     case EffectKind::kDriveLosses: return p[0] > 0.0 ? nullptr : "eta must be > 0";
     case EffectKind::kScaleGain: return p[0] > 0.0 ? nullptr : "g must be > 0";
     case EffectKind::kScaleLag:
@@ -256,9 +275,11 @@ bool format_effect(const Effect& effect, char* out, std::size_t capacity) {
   if (effect.kind >= EffectKind::kCount || capacity == 0) return false;
   const EffectSpec& spec = effect_spec(effect.kind);
   int used = std::snprintf(out, capacity, "%s", spec.name);
-  for (std::size_t i = 0; i < spec.param_count && used >= 0 && static_cast<std::size_t>(used) < capacity; ++i)
+  for (std::size_t i = 0; i < spec.param_count && used >= 0 && static_cast<std::size_t>(used) < capacity; ++i) {
+    if (i >= spec.required_count && effect.params[i] == spec.neutral[i]) continue;
     used += std::snprintf(out + used, capacity - static_cast<std::size_t>(used), " %s=%.17g",
                           spec.params[i], effect.params[i]);
+  }
   return used >= 0 && static_cast<std::size_t>(used) < capacity;
 }
 

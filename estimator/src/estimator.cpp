@@ -136,6 +136,7 @@ Status Estimator::predict(const Query& query, OutOfRange mode, Prediction* out) 
     EffectInputs in;
     in.n_rpm = rad_s_to_rpm(query.speed_rad_s);
     in.hopper_level = query.hopper_level;
+    in.has_hopper_level = query.has_hopper_level;
     in.hours = query.hours;
     in.t_s = query.time_s;
     const BaseContext context{this, &query};

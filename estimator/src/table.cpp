@@ -180,6 +180,8 @@ void validate_table(const Table& t, const std::string& source) {
       for (std::size_t i = 0; i < spec.param_count; ++i) {
         const std::string key = std::string(" ") + spec.params[i] + "=";
         const std::size_t at = (" " + kv.second).find(key);
+        loose.params[i] = spec.neutral[i];
+        if (at == std::string::npos && i >= spec.required_count) continue;
         if (at == std::string::npos) { complete = false; break; }
         loose.params[i] = std::strtod(kv.second.c_str() + at + key.size() - 1, nullptr);
       }

@@ -26,26 +26,85 @@ std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0, do
 double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
 double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
-// One sentence per cause, in the terms of the plant, from the fitted parameters.
+// The measured over the model's flow and power in four speed bands (quartiles of the speed):
+// the smallest and largest band ratio of each channel, straight from the data.
+void band_ratios(const FitData& d, double* q_lo, double* q_hi, double* p_lo, double* p_hi) {
+  std::vector<double> n = d.n_rpm;
+  std::sort(n.begin(), n.end());
+  double edges[5];
+  for (int k = 0; k <= 4; ++k) edges[k] = n[std::min(n.size() - 1, static_cast<std::size_t>(k * (n.size() - 1) / 4))];
+  *q_lo = *p_lo = 1e300;
+  *q_hi = *p_hi = -1e300;
+  for (int b = 0; b < 4; ++b) {
+    double qy = 0.0, qm = 0.0, py = 0.0, pm = 0.0;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const bool in = d.n_rpm[i] >= edges[b] && (b == 3 ? d.n_rpm[i] <= edges[4] : d.n_rpm[i] < edges[b + 1]);
+      if (!in) continue;
+      qy += d.Q_y[i];
+      qm += d.Q_m[i];
+      py += d.P_y[i];
+      pm += d.P_m[i];
+    }
+    if (qm <= 0.0 || pm <= 0.0) continue;
+    *q_lo = std::min(*q_lo, qy / qm);
+    *q_hi = std::max(*q_hi, qy / qm);
+    *p_lo = std::min(*p_lo, py / pm);
+    *p_hi = std::max(*p_hi, py / pm);
+  }
+  if (*q_lo > *q_hi) *q_lo = *q_hi = *p_lo = *p_hi = 1.0;
+}
+
+std::string measured_ratios(const FitData& d) {
+  double ql, qh, pl, ph;
+  band_ratios(d, &ql, &qh, &pl, &ph);
+  return fmt(" (measured over model by speed band: flow %.2f-%.2f, power %.2f-%.2f)", ql, qh, pl, ph);
+}
+
+// One sentence per cause, in the terms of the plant, from the fitted forms (evaluated over the
+// record's own speeds, levels and hours) and the measured ratios, never a fixed claim.
 std::string evidence_for(const Effect& e, const FitData& d) {
   const double* p = e.params;
   const double n_max = max_of(d.n_rpm);
   switch (e.kind) {
     case EffectKind::kFillLevel:
-      return fmt("Flow and power are both %.2f times the model's at every speed: the trough runs ",
-                 p[0]) +
-             (p[0] >= 1.0 ? "fuller" : "emptier") + " than the model assumed.";
+      return fmt("The fitted fill factor %.2f scales flow and power alike", p[0]) + measured_ratios(d) +
+             ": the trough runs " + (p[0] >= 1.0 ? "fuller" : "emptier") + " than the model assumed.";
+    case EffectKind::kFeedHead: {
+      const double L_lo = d.has_level ? min_of(d.level) : 1.0, L_hi = d.has_level ? max_of(d.level) : 1.0;
+      std::string s = d.has_level
+                          ? fmt("With the hopper level between %.2f and %.2f the fitted head raises the flow "
+                                "%.2f-%.2f times",
+                                L_lo, L_hi, 1.0 + p[0] * L_lo, 1.0 + p[0] * L_hi) +
+                                fmt(" and the power %.2f-%.2f times", 1.0 + p[1] * L_lo, 1.0 + p[1] * L_hi)
+                          : fmt("Without a hopper level in the record the fitted head raises the flow %.2f times "
+                                "and the power %.2f times at every speed",
+                                1.0 + p[0], 1.0 + p[1]);
+      s += measured_ratios(d);
+      s += p[1] > p[0] ? ": the head of material over the inlet presses more material into the flights, "
+                         "for more power than flow."
+                       : ": flow and power rise with the feed, the power not more than the flow (unlike a head "
+                         "over the inlet, which costs more power than flow).";
+      return s;
+    }
     case EffectKind::kInletLimit:
       return fmt("Above %.0f rpm the weighed flow gains only %.0f %% of what the model adds with "
                  "speed, while below it flow and model agree: the inlet cannot feed the screw faster.",
                  p[0], 100.0 * p[1]);
     case EffectKind::kFlightWear: {
-      const double h_lo = min_of(d.hours), h_hi = max_of(d.hours);
-      return fmt("The flow falls short of the model by %.1f %% more for every 1000 operating hours "
-                 "(%.1f %% at %.0f h, ",
-                 100.0 * p[0], 100.0 * p[0] * h_lo / 1000.0, h_lo) +
-             fmt("%.1f %% at %.0f h) while the power does not follow: worn flights let material leak back.",
-                 100.0 * p[0] * h_hi / 1000.0, h_hi);
+      // Judged from the hours within the record: nil at its first hours h0.
+      const double h_hi = max_of(d.hours);
+      Effect at_end = e;
+      EffectSet one;
+      one.add(at_end);
+      EffectInputs in;
+      in.hours = h_hi;
+      double Q = 1.0, P = 1.0;
+      apply_effects(one, d.curve->base_model(), in, 1.0, 1.0, &Q, &P);
+      return fmt("Over the record's %.0f operating hours (%.0f to %.0f h) the flow falls short of the model by "
+                 "a growing amount, %.1f %% at the end",
+                 h_hi - p[1], p[1], h_hi, 100.0 * (1.0 - Q)) +
+             (p[2] == 0.0 ? fmt(" (%.1f %% per 1000 h)", 100.0 * p[0]) : fmt(" (a curve of exponent %.2f)", 1.0 + p[2])) +
+             ", while the power does not follow: worn flights let material leak back.";
     }
     case EffectKind::kAeration:
       return fmt("Flow and power fall behind the model more the faster the screw turns, by %.1f %% "
@@ -87,7 +146,75 @@ double rmse(const std::vector<double>& a, const std::vector<double>& b, std::siz
   return hi > lo ? std::sqrt(s / static_cast<double>(hi - lo)) : 0.0;
 }
 
+NamedEffect named_effect(const FitResult& fit, const Term& t, const FitData& fd, const std::vector<std::uint8_t>& active) {
+  NamedEffect ne;
+  const EffectSpec& spec = effect_spec(t.kind);
+  ne.name = spec.name;
+  for (const ParamEstimate& p : fit.params)
+    if (p.kind == t.kind) ne.params.push_back({spec.params[p.index], p.value, p.lo, p.hi});
+  const Effect* e = fit.effects.find(t.kind);
+  ne.evidence = evidence_for(*e, fd);
+  ne.effect_size = effect_size(fd, fit.effects, without(fit.effects, t.kind), active);
+  return ne;
+}
+
+std::string describe(const std::vector<NamedEffect>& effects) {
+  std::string s;
+  for (const NamedEffect& e : effects) {
+    if (!s.empty()) s += " + ";
+    s += e.name;
+    std::string ps;
+    for (const NamedParam& p : e.params) ps += (ps.empty() ? "" : ", ") + p.name + fmt(" %.3g", p.value);
+    if (!ps.empty()) s += " (" + ps + ")";
+  }
+  return s.empty() ? "none" : s;
+}
+
+bool has(const std::vector<std::string>& v, const char* name) {
+  return std::find(v.begin(), v.end(), name) != v.end();
+}
+
 }  // namespace
+
+std::string separating_test(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::vector<std::string> only;  // the effects one of the two has and the other lacks
+  for (const std::string& x : a)
+    if (!has(b, x.c_str())) only.push_back(x);
+  for (const std::string& x : b)
+    if (!has(a, x.c_str())) only.push_back(x);
+  if (only.empty()) return "";
+  auto pair = [&](const char* x, const char* y) { return has(only, x) && has(only, y); };
+  auto any = [&](const char* x) { return has(only, x); };
+  if (pair("drive_losses", "fill_level") || pair("drive_losses", "feed_head"))
+    return "a no-load run (the screw empty) at two speeds: drive losses draw power with no material in the "
+           "trough, a fuller trough or a feed head does not.";
+  if (any("flight_wear"))
+    return "a record across more operating hours (runs weeks apart): wear grows with the hours, a constant "
+           "offset does not.";
+  if (pair("scale_lag", "inlet_limit"))
+    return "a speed step up and back down, each held a few minutes: a lag delays the flow after every step and "
+           "then reaches the model, a feed limit caps the flow at high speed however long it is held.";
+  if (any("hopper_shear") || (any("feed_head") && !pair("feed_head", "fill_level")))
+    return "a run at one speed while the hopper is filled from low to full: the hopper's effects grow with its "
+           "level, the others do not.";
+  if (pair("feed_head", "fill_level"))
+    return "runs at one speed with the hopper nearly empty and nearly full: a feed head raises flow and power "
+           "with the level, a fuller trough does not.";
+  if (any("scale_gain"))
+    return "a calibration check of the weigher (a known test mass, or a catch sample weighed off-line): a "
+           "mis-calibrated weigher changes the weighed flow only, the process changes the power too.";
+  if (any("drive_losses"))
+    return "a no-load run (the screw empty) at two speeds: drive losses draw power with no material in the trough.";
+  if (any("material_change"))
+    return "a sample of the material from before and after the change (moisture, bulk density): a material "
+           "change is a step in time, the others are not.";
+  if (any("aeration") || any("inlet_limit"))
+    return "runs at the top speed with the hopper kept full and the powder settled: aeration lowers flow and "
+           "power together, a feed limit the flow more than the power.";
+  if (any("scale_lag"))
+    return "a speed step held a few minutes: a lag shows only in the first tens of seconds after the step.";
+  return "runs at the speeds and levels where the alternatives' predictions differ most.";
+}
 
 void resolve_geometry(const MeasuredRecord& r, const DiagnoseOptions& o, double* D, double* dd, double* s) {
   if (o.D_mm > 0.0) {
@@ -123,7 +250,57 @@ MeasuredRecord usable_samples(const MeasuredRecord& rec, const SpeedCurve& curve
       out.push(rec.t_s[i], n, rec.P_kW[i], rec.Q_tph[i], rec.hopper_level[i], rec.hours[i]);
     }
   }
-  return out;
+  // Isolated spikes (Hampel filter on the measured-over-model ratios, within runs): a lag or a
+  // step in the process lasts longer than the window's half and is kept.
+  const std::size_t n = out.size();
+  if (n < 20) return out;
+  std::vector<double> rq(n), rp(n), dts;
+  for (std::size_t i = 0; i < n; ++i) {
+    double Q = 0.0, P = 0.0;
+    curve.predict(out.n_rpm[i], &Q, &P);
+    rq[i] = Q > 0.0 ? out.Q_tph[i] / Q : 0.0;
+    rp[i] = P > 0.0 ? out.P_kW[i] / P : 0.0;
+    if (i > 0) dts.push_back(out.t_s[i] - out.t_s[i - 1]);
+  }
+  std::nth_element(dts.begin(), dts.begin() + static_cast<std::ptrdiff_t>(dts.size() / 2), dts.end());
+  const double dt = dts[dts.size() / 2];
+  std::vector<std::size_t> run(n, 0);
+  for (std::size_t i = 1; i < n; ++i) run[i] = run[i - 1] + (out.t_s[i] - out.t_s[i - 1] > 5.0 * dt ? 1 : 0);
+  auto deviations = [&](const std::vector<double>& r) {
+    std::vector<double> dev(n, 0.0), w;
+    for (std::size_t i = 0; i < n; ++i) {
+      w.clear();
+      for (std::size_t k = i >= 3 ? i - 3 : 0; k < std::min(n, i + 4); ++k)
+        if (k != i && run[k] == run[i]) w.push_back(r[k]);
+      if (w.size() < 3) continue;
+      std::nth_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(w.size() / 2), w.end());
+      dev[i] = r[i] - w[w.size() / 2];
+    }
+    return dev;
+  };
+  const std::vector<double> dq = deviations(rq), dp = deviations(rp);
+  auto scale_of = [&](const std::vector<double>& dev) {
+    std::vector<double> a(dev.size());
+    for (std::size_t i = 0; i < dev.size(); ++i) a[i] = std::fabs(dev[i]);
+    std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(a.size() / 2), a.end());
+    return 1.4826 * a[a.size() / 2];
+  };
+  const double sq = scale_of(dq), sp = scale_of(dp);
+  MeasuredRecord kept = out;
+  kept.t_s.clear();
+  kept.n_rpm.clear();
+  kept.P_kW.clear();
+  kept.Q_tph.clear();
+  kept.hopper_level.clear();
+  kept.hours.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if ((sq > 0.0 && std::fabs(dq[i]) > 8.0 * sq) || (sp > 0.0 && std::fabs(dp[i]) > 8.0 * sp)) {
+      ++ex->outliers;
+      continue;
+    }
+    kept.push(out.t_s[i], out.n_rpm[i], out.P_kW[i], out.Q_tph[i], out.hopper_level[i], out.hours[i]);
+  }
+  return kept;
 }
 
 Diagnosis diagnose(const Table& model, const MeasuredRecord& all, const DiagnoseOptions& o) {
@@ -182,14 +359,7 @@ Diagnosis diagnose(const Table& model, const MeasuredRecord& all, const Diagnose
 
   double largest = -1.0;
   for (const Term& t : best.candidate.terms) {
-    NamedEffect ne;
-    const EffectSpec& spec = effect_spec(t.kind);
-    ne.name = spec.name;
-    for (const ParamEstimate& p : best.params)
-      if (p.kind == t.kind) ne.params.push_back({spec.params[p.index], p.value, p.lo, p.hi});
-    const Effect* e = best.effects.find(t.kind);
-    ne.evidence = evidence_for(*e, fd);
-    ne.effect_size = effect_size(fd, best.effects, without(best.effects, t.kind), active);
+    NamedEffect ne = named_effect(best, t, fd, active);
     // The main cause is the first one chosen: the effect that alone explains the most.
     if (largest < 0.0) {
       largest = ne.effect_size;
@@ -197,6 +367,35 @@ Diagnosis diagnose(const Table& model, const MeasuredRecord& all, const Diagnose
       out.evidence = ne.evidence;
     }
     out.effects.push_back(ne);
+  }
+  out.score = out.selection.cv_best_penalised;
+  std::vector<std::string> chosen_names;
+  for (const NamedEffect& e : out.effects) chosen_names.push_back(e.name);
+  for (const Alternative& a : out.selection.alternatives) {
+    NamedAlternative na;
+    na.score = a.cv_score;
+    na.implausibility = a.implausibility;
+    for (const Term& t : a.fit.candidate.terms) {
+      NamedEffect ne = named_effect(a.fit, t, fd, active);
+      for (NamedParam& p : ne.params) p.lo = p.hi = p.value;
+      na.effects.push_back(ne);
+    }
+    out.alternatives.push_back(na);
+  }
+  if (!out.alternatives.empty() && !out.effects.empty()) {
+    std::vector<std::string> alt_names;
+    for (const NamedEffect& e : out.alternatives.front().effects) alt_names.push_back(e.name);
+    out.separating_test = separating_test(chosen_names, alt_names);
+    std::string others;
+    for (const NamedAlternative& a : out.alternatives) others += (others.empty() ? "" : "; ") + describe(a.effects);
+    out.evidence += " Another explanation fits the record as well, within the selection's noise (" +
+                    fmt("%.3f", out.selection.noise) + " in the held-out score): " + others + "; named: " +
+                    describe(out.effects) +
+                    (out.selection.chosen_by_plausibility
+                         ? ", because the other's parameters lie outside what a plant can have (wear per 1000 h, "
+                           "drive efficiency, fill factor)."
+                         : ", the better scored of those whose parameters a plant can have.") +
+                    " To tell them apart: " + out.separating_test;
   }
   if (out.effects.empty()) {
     out.cause = "none";
@@ -249,7 +448,25 @@ std::string diagnosis_json(const Diagnosis& dg) {
                   {"Q_rmse_after_tph", dg.holdout.Q_after_tph},
                   {"P_rmse_before_kW", dg.holdout.P_before_kW},
                   {"P_rmse_after_kW", dg.holdout.P_after_kW}};
-  j["excluded"] = {{"standstill", dg.excluded.standstill}, {"outside_grid", dg.excluded.outside_grid}};
+  j["alternatives"] = nlohmann::ordered_json::array();
+  for (const NamedAlternative& a : dg.alternatives) {
+    nlohmann::ordered_json ja;
+    ja["effects"] = nlohmann::ordered_json::array();
+    for (const NamedEffect& e : a.effects) {
+      nlohmann::ordered_json je;
+      je["name"] = e.name;
+      je["params"] = nlohmann::ordered_json::object();
+      for (const NamedParam& p : e.params) je["params"][p.name] = p.value;
+      ja["effects"].push_back(je);
+    }
+    ja["score"] = a.score;
+    ja["implausibility"] = a.implausibility;
+    j["alternatives"].push_back(ja);
+  }
+  j["separating_test"] = dg.separating_test;
+  j["excluded"] = {{"standstill", dg.excluded.standstill},
+                   {"outside_grid", dg.excluded.outside_grid},
+                   {"outliers", dg.excluded.outliers}};
   j["extended_model"] = dg.extended_model;
   return j.dump(2) + "\n";
 }

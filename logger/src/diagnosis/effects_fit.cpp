@@ -31,7 +31,7 @@ Ranges ranges_of(const FitData& d) {
   Ranges r;
   r.n_min = *std::min_element(d.n_rpm.begin(), d.n_rpm.end());
   r.n_max = std::max(*std::max_element(d.n_rpm.begin(), d.n_rpm.end()), 1e-6);
-  r.h_max = *std::max_element(d.hours.begin(), d.hours.end());
+  r.h_max = d.h_span;
   r.t_min = d.t_s.front();
   r.t_max = d.t_s.back();
   return r;
@@ -51,7 +51,14 @@ void bounds(const FitData& d, const Ranges& r, EffectKind kind, std::size_t i, d
       if (i == 0) { *lo = r.n_min; *hi = r.n_max; *typical = r.n_max; }
       else { *lo = 0.0; *hi = 1.5; }
       break;
-    case EffectKind::kFlightWear: *lo = -0.5 * wear_max; *hi = 0.95 * wear_max; *typical = std::max(wear_max, 1e-9); break;
+    case EffectKind::kFlightWear:
+      // Judged from how the hours change within the record (h0 = its first hours): the loss
+      // over the record's span stays within -50 .. 95 %.
+      if (i == 0) { *lo = -0.5 * wear_max; *hi = 0.95 * wear_max; *typical = std::max(wear_max, 1e-9); }
+      else if (i == 1) { *lo = d.h_first - 5.0 * r.h_max; *hi = d.h_first; *typical = std::max(r.h_max, 1.0); }
+      else if (i == 2) { *lo = -0.7; *hi = 2.0; }
+      break;
+    case EffectKind::kFeedHead: *lo = -0.5; *hi = 3.0; *typical = 0.1; break;
     case EffectKind::kAeration: *lo = -0.5 / r.n_max; *hi = 0.95 / r.n_max; *typical = 1.0 / r.n_max; break;
     case EffectKind::kHopperShear: *lo = -10.0 * P; *hi = 10.0 * P; *typical = P; break;
     case EffectKind::kMaterialChange:
@@ -397,6 +404,10 @@ FitData make_fit_data(const MeasuredRecord& rec, const SpeedCurve& curve, const 
     sq += d.Q_m[i];
     sp += d.P_m[i];
   }
+  d.has_level = rec.has_hopper_level;
+  d.has_hours = rec.has_hours;
+  d.h_first = d.hours.front();
+  d.h_span = *std::max_element(d.hours.begin(), d.hours.end()) - d.h_first;
   d.mean_Q_tph = sq / static_cast<double>(n);
   d.mean_P_kW = sp / static_cast<double>(n);
   d.w_Q.resize(n);
@@ -441,6 +452,9 @@ std::vector<Term> terms_of(EffectKind kind) {
   switch (kind) {
     case EffectKind::kDriveLosses: return {{kind, 0x1u}, {kind, 0x3u}, {kind, 0x7u}};
     case EffectKind::kScaleGain: return {{kind, 0x1u}, {kind, 0x3u}};
+    // h0 starts at the record's first hours and stays there in the catalogue's form.
+    // The flexible variant (a curve from an earlier start) takes up a wear that is not a line.
+    case EffectKind::kFlightWear: return {{kind, 0x1u}, {kind, 0x7u}};
     case EffectKind::kCount: return {};
     default: {
       const unsigned all = (1u << effect_spec(kind).param_count) - 1u;
@@ -468,6 +482,7 @@ void predict_all(const FitData& d, const EffectSet& effects, std::vector<double>
     EffectInputs in;
     in.n_rpm = d.n_rpm[i];
     in.hopper_level = d.level[i];
+    in.has_hopper_level = d.has_level;
     in.hours = d.hours[i];
     in.t_s = d.t_s[i];
     apply_effects(effects, base, in, d.Q_m[i], d.P_m[i], &Q[i], &P[i]);
@@ -512,6 +527,7 @@ FitResult fit_candidate(const FitData& d, const Candidate& c, const std::vector<
     switch (c.terms[j].kind) {
       case EffectKind::kInletLimit: knees.push_back(j); v_init[j][1] = 0.5; break;
       case EffectKind::kScaleLag: v_init[j][1] = 2.0 * d.dt_s; break;
+      case EffectKind::kFlightWear: v_init[j][1] = d.h_first; break;
       default: break;
     }
   }
@@ -538,7 +554,7 @@ FitResult fit_candidate(const FitData& d, const Candidate& c, const std::vector<
     for (int round = 0; round < rounds; ++round) {
       for (const Slot& g : pb.grid()) {
         if (c.terms[g.term].kind == EffectKind::kMaterialChange) pb.profile_t0(&v, g, std::sqrt(mp));
-        else pb.profile_tau(&v, g, std::sqrt(mq), !warm && !lag_known, warm || lag_known);
+        else pb.profile_tau(&v, g, std::sqrt(mq), !warm && !lag_known, lag_known);
       }
       pb.levenberg_marquardt(&v, std::sqrt(mq), std::sqrt(mp), max_iter);
       pb.mse(v, &mq, &mp);
@@ -666,6 +682,70 @@ void compute_intervals(const FitData& d, const std::vector<std::uint8_t>& active
       pe->hi = hi;
     }
   }
+}
+
+bool applicable(const FitData& d, EffectKind kind) {
+  switch (kind) {
+    case EffectKind::kFlightWear: return d.has_hours && d.h_span > 0.0;
+    case EffectKind::kHopperShear: return d.has_level;
+    // Without a level, feed_head is a constant factor on flow and on power: fill_level and a
+    // weigher gain say the same with names a plant can check.
+    case EffectKind::kFeedHead: return d.has_level;
+    case EffectKind::kCount: return false;
+    default: return true;
+  }
+}
+
+bool plausible_range(const FitData& d, EffectKind kind, std::size_t i, double* lo, double* hi) {
+  const double P = std::max(d.mean_P_kW, 1e-9), Q = std::max(d.mean_Q_tph, 1e-9);
+  const double n_max = std::max(*std::max_element(d.n_rpm.begin(), d.n_rpm.end()), 1e-6);
+  switch (kind) {
+    // A model's fill can be off by a factor (the paper's psi 0.25 against a full trough), not more.
+    case EffectKind::kFillLevel: *lo = 0.25; *hi = 4.0; return true;
+    case EffectKind::kInletLimit: if (i != 1) return false; *lo = 0.0; *hi = 1.0; return true;
+    // Worn flights lose at most about 10 % of the flow per 1000 operating hours.
+    case EffectKind::kFlightWear:
+      if (i == 0) { *lo = 0.0; *hi = 0.1; return true; }
+      if (i == 2) { *lo = -0.7; *hi = 2.0; return true; }
+      return false;
+    // Density loss at the top speed: up to 30 %.
+    case EffectKind::kAeration: *lo = 0.0; *hi = 0.3 / n_max; return true;
+    // The head raises the flow by up to a half and the power by up to twice (more than the flow).
+    case EffectKind::kFeedHead:
+      if (i == 0) { *lo = 0.0; *hi = 0.5; } else { *lo = 0.0; *hi = 1.0; }
+      return true;
+    case EffectKind::kHopperShear: *lo = 0.0; *hi = 1.0 * P; return true;
+    case EffectKind::kMaterialChange: if (i != 1) return false; *lo = 0.5; *hi = 2.0; return true;
+    // A drive's efficiency lies between 0.5 (a worm gear) and 1; its no-load power below the load.
+    case EffectKind::kDriveLosses:
+      if (i == 0) { *lo = 0.5; *hi = 1.0; }
+      else if (i == 1) { *lo = 0.0; *hi = P; }
+      else { *lo = 0.0; *hi = P / n_max; }
+      return true;
+    case EffectKind::kScaleGain:
+      if (i == 0) { *lo = 0.85; *hi = 1.15; } else { *lo = -0.1 * Q; *hi = 0.1 * Q; }
+      return true;
+    case EffectKind::kScaleLag:
+      if (i == 0) { *lo = 0.0; *hi = 60.0; } else { *lo = 0.0; *hi = 120.0; }
+      return true;
+    case EffectKind::kCount: return false;
+  }
+  return false;
+}
+
+double implausibility(const FitData& d, const Effect& e) {
+  const EffectSpec& spec = effect_spec(e.kind);
+  double out = 0.0;
+  for (std::size_t i = 0; i < spec.param_count; ++i) {
+    double lo = 0.0, hi = 0.0;
+    if (!plausible_range(d, e.kind, i, &lo, &hi)) continue;
+    const double width = std::max(hi - lo, 1e-12), x = e.params[i];
+    if (x < lo) out += (lo - x) / width;
+    if (x > hi) out += (x - hi) / width;
+  }
+  // feed_head: the head presses material into the flights, which costs more power than flow.
+  if (e.kind == EffectKind::kFeedHead && e.params[1] < e.params[0]) out += (e.params[0] - e.params[1]) / 0.5;
+  return out;
 }
 
 }  // namespace auger::diagnosis

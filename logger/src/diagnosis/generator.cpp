@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace auger::diagnosis {
 namespace {
@@ -13,10 +14,13 @@ struct ShapeSpec {
   const char* name;
   const char* params[3];
 };
-const ShapeSpec kShapes[3] = {
+constexpr int kShapeCount = 5;
+const ShapeSpec kShapes[kShapeCount] = {
     {"smooth_knee", {"n_c_rpm", "beta", "width_rpm"}},
-    {"curved_wear", {"w_per_kh", "exponent", nullptr}},
+    {"curved_wear", {"w_per_kh", "exponent", "h0"}},
     {"ramp_change", {"t0_s", "m", "ramp_s"}},
+    {"curved_shear", {"c_kW", "exponent", nullptr}},
+    {"curved_head", {"h_q", "h_p", "exponent"}},
 };
 
 class Rng {
@@ -42,6 +46,8 @@ const char* shape_catalogue_name(ShapeKind kind) {
     case ShapeKind::kSmoothKnee: return "inlet_limit";
     case ShapeKind::kCurvedWear: return "flight_wear";
     case ShapeKind::kRampChange: return "material_change";
+    case ShapeKind::kCurvedShear: return "hopper_shear";
+    case ShapeKind::kCurvedHead: return "feed_head";
   }
   return "none";
 }
@@ -51,9 +57,10 @@ ShapedEffect parse_shape(const std::string& text) {
   std::string name;
   in >> name;
   int k = 0;
-  while (k < 3 && name != kShapes[k].name) ++k;
-  if (k == 3)
-    throw std::invalid_argument("shape '" + name + "': unknown (smooth_knee, curved_wear, ramp_change)");
+  while (k < kShapeCount && name != kShapes[k].name) ++k;
+  if (k == kShapeCount)
+    throw std::invalid_argument("shape '" + name +
+                                "': unknown (smooth_knee, curved_wear, ramp_change, curved_shear, curved_head)");
   ShapedEffect s;
   s.kind = static_cast<ShapeKind>(k);
   bool seen[3] = {false, false, false};
@@ -75,7 +82,7 @@ ShapedEffect parse_shape(const std::string& text) {
     seen[p] = true;
   }
   for (int p = 0; p < 3; ++p)
-    if (kShapes[k].params[p] != nullptr && !seen[p])
+    if (kShapes[k].params[p] != nullptr && !seen[p] && !(s.kind == ShapeKind::kCurvedWear && p == 2))
       throw std::invalid_argument("shape '" + name + "': missing field '" + kShapes[k].params[p] + "'");
   return s;
 }
@@ -86,7 +93,8 @@ MeasuredRecord generate_measured(const SpeedCurve& model, const GeneratorConfig&
   Rng rng(c.seed);
   MeasuredRecord r;
   r.source = "generator seed " + std::to_string(c.seed);
-  r.has_hopper_level = r.has_hours = true;
+  r.has_hopper_level = c.write_level;
+  r.has_hours = c.write_hours;
   r.has_geometry = true;
   r.D_mm = c.D_mm;
   r.d_mm = c.d_mm;
@@ -112,6 +120,13 @@ MeasuredRecord generate_measured(const SpeedCurve& model, const GeneratorConfig&
     double hold_until = rng.uniform(c.step_min_s, c.step_max_s);
     double level = rng.uniform(0.3, 0.9);
     bool lag_started = false;
+    // Logging dropouts of this run (the plant ran on; nothing was stored).
+    std::vector<std::pair<double, double>> dropout_windows;
+    for (std::size_t g = 0; g < c.dropouts; ++g) {
+      if (rng.uniform() > 1.0 / static_cast<double>(c.sessions) * 2.0) continue;
+      const double at = rng.uniform(0.1, 0.8) * c.session_s;
+      dropout_windows.emplace_back(at, at + rng.uniform(10.0, 60.0));
+    }
     for (std::size_t i = 0; i < per_session; ++i) {
       const double tau = static_cast<double>(i) * dt;
       if (tau >= hold_until) {
@@ -151,8 +166,17 @@ MeasuredRecord generate_measured(const SpeedCurve& model, const GeneratorConfig&
             break;
           }
           case ShapeKind::kCurvedWear:
-            Q *= 1.0 - s.p[0] * std::pow(std::max(h, 0.0) / 1000.0, s.p[1]);
+            Q *= 1.0 - s.p[0] * std::pow(std::max(h - s.p[2], 0.0) / 1000.0, s.p[1]);
             break;
+          case ShapeKind::kCurvedShear:
+            P += s.p[0] * std::pow(level, s.p[1]);
+            break;
+          case ShapeKind::kCurvedHead: {
+            const double L = c.write_level ? std::pow(level, s.p[2]) : 1.0;
+            Q *= 1.0 + s.p[0] * L;
+            P *= 1.0 + s.p[1] * L;
+            break;
+          }
           case ShapeKind::kRampChange: {
             const double u = s.p[2] > 0.0 ? std::clamp((t - s.p[0]) / s.p[2], 0.0, 1.0) : (t >= s.p[0] ? 1.0 : 0.0);
             P *= 1.0 + (s.p[1] - 1.0) * u;
@@ -169,9 +193,18 @@ MeasuredRecord generate_measured(const SpeedCurve& model, const GeneratorConfig&
         }
         Q = lag.step(t, Q);
       }
-      const double Q_meas = Q * (1.0 + c.noise_Q * rng.normal());
-      const double P_meas = P * (1.0 + c.noise_P * rng.normal());
-      r.push(t, n, P_meas, Q_meas, level, h);
+      double Q_meas = Q * (1.0 + c.noise_Q * rng.normal());
+      double P_meas = P * (1.0 + c.noise_P * rng.normal());
+      if (c.outlier_fraction > 0.0 && rng.uniform() < c.outlier_fraction) {
+        // A spike on one channel: a knock on the weigher, a glitch of the power meter.
+        const double factor = rng.uniform() < 0.5 ? rng.uniform(1.3, 3.0) : rng.uniform(0.0, 0.5);
+        if (rng.uniform() < 0.5) Q_meas *= factor;
+        else P_meas *= factor;
+      }
+      bool dropped = false;
+      for (const auto& gap : dropout_windows)
+        dropped = dropped || (tau >= gap.first && tau < gap.second);
+      if (!dropped) r.push(t, n, P_meas, Q_meas, c.write_level ? level : 0.0, c.write_hours ? h : 0.0);
     }
   }
   return r;

@@ -155,6 +155,22 @@ bool write_report(const std::string& dir, const Table& model, const MeasuredReco
     }
     md << "\n";
   }
+  if (!dg.alternatives.empty()) {
+    md << "## Explanations that fit alike\n\nWithin the selection's noise (held-out score plus penalty, "
+          "lower is better; implausibility 0: every parameter within its plausible range):\n\n"
+       << "| | explanation | parameters | score | implausibility |\n| --- | --- | --- | --- | --- |\n";
+    auto row = [&](const char* tag, const std::vector<NamedEffect>& effects, double score, double imp) {
+      std::string names, params;
+      for (const NamedEffect& e : effects) {
+        names += (names.empty() ? "" : " + ") + e.name;
+        for (const NamedParam& p : e.params) params += (params.empty() ? "" : ", ") + p.name + " = " + num(p.value);
+      }
+      md << "| " << tag << " | " << names << " | " << params << " | " << num(score) << " | " << num(imp) << " |\n";
+    };
+    row("chosen", dg.effects, dg.score, dg.selection.best_implausibility);
+    for (const NamedAlternative& a : dg.alternatives) row("alternative", a.effects, a.score, a.implausibility);
+    md << "\nThe test that tells them apart: " << dg.separating_test << "\n\n";
+  }
   md << "## Gain\n\n| part | Q rmse model [t/h] | Q rmse extended [t/h] | P rmse model [kW] | P rmse extended [kW] |\n"
      << "| --- | --- | --- | --- | --- |\n"
      << "| fit | " << num(dg.fit.Q_before_tph) << " | " << num(dg.fit.Q_after_tph) << " | "

@@ -26,6 +26,36 @@ double effect_size(const FitData& d, const EffectSet& a, const EffectSet& b,
 
 double cross_validate(const FitData& d, const Candidate& c, const std::vector<std::uint8_t>& active,
                       const EffectSet& start, std::size_t folds) {
+  return cross_validate(d, c, active, start, folds, nullptr);
+}
+
+double score_difference_error(const BlockSums& a, const BlockSums& b) {
+  const std::size_t B = std::min(a.sq.size(), b.sq.size());
+  if (B < 3) return 0.0;
+  auto score = [](const BlockSums& s, std::size_t skip) {
+    double sq = 0.0, sp = 0.0, n = 0.0;
+    for (std::size_t k = 0; k < s.sq.size(); ++k) {
+      if (k == skip) continue;
+      sq += s.sq[k];
+      sp += s.sp[k];
+      n += s.n[k];
+    }
+    n = std::max(n, 1.0);
+    return 0.5 * (std::log(std::max(sq / n, 1e-16)) + std::log(std::max(sp / n, 1e-16)));
+  };
+  std::vector<double> diff(B);
+  double mean = 0.0;
+  for (std::size_t k = 0; k < B; ++k) {
+    diff[k] = score(a, k) - score(b, k);
+    mean += diff[k] / static_cast<double>(B);
+  }
+  double ss = 0.0;
+  for (double x : diff) ss += (x - mean) * (x - mean);
+  return std::sqrt(static_cast<double>(B - 1) / static_cast<double>(B) * ss);
+}
+
+double cross_validate(const FitData& d, const Candidate& c, const std::vector<std::uint8_t>& active,
+                      const EffectSet& start, std::size_t folds, BlockSums* bs) {
   std::vector<std::size_t> idx;
   for (std::size_t i = 0; i < d.size(); ++i)
     if (active[i]) idx.push_back(i);
@@ -35,6 +65,14 @@ double cross_validate(const FitData& d, const Candidate& c, const std::vector<st
   // by the training data of the fold that holds part of it out.
   const std::size_t blocks = 3 * folds;
   double sq = 0.0, sp = 0.0, n = 0.0;
+  if (bs != nullptr) {
+    bs->sq.assign(blocks, 0.0);
+    bs->sp.assign(blocks, 0.0);
+    bs->n.assign(blocks, 0.0);
+  }
+  std::vector<std::size_t> block_of(d.size(), 0);
+  for (std::size_t b = 0; b < blocks; ++b)
+    for (std::size_t m = b * idx.size() / blocks; m < (b + 1) * idx.size() / blocks; ++m) block_of[idx[m]] = b;
   std::vector<double> Q, P;
   for (std::size_t k = 0; k < folds; ++k) {
     std::vector<std::uint8_t> train = active;
@@ -56,10 +94,44 @@ double cross_validate(const FitData& d, const Candidate& c, const std::vector<st
       sq += eq * eq;
       sp += ep * ep;
       n += 1.0;
+      if (bs != nullptr) {
+        bs->sq[block_of[i]] += eq * eq;
+        bs->sp[block_of[i]] += ep * ep;
+        bs->n[block_of[i]] += 1.0;
+      }
     }
   }
   return 0.5 * (std::log(std::max(sq / n, 1e-16)) + std::log(std::max(sp / n, 1e-16)));
 }
+
+namespace {
+
+double penalised_of(const SelectionOptions& o, double cv, const Candidate& c) {
+  return cv + o.penalty_per_param * static_cast<double>(c.param_count());
+}
+
+double implausibility_of(const FitData& d, const FitResult& f) {
+  double out = 0.0;
+  for (const Term& t : f.candidate.terms) {
+    const Effect* e = f.effects.find(t.kind);
+    if (e != nullptr) out += implausibility(d, *e);
+  }
+  return out;
+}
+
+EffectSet without_kind(const EffectSet& set, EffectKind kind) {
+  EffectSet out;
+  for (std::size_t i = 0; i < set.count; ++i)
+    if (set.items[i].kind != kind) out.add(set.items[i]);
+  return out;
+}
+
+// A richer variant of an existing term: the same kind with more free parameters.
+bool is_upgrade(const Term& from, const Term& to) {
+  return from.kind == to.kind && (to.free_mask & from.free_mask) == from.free_mask && to.free_mask != from.free_mask;
+}
+
+}  // namespace
 
 Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& active,
                          const SelectionOptions& o) {
@@ -72,35 +144,51 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
   weighted_mse(d, d.fixed, active, &current_fit.mse_Q, &current_fit.mse_P);
   double current_cv = cross_validate(d, current, active, d.fixed, o.folds);
   sel.cv_none = current_cv;
-  for (std::size_t step = 1; step <= o.max_effects; ++step) {
+  // Each step either adds an effect or makes one already chosen more flexible (drive_losses
+  // eta -> eta, P0; a curved wear): an effect is added only when it beats the flexible variant
+  // of what is already there, so a mis-shaped form of a true effect does not bring in a second.
+  for (std::size_t step = 1; step <= o.max_effects + 2; ++step) {
     struct Trial {
       FitResult fit;
       double size = 0.0;
       std::size_t log = 0;
     };
     std::vector<Trial> trials;
-    for (std::size_t k = 0; k < static_cast<std::size_t>(EffectKind::kCount); ++k) {
-      const auto kind = static_cast<EffectKind>(k);
-      if (d.fixed.find(kind) != nullptr || current_fit.effects.find(kind) != nullptr) continue;
-      for (const Term& term : terms_of(kind)) {
-        Candidate c = current;
-        c.terms.push_back(term);
-        Trial t;
-        t.fit = fit_candidate(d, c, active, &current_fit.effects, false);
-        if (!t.fit.ok) continue;
-        t.size = effect_size(d, t.fit.effects, current_fit.effects, active);
-        CandidateScore cs;
-        cs.step = step;
-        cs.label = c.label();
-        cs.params = c.param_count();
-        cs.fit_score = t.fit.score();
-        cs.cv_score = std::numeric_limits<double>::quiet_NaN();
-        cs.effect_size = t.size;
-        t.log = sel.tried.size();
-        sel.tried.push_back(cs);
-        trials.push_back(std::move(t));
+    // Every candidate screened with a quick fit; the ones cross-validated are refitted in full.
+    auto try_candidate = [&](const Candidate& c) {
+      Trial t;
+      t.fit = fit_candidate(d, c, active, &current_fit.effects, true);
+      if (!t.fit.ok) return;
+      t.size = effect_size(d, t.fit.effects, current_fit.effects, active);
+      CandidateScore cs;
+      cs.step = step;
+      cs.label = c.label();
+      cs.params = c.param_count();
+      cs.fit_score = t.fit.score();
+      cs.cv_score = std::numeric_limits<double>::quiet_NaN();
+      cs.effect_size = t.size;
+      t.log = sel.tried.size();
+      sel.tried.push_back(cs);
+      trials.push_back(std::move(t));
+    };
+    if (current.terms.size() < o.max_effects) {
+      for (std::size_t k = 0; k < static_cast<std::size_t>(EffectKind::kCount); ++k) {
+        const auto kind = static_cast<EffectKind>(k);
+        if (d.fixed.find(kind) != nullptr || current_fit.effects.find(kind) != nullptr || !applicable(d, kind)) continue;
+        for (const Term& term : terms_of(kind)) {
+          Candidate c = current;
+          c.terms.push_back(term);
+          try_candidate(c);
+        }
       }
     }
+    for (std::size_t j = 0; j < current.terms.size(); ++j)
+      for (const Term& term : terms_of(current.terms[j].kind)) {
+        if (!is_upgrade(current.terms[j], term)) continue;
+        Candidate c = current;
+        c.terms[j] = term;
+        try_candidate(c);
+      }
     // Cross-validate only the most promising ones among those big enough to matter.
     std::vector<std::size_t> order(trials.size());
     std::iota(order.begin(), order.end(), 0);
@@ -110,16 +198,22 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return penalised(trials[a]) < penalised(trials[b]); });
     std::size_t best = trials.size();
-    double best_total = current_cv + o.penalty_per_param * static_cast<double>(current.param_count());
+    double best_total = penalised_of(o, current_cv, current);
     std::size_t checked = 0;
     for (std::size_t r : order) {
       if (checked == o.prescreen) break;
       Trial& t = trials[r];
-      if (t.size < o.min_effect) continue;
+      if (t.size < o.min_effect && t.fit.candidate.terms.size() > current.terms.size()) continue;
       ++checked;
+      FitResult full = fit_candidate(d, t.fit.candidate, active, &t.fit.effects, false);
+      if (full.ok && full.score() <= t.fit.score()) t.fit = std::move(full);
+      t.size = effect_size(d, t.fit.effects, current_fit.effects, active);
+      sel.tried[t.log].fit_score = t.fit.score();
+      sel.tried[t.log].effect_size = t.size;
+      if (t.size < o.min_effect && t.fit.candidate.terms.size() > current.terms.size()) continue;
       const double cv = cross_validate(d, t.fit.candidate, active, t.fit.effects, o.folds);
       sel.tried[t.log].cv_score = cv;
-      const double total = cv + o.penalty_per_param * static_cast<double>(t.fit.candidate.param_count());
+      const double total = penalised_of(o, cv, t.fit.candidate);
       if (total < best_total) {
         best_total = total;
         best = r;
@@ -133,6 +227,93 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
   }
   sel.best = current_fit;
   sel.cv_best = current_cv;
+  sel.cv_best_penalised = penalised_of(o, current_cv, current);
+  sel.best_implausibility = implausibility_of(d, current_fit);
+  if (current.terms.empty()) return sel;
+
+  // Alternatives: each chosen effect swapped for every other one the record can show. Those
+  // whose held-out score lies within the noise of the best are said aloud; among them the
+  // most plausible is named.
+  BlockSums best_blocks;
+  cross_validate(d, current, active, current_fit.effects, o.folds, &best_blocks);
+  struct Swap {
+    FitResult fit;
+    double size = 0.0;
+  };
+  std::vector<Swap> swaps;
+  for (std::size_t j = 0; j < current.terms.size(); ++j) {
+    const EffectSet rest = without_kind(current_fit.effects, current.terms[j].kind);
+    std::vector<Swap> here;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(EffectKind::kCount); ++k) {
+      const auto kind = static_cast<EffectKind>(k);
+      if (d.fixed.find(kind) != nullptr || current_fit.effects.find(kind) != nullptr || !applicable(d, kind)) continue;
+      for (const Term& term : terms_of(kind)) {
+        Candidate c = current;
+        c.terms[j] = term;
+        Swap sw;
+        sw.fit = fit_candidate(d, c, active, &rest, true);  // a quick screen; the best are refitted
+        if (!sw.fit.ok) continue;
+        sw.size = effect_size(d, sw.fit.effects, without_kind(sw.fit.effects, kind), active);
+        if (sw.size < o.min_effect) continue;
+        here.push_back(std::move(sw));
+      }
+    }
+    std::sort(here.begin(), here.end(), [&](const Swap& a, const Swap& b) {
+      return penalised_of(o, a.fit.score(), a.fit.candidate) < penalised_of(o, b.fit.score(), b.fit.candidate);
+    });
+    for (std::size_t r = 0; r < here.size() && r < 2; ++r) {
+      if (penalised_of(o, here[r].fit.score(), here[r].fit.candidate) > penalised_of(o, current_fit.score(), current) + 0.1)
+        break;
+      here[r].fit = fit_candidate(d, here[r].fit.candidate, active, &here[r].fit.effects, false);
+      if (here[r].fit.ok) swaps.push_back(std::move(here[r]));
+    }
+  }
+  struct Option {
+    FitResult fit;
+    double cv = 0.0, implausible = 0.0;
+    BlockSums blocks;
+  };
+  std::vector<Option> options;
+  options.push_back({current_fit, sel.cv_best_penalised, sel.best_implausibility, best_blocks});
+  for (Swap& sw : swaps) {
+    // Far worse on the fit itself: no need to cross-validate.
+    if (penalised_of(o, sw.fit.score(), sw.fit.candidate) > penalised_of(o, current_fit.score(), current) + 0.1) continue;
+    Option op;
+    const double cv = cross_validate(d, sw.fit.candidate, active, sw.fit.effects, o.folds, &op.blocks);
+    op.cv = penalised_of(o, cv, sw.fit.candidate);
+    op.implausible = implausibility_of(d, sw.fit);
+    op.fit = std::move(sw.fit);
+    options.push_back(std::move(op));
+  }
+  std::size_t top = 0;
+  for (std::size_t k = 1; k < options.size(); ++k)
+    if (options[k].cv < options[top].cv) top = k;
+  std::vector<std::size_t> near;
+  double noise = o.penalty_per_param;
+  for (std::size_t k = 0; k < options.size(); ++k) {
+    const double tol = std::max(o.penalty_per_param, 2.0 * score_difference_error(options[k].blocks, options[top].blocks));
+    if (options[k].cv - options[top].cv <= tol) {
+      near.push_back(k);
+      if (k != top) noise = std::max(noise, tol);
+    }
+  }
+  // The most plausible of the near ones (implausibility below 0.05 counts as none), then the
+  // best scored.
+  auto rank = [&](std::size_t k) { return options[k].implausible < 0.05 ? 0.0 : options[k].implausible; };
+  std::size_t chosen = top;
+  for (std::size_t k : near)
+    if (rank(k) < rank(chosen) || (rank(k) == rank(chosen) && options[k].cv < options[chosen].cv)) chosen = k;
+  sel.noise = noise;
+  sel.chosen_by_plausibility = rank(chosen) < rank(top);
+  sel.best = options[chosen].fit;
+  sel.cv_best_penalised = options[chosen].cv;
+  sel.cv_best = options[chosen].cv - o.penalty_per_param * static_cast<double>(options[chosen].fit.candidate.param_count());
+  sel.best_implausibility = options[chosen].implausible;
+  std::sort(near.begin(), near.end(), [&](std::size_t a, std::size_t b) { return options[a].cv < options[b].cv; });
+  for (std::size_t k : near) {
+    if (k == chosen || sel.alternatives.size() == 3) continue;
+    sel.alternatives.push_back({options[k].fit, options[k].cv, options[k].implausible});
+  }
   return sel;
 }
 

@@ -5,6 +5,8 @@ if(TARGET auger_diagnosis)
   find_package(nlohmann_json REQUIRED)
   auger_add_test(test_diag_diagnose SOURCES test_diagnose.cpp LIBS auger::diagnosis nlohmann_json::nlohmann_json)
 
+  auger_add_test(test_diag_suite SOURCES test_suite.cpp LIBS auger::diagnosis)
+
   # The rates over seeds: one executable, one ctest entry per scenario group so that they run
   # in parallel (ctest -j).
   add_executable(test_diag_rates test_rates.cpp $<TARGET_OBJECTS:auger_doctest_main>)

@@ -98,7 +98,7 @@ inline GeneratorConfig scenario_config(const std::string& scenario, std::uint64_
     if (scenario == "smooth_knee" || scenario == "curved_wear" || scenario == "ramp_change") break;
     if (part == "fill_level") add("fill_level f=%.6g", sign() ? U(1.1, 1.25) : U(0.8, 0.9));
     if (part == "inlet_limit") add("inlet_limit n_c_rpm=%.6g beta=%.6g", U(55.0, 85.0), U(0.2, 0.5));
-    if (part == "flight_wear") add("flight_wear w_per_kh=%.6g", U(0.03, 0.08));
+    if (part == "flight_wear") add("flight_wear w_per_kh=%.6g h0=%.6g", U(0.03, 0.08), g.hours_start);
     if (part == "aeration") add("aeration a_per_rpm=%.6g", U(0.0015, 0.003));
     if (part == "hopper_shear") add("hopper_shear c_kW=%.6g", U(0.12, 0.25) * mean_P);
     if (part == "material_change") add("material_change t0_s=%.6g m=%.6g", U(0.2, 0.55) * T_end, sign() ? U(1.15, 1.3) : U(0.75, 0.85));

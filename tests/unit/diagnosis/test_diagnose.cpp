@@ -105,6 +105,34 @@ TEST_CASE("the extended model predicts through the estimator what the diagnosis 
   CHECK(again.fitted.count == d.fitted.count);
 }
 
+TEST_CASE("the paper's loop with an hours column that moves a few hours: no wear from the absolute hours") {
+  // Issue 14: with the hours at 1300 and moving by well under an hour over the record, a wear
+  // judged from hour zero took 27 % off the flow and fill_level went to 4.95. Judged from how
+  // the hours change within the record, the answer is the paper's (f = 3.6 with the drive's
+  // correction), or an ambiguity that lists it, with the no-load run that separates them.
+  const Table corrected = basic_method(0.9, 5.5), uncorrected = basic_method(0.25, 4.0);
+  GeneratorConfig g = test_config(11);
+  g.hours_start = 1300.0;
+  g.hours_span = 0.6;
+  const SpeedCurve plant = SpeedCurve::from_table(corrected, 160.0, 60.0, 160.0);
+  const MeasuredRecord rec = generate_measured(plant, g);
+  const Diagnosis d = diagnose(uncorrected, rec, DiagnoseOptions());
+  auto paper_answer = [](const std::vector<NamedEffect>& effects) {
+    bool fill = false, drive = false;
+    for (const NamedEffect& e : effects) {
+      if (e.name == "fill_level") fill = std::fabs(e.params[0].value - 3.6) < 0.05 * 3.6;
+      if (e.name == "drive_losses") drive = true;
+      if (e.name == "flight_wear") return false;
+    }
+    return fill && drive;
+  };
+  bool found = paper_answer(d.effects);
+  for (const NamedAlternative& a : d.alternatives) found = found || paper_answer(a.effects);
+  CHECK(found);
+  CHECK(d.cause == "fill_level");
+  if (!d.alternatives.empty()) CHECK(d.separating_test.find("no-load") != std::string::npos);
+}
+
 TEST_CASE("JSON: the DESIGN.md keys, none with its sentence") {
   const Table table = synthetic_table();
   const SpeedCurve curve = SpeedCurve::from_table(table, 160.0, 60.0, 160.0);
@@ -121,6 +149,9 @@ TEST_CASE("JSON: the DESIGN.md keys, none with its sentence") {
   }
   CHECK(j.at("holdout").at("fraction") == 0.3);
   CHECK(j.at("extended_model") == "x.augtab");
+  CHECK(j.at("alternatives").is_array());
+  CHECK(j.at("separating_test").is_string());
+  CHECK(j.at("excluded").contains("outliers"));
   // Clean data: the extended model equals the model, and the noise sets the rmse: weigher
   // 0.5 % and drift 0.5 % of a ~5 t/h flow.
   CHECK(d.holdout.Q_after_tph == d.holdout.Q_before_tph);

@@ -39,7 +39,8 @@ TEST_CASE("noise-free records: the parameters come back") {
   const Case cases[] = {
       {"fill_level f=1.17", 1},
       {"inlet_limit n_c_rpm=66 beta=0.35", 3},
-      {"flight_wear w_per_kh=0.05", 1},
+      {"flight_wear w_per_kh=0.05 h0=500", 1},
+      {"feed_head h_q=0.15 h_p=0.35", 3},
       {"aeration a_per_rpm=0.002", 1},
       {"hopper_shear c_kW=0.05", 1},
       {"drive_losses eta=0.85 P0_kW=0.04 k_kW_per_rpm=0.0003", 7},

@@ -69,6 +69,23 @@ TEST_CASE("each catalogue form, at n = 50 rpm where Q_m = 5 t/h and P_m = 0.25 k
     CHECK(o.Q == doctest::Approx(5.0 * 0.9));
     CHECK(o.P == doctest::Approx(0.25));
   }
+  SUBCASE("flight_wear from h0 on, and a curve that is not a line") {
+    CHECK(run(one(EffectKind::kFlightWear, {0.02, 3000}), 50, 0, 5000).Q == doctest::Approx(5.0 * 0.96));
+    CHECK(run(one(EffectKind::kFlightWear, {0.02, 1000, 1.0}), 50, 0, 5000).Q == doctest::Approx(5.0 * (1.0 - 0.02 * 16.0)));
+  }
+  SUBCASE("feed_head: Q and P raised by the head, the level 1 without a level sensor") {
+    const EffectSet s = one(EffectKind::kFeedHead, {0.2, 0.5});
+    const Out o = run(s, 50, 0.5);
+    CHECK(o.Q == doctest::Approx(5.0 * 1.1));
+    CHECK(o.P == doctest::Approx(0.25 * 1.25));
+    EffectInputs in;
+    in.n_rpm = 50;
+    in.has_hopper_level = false;
+    double Q = 0, P = 0;
+    REQUIRE(apply_effects(s, BaseModel{nullptr, nullptr}, in, 5.0, 0.25, &Q, &P));
+    CHECK(Q == doctest::Approx(6.0));
+    CHECK(P == doctest::Approx(0.375));
+  }
   SUBCASE("aeration: both scaled by 1 - a n") {
     const Out o = run(one(EffectKind::kAeration, {0.002}), 50);
     CHECK(o.Q == doctest::Approx(4.5));
@@ -124,6 +141,20 @@ TEST_CASE("effect lines read and write back") {
   Effect back;
   REQUIRE(parse_effect(text, std::strlen(text), &back) == Status::kOk);
   CHECK(back.params[1] == doctest::Approx(0.3).epsilon(1e-15));
+  // feed_head and flight_wear's optional h0 and bend: written only when not neutral.
+  const char* lines[] = {"feed_head h_q=0.15 h_p=0.4", "flight_wear w_per_kh=0.05", "flight_wear w_per_kh=0.05 h0=1300",
+                         "flight_wear w_per_kh=0.05 h0=1300 bend=-0.5"};
+  for (const char* l : lines) {
+    CAPTURE(l);
+    Effect x;
+    REQUIRE(parse_effect(l, std::strlen(l), &x) == Status::kOk);
+    REQUIRE(format_effect(x, text, sizeof text));
+    Effect y;
+    REQUIRE(parse_effect(text, std::strlen(text), &y) == Status::kOk);
+    for (std::size_t i = 0; i < kMaxEffectParams; ++i) CHECK(y.params[i] == x.params[i]);
+    CHECK(std::string(text).find("bend") == (std::string(l).find("bend") == std::string::npos ? std::string::npos : std::string(text).find("bend")));
+  }
+  CHECK(parse_effect("feed_head h_q=-1.5 h_p=0.2", 26, &e) == Status::kBadEffect);
   const char* bad[] = {"inlet_limit n_c_rpm=52", "nosuch f=1", "fill_level f=x", "fill_level g=1",
                        "fill_level f=1e"};
   for (const char* b : bad) CHECK(parse_effect(b, std::strlen(b), &e) == Status::kBadEffect);

@@ -20,6 +20,7 @@ enum class EffectKind : std::uint8_t {
   kInletLimit,
   kFlightWear,
   kAeration,
+  kFeedHead,
   kHopperShear,
   kMaterialChange,
   kDriveLosses,
@@ -33,6 +34,9 @@ struct EffectSpec {
   std::size_t param_count;
   const char* params[kMaxEffectParams];        ///< parameter names with units
   double neutral[kMaxEffectParams];            ///< values for which the effect does nothing
+  /// Parameters an effect line must give; the later ones may be left out (their neutral value)
+  /// and are not written when neutral, so that older model files still load.
+  std::size_t required_count;
 };
 
 /// The catalogue's entry for a kind.
@@ -59,6 +63,9 @@ struct EffectSet {
 struct EffectInputs {
   double n_rpm = 0.0;
   double hopper_level = 0.0;  ///< 0..1
+  /// False when the plant measures no hopper level: feed_head then takes the level as 1 (the
+  /// head over the inlet is whatever it is, constant) and hopper_shear as 0.
+  bool has_hopper_level = true;
   double hours = 0.0;         ///< operating hours
   double t_s = 0.0;           ///< time of the sample
 };

@@ -17,6 +17,7 @@ struct Query {
   /// Values of the axes beyond D, d, s, n, in the table's units, in the order of extra_axis().
   double extra[kMaxAxes] = {};
   double hopper_level = 0.0;  ///< for effects
+  bool has_hopper_level = true;  ///< false: no level sensor (EffectInputs::has_hopper_level)
   double hours = 0.0;         ///< for effects
   double time_s = 0.0;        ///< for effects
 };

@@ -35,6 +35,13 @@ struct NamedEffect {
   double effect_size = 0.0;        ///< RMS relative change when it is removed from the model
 };
 
+/// Another explanation within the selection's noise (the JSON's "alternatives").
+struct NamedAlternative {
+  std::vector<NamedEffect> effects;  ///< name and fitted parameters (no intervals)
+  double score = 0.0;                ///< held-out score plus penalty (lower is better)
+  double implausibility = 0.0;       ///< 0: every parameter within its plausible range
+};
+
 struct Rmse {
   double Q_before_tph = 0.0, Q_after_tph = 0.0, P_before_kW = 0.0, P_after_kW = 0.0;
 };
@@ -43,13 +50,16 @@ struct Rmse {
 struct Excluded {
   std::size_t standstill = 0;    ///< screw at rest (|n| below kStandstill_rpm): no model applies
   std::size_t outside_grid = 0;  ///< speed outside the model's speeds: `auger predict` refuses those too
+  std::size_t outliers = 0;      ///< an isolated spike of the weigher or the power meter (Hampel filter)
 };
 
 /// Below this speed (rpm) a sample is a standstill and is left out of the diagnosis.
 constexpr double kStandstill_rpm = 0.5;
 
 /// The samples of `record` that the model can be compared with: at speed and within the
-/// curve's speeds (a relative 1e-9 beyond its ends allowed). Counts the rest in `excluded`.
+/// curve's speeds (a relative 1e-9 beyond its ends allowed), and not an isolated spike: a
+/// sample whose measured-over-model ratio of flow or power lies more than 8 robust standard
+/// deviations from the median of its 7 neighbours in the same run. Counts the rest in `excluded`.
 MeasuredRecord usable_samples(const MeasuredRecord& record, const SpeedCurve& curve, Excluded* excluded);
 
 struct Diagnosis {
@@ -57,6 +67,9 @@ struct Diagnosis {
   Excluded excluded;               ///< samples left out (standstill, outside the grid)
   std::string evidence;            ///< the main cause's sentence (or why none)
   std::vector<NamedEffect> effects;
+  double score = 0.0;              ///< the chosen model's held-out score plus penalty
+  std::vector<NamedAlternative> alternatives;
+  std::string separating_test;     ///< a test that tells the chosen one from the alternatives
   EffectSet fitted;                ///< every effect of the extended model (the model's own too)
   Rmse fit, holdout;
   double holdout_fraction = 0.3;
@@ -64,6 +77,10 @@ struct Diagnosis {
   std::string extended_model;      ///< path written (set by the caller that writes it)
   Selection selection;
 };
+
+/// The test a plant engineer can run that tells two explanations apart (they differ in the
+/// effects `a` has and `b` lacks, and the other way round). Empty when the sets are equal.
+std::string separating_test(const std::vector<std::string>& a, const std::vector<std::string>& b);
 
 /// Runs the diagnosis of `record` against `model` (a table; its own effect lines are kept
 /// fixed). Throws MeasuredError / TableError for unusable input (no geometry, geometry outside

@@ -32,6 +32,9 @@ struct FitData {
   EffectSet fixed;                     ///< effects the model already had (kept, not refitted)
   double dt_s = 1.0;                   ///< median sample spacing
   double mean_Q_tph = 0.0, mean_P_kW = 0.0;
+  bool has_level = false;              ///< the record measures the hopper level
+  bool has_hours = false;              ///< the record has an operating-hours column
+  double h_first = 0.0, h_span = 0.0;  ///< first operating hours of the data and their span
   std::size_t size() const { return t_s.size(); }
 };
 
@@ -94,5 +97,18 @@ void compute_intervals(const FitData& data, const std::vector<std::uint8_t>& act
 
 /// The candidate terms of one effect kind (e.g. drive_losses: eta; eta and P0; all three).
 std::vector<Term> terms_of(EffectKind kind);
+
+/// Whether the record can show an effect at all: flight_wear needs operating hours that change
+/// within the record, hopper_shear a measured hopper level.
+bool applicable(const FitData& data, EffectKind kind);
+
+/// How far a fitted effect lies outside what a plant can have (0: inside; the sum over its
+/// parameters of the distance beyond the plausible range, relative to the range). The ranges
+/// (plausible_range) are the catalogue's: wear per 1000 h, drive efficiency, fill factor, ...
+double implausibility(const FitData& data, const Effect& effect);
+
+/// The plausible range of parameter `index` of `kind` in this record's units; false when the
+/// parameter has none (a time, a knee speed inside the record's speeds).
+bool plausible_range(const FitData& data, EffectKind kind, std::size_t index, double* lo, double* hi);
 
 }  // namespace auger::diagnosis

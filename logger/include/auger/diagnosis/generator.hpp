@@ -20,8 +20,10 @@ namespace auger::diagnosis {
 /// still be named for it.
 enum class ShapeKind {
   kSmoothKnee,  ///< "smooth_knee n_c_rpm= beta= width_rpm=": inlet_limit with a softplus knee
-  kCurvedWear,  ///< "curved_wear w_per_kh= exponent=": Q = Q_m (1 - w (h/1000)^exponent)
+  kCurvedWear,  ///< "curved_wear w_per_kh= exponent= [h0=]": Q = Q_m (1 - w ((h - h0)/1000)^exponent)
   kRampChange,  ///< "ramp_change t0_s= m= ramp_s=": material_change ramping over ramp_s
+  kCurvedShear, ///< "curved_shear c_kW= exponent=": hopper_shear P = P_m + c level^exponent
+  kCurvedHead,  ///< "curved_head h_q= h_p= exponent=": feed_head with the level to a power
 };
 
 struct ShapedEffect {
@@ -32,7 +34,8 @@ struct ShapedEffect {
 /// Parses "smooth_knee n_c_rpm=52 beta=0.3 width_rpm=8" and the like; throws
 /// std::invalid_argument naming the field.
 ShapedEffect parse_shape(const std::string& text);
-/// The catalogue name the shape stands for ("inlet_limit", "flight_wear", "material_change").
+/// The catalogue name the shape stands for ("inlet_limit", "flight_wear", "material_change",
+/// "hopper_shear", "feed_head").
 const char* shape_catalogue_name(ShapeKind kind);
 
 struct GeneratorConfig {
@@ -52,6 +55,10 @@ struct GeneratorConfig {
   double noise_P = 0.02;         ///< power meter, relative standard deviation
   double drift = 0.005;          ///< bulk-density drift, relative standard deviation
   double drift_time_s = 900.0;   ///< its correlation time
+  double outlier_fraction = 0.0; ///< samples with a weigher or power-meter spike (x 1.3 .. 3)
+  std::size_t dropouts = 0;      ///< logging dropouts: chunks of 10 .. 60 s missing within runs
+  bool write_level = true;       ///< false: the record has no hopper_level column
+  bool write_hours = true;       ///< false: the record has no hours column
   EffectSet effects;             ///< hidden effects in the catalogue's forms
   std::vector<ShapedEffect> shapes;  ///< hidden effects of other shapes
 };

@@ -32,11 +32,25 @@ struct CandidateScore {
   bool accepted = false;
 };
 
+/// Another explanation that fits within the selection's noise of the chosen one.
+struct Alternative {
+  FitResult fit;                 ///< fitted on all active samples
+  double cv_score = 0.0;         ///< held-out score plus the parameter penalty
+  double implausibility = 0.0;   ///< implausibility() summed over its effects
+};
+
 struct Selection {
   FitResult best;                     ///< the chosen model, fitted on all active samples
   double cv_none = 0.0;               ///< held-out score of the model alone
   double cv_best = 0.0;               ///< held-out score of the chosen model
+  double cv_best_penalised = 0.0;     ///< cv_best plus the parameter penalty
+  double best_implausibility = 0.0;
   std::vector<CandidateScore> tried;  ///< every candidate, in the order tried
+  /// Explanations within `noise` of the chosen one (held-out score plus penalty); the chosen
+  /// one is the most plausible of them (then the best scored).
+  std::vector<Alternative> alternatives;
+  double noise = 0.0;                 ///< the tolerance: twice the block jackknife's error of a difference
+  bool chosen_by_plausibility = false;///< the chosen one is not the best scored
 };
 
 /// RMS over the active samples of the relative change between two models' predictions, the
@@ -48,6 +62,18 @@ double effect_size(const FitData& data, const EffectSet& a, const EffectSet& b,
 /// residuals of every block pooled.
 double cross_validate(const FitData& data, const Candidate& candidate, const std::vector<std::uint8_t>& active,
                       const EffectSet& start, std::size_t folds);
+
+/// Held-out sums per contiguous block (the residual sums of squares of each channel).
+struct BlockSums {
+  std::vector<double> sq, sp, n;
+};
+
+/// cross_validate, also returning the per-block sums (for the noise of a difference).
+double cross_validate(const FitData& data, const Candidate& candidate, const std::vector<std::uint8_t>& active,
+                      const EffectSet& start, std::size_t folds, BlockSums* blocks);
+
+/// Block jackknife standard error of the difference of two held-out scores.
+double score_difference_error(const BlockSums& a, const BlockSums& b);
 
 /// Runs the forward selection on the active samples (the fit part of the record).
 Selection select_effects(const FitData& data, const std::vector<std::uint8_t>& active,
