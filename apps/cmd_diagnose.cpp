@@ -201,6 +201,8 @@ void add_selection_options(CLI::App* cmd, diagnosis::DiagnoseOptions& o) {
   cmd->add_option("--max-effects", o.selection.max_effects, "effects named at most")->capture_default_str();
   cmd->add_option("--min-effect", o.selection.min_effect, "smallest RMS relative change worth naming")->capture_default_str();
   cmd->add_option("--penalty", o.selection.penalty_per_param, "held-out score penalty per parameter")->capture_default_str();
+  cmd->add_option("--significance", o.selection.significance,
+                  "an added effect's held-out gain in block jackknife errors")->capture_default_str();
   cmd->add_option("--folds", o.selection.folds, "held-out blocks of the fit part")->capture_default_str();
   cmd->add_option("--max-fit-samples", o.max_fit_samples, "longer fit parts are thinned")->capture_default_str();
 }

@@ -30,28 +30,22 @@ double cross_validate(const FitData& d, const Candidate& c, const std::vector<st
 }
 
 double score_difference_error(const BlockSums& a, const BlockSums& b) {
+  // Each block's own log ratio of the two models' residuals; the standard error of their mean.
+  // Blocks differ in how much they hold (speed steps, level swings), so a leave-one-out of the
+  // pooled score would see that, not whether the blocks agree on the gain.
   const std::size_t B = std::min(a.sq.size(), b.sq.size());
-  if (B < 3) return 0.0;
-  auto score = [](const BlockSums& s, std::size_t skip) {
-    double sq = 0.0, sp = 0.0, n = 0.0;
-    for (std::size_t k = 0; k < s.sq.size(); ++k) {
-      if (k == skip) continue;
-      sq += s.sq[k];
-      sp += s.sp[k];
-      n += s.n[k];
-    }
-    n = std::max(n, 1.0);
-    return 0.5 * (std::log(std::max(sq / n, 1e-16)) + std::log(std::max(sp / n, 1e-16)));
-  };
-  std::vector<double> diff(B);
-  double mean = 0.0;
+  std::vector<double> diff;
   for (std::size_t k = 0; k < B; ++k) {
-    diff[k] = score(a, k) - score(b, k);
-    mean += diff[k] / static_cast<double>(B);
+    if (a.n[k] <= 0.0 || b.n[k] <= 0.0) continue;
+    diff.push_back(0.5 * (std::log(std::max(a.sq[k], 1e-300) / std::max(b.sq[k], 1e-300)) +
+                          std::log(std::max(a.sp[k], 1e-300) / std::max(b.sp[k], 1e-300))));
   }
+  if (diff.size() < 3) return 0.0;
+  double mean = 0.0;
+  for (double x : diff) mean += x / static_cast<double>(diff.size());
   double ss = 0.0;
   for (double x : diff) ss += (x - mean) * (x - mean);
-  return std::sqrt(static_cast<double>(B - 1) / static_cast<double>(B) * ss);
+  return std::sqrt(ss / static_cast<double>(diff.size() - 1) / static_cast<double>(diff.size()));
 }
 
 double cross_validate(const FitData& d, const Candidate& c, const std::vector<std::uint8_t>& active,
@@ -142,7 +136,8 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
   current_fit.candidate = current;
   current_fit.effects = d.fixed;
   weighted_mse(d, d.fixed, active, &current_fit.mse_Q, &current_fit.mse_P);
-  double current_cv = cross_validate(d, current, active, d.fixed, o.folds);
+  BlockSums current_blocks;
+  double current_cv = cross_validate(d, current, active, d.fixed, o.folds, &current_blocks);
   sel.cv_none = current_cv;
   // Each step either adds an effect or makes one already chosen more flexible (drive_losses
   // eta -> eta, P0; a curved wear): an effect is added only when it beats the flexible variant
@@ -198,7 +193,9 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return penalised(trials[a]) < penalised(trials[b]); });
     std::size_t best = trials.size();
-    double best_total = penalised_of(o, current_cv, current);
+    const double current_total = penalised_of(o, current_cv, current);
+    double best_total = current_total;
+    BlockSums best_blocks;
     std::size_t checked = 0;
     for (std::size_t r : order) {
       if (checked == o.prescreen) break;
@@ -211,12 +208,15 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
       sel.tried[t.log].fit_score = t.fit.score();
       sel.tried[t.log].effect_size = t.size;
       if (t.size < o.min_effect && t.fit.candidate.terms.size() > current.terms.size()) continue;
-      const double cv = cross_validate(d, t.fit.candidate, active, t.fit.effects, o.folds);
+      BlockSums blocks;
+      const double cv = cross_validate(d, t.fit.candidate, active, t.fit.effects, o.folds, &blocks);
       sel.tried[t.log].cv_score = cv;
       const double total = penalised_of(o, cv, t.fit.candidate);
-      if (total < best_total) {
+      const double error = score_difference_error(blocks, current_blocks);
+      if (total < best_total && current_total - total > o.significance * error) {
         best_total = total;
         best = r;
+        best_blocks = std::move(blocks);
       }
     }
     if (best == trials.size()) break;
@@ -224,6 +224,7 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
     current = trials[best].fit.candidate;
     current_fit = trials[best].fit;
     current_cv = sel.tried[trials[best].log].cv_score;
+    current_blocks = std::move(best_blocks);
   }
   sel.best = current_fit;
   sel.cv_best = current_cv;

@@ -38,6 +38,8 @@ TEST_CASE("the paper's loop: psi 0.25 / c0 4.0 against a plant that follows psi 
   const SpeedCurve plant = SpeedCurve::from_table(corrected, 160.0, 60.0, 160.0);
   const MeasuredRecord rec = generate_measured(plant, g);
   const Diagnosis d = diagnose(uncorrected, rec, DiagnoseOptions());
+  MESSAGE(d.evidence);
+  for (const NamedEffect& e : d.effects) MESSAGE(e.name << " " << e.params[0].name << "=" << e.params[0].value);
   CHECK(d.cause == "fill_level");
   REQUIRE(is_named(d, "fill_level"));
   double f = 0.0;
@@ -117,6 +119,7 @@ TEST_CASE("the paper's loop with an hours column that moves a few hours: no wear
   const SpeedCurve plant = SpeedCurve::from_table(corrected, 160.0, 60.0, 160.0);
   const MeasuredRecord rec = generate_measured(plant, g);
   const Diagnosis d = diagnose(uncorrected, rec, DiagnoseOptions());
+  MESSAGE(d.evidence);
   auto paper_answer = [](const std::vector<NamedEffect>& effects) {
     bool fill = false, drive = false;
     for (const NamedEffect& e : effects) {

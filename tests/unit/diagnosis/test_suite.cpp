@@ -19,12 +19,16 @@ TEST_CASE("suite: exact names, false alarms, ambiguity on records off the catalo
   const Table table = synthetic_table();
   GeneratorConfig g = test_config(1);
   const SpeedCurve curve = SpeedCurve::from_table(table, g.D_mm, g.d_mm, g.s_mm);
-  const std::vector<SuiteCase> cases = make_suite(records, 1, curve, g);
-  const SuiteSummary s = run_suite(table, cases, DiagnoseOptions(), 2);
+  std::vector<SuiteCase> cases = make_suite(records, 1, curve, g);
+  if (const char* one = std::getenv("AUGER_DIAG_CASE")) cases = {cases.at(static_cast<std::size_t>(std::atoi(one)))};
+  DiagnoseOptions options;
+  // Calibration by hand: AUGER_DIAG_Z sets the significance of an added effect's gain.
+  if (const char* z = std::getenv("AUGER_DIAG_Z")) options.selection.significance = std::atof(z);
+  const SuiteSummary s = run_suite(table, cases, options, 2);
   std::printf("%s", format_suite(s, cases).c_str());
   const double exact = static_cast<double>(s.exact) / static_cast<double>(s.records);
   const double alarms = s.clean ? static_cast<double>(s.false_alarms) / static_cast<double>(s.clean) : 0.0;
-  CHECK(s.records == records);
+  CHECK(s.records == cases.size());
   CHECK(exact >= 0.0);   // floor set from the figures reached (see docs/diagnosis.md)
   CHECK(alarms <= 1.0);
 }

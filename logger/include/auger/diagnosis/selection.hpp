@@ -19,6 +19,10 @@ struct SelectionOptions {
   double penalty_per_param = 0.01;   ///< held-out score (0.5 ln MSE_Q + 0.5 ln MSE_P) per parameter
   double min_effect = 0.015;         ///< smallest RMS relative change of Q or P worth naming
   std::size_t prescreen = 4;         ///< candidates per step cross-validated (best by fit score)
+  /// An effect is added only when its held-out gain (less the penalty) exceeds this many
+  /// standard errors of the blocks' own gains (score_difference_error): slow drift moves whole
+  /// blocks, and a gain that the blocks do not agree on is drift, not an effect.
+  double significance = 1.0;
 };
 
 /// One candidate tried, for the report.
@@ -49,7 +53,7 @@ struct Selection {
   /// Explanations within `noise` of the chosen one (held-out score plus penalty); the chosen
   /// one is the most plausible of them (then the best scored).
   std::vector<Alternative> alternatives;
-  double noise = 0.0;                 ///< the tolerance: twice the block jackknife's error of a difference
+  double noise = 0.0;                 ///< the tolerance: twice score_difference_error, at least the penalty
   bool chosen_by_plausibility = false;///< the chosen one is not the best scored
 };
 
@@ -72,7 +76,8 @@ struct BlockSums {
 double cross_validate(const FitData& data, const Candidate& candidate, const std::vector<std::uint8_t>& active,
                       const EffectSet& start, std::size_t folds, BlockSums* blocks);
 
-/// Block jackknife standard error of the difference of two held-out scores.
+/// Standard error of the mean over held-out blocks of each block's own log ratio of two
+/// models' residuals (both channels): how well the blocks agree on a difference of scores.
 double score_difference_error(const BlockSums& a, const BlockSums& b);
 
 /// Runs the forward selection on the active samples (the fit part of the record).
