@@ -250,8 +250,7 @@ MeasuredRecord usable_samples(const MeasuredRecord& rec, const SpeedCurve& curve
       out.push(rec.t_s[i], n, rec.P_kW[i], rec.Q_tph[i], rec.hopper_level[i], rec.hours[i]);
     }
   }
-  // Isolated spikes (Hampel filter on the measured-over-model ratios, within runs): a lag or a
-  // step in the process lasts longer than the window's half and is kept.
+  // Isolated spikes of the measured-over-model ratios, within runs.
   const std::size_t n = out.size();
   if (n < 20) return out;
   std::vector<double> rq(n), rp(n), dts;
@@ -266,26 +265,26 @@ MeasuredRecord usable_samples(const MeasuredRecord& rec, const SpeedCurve& curve
   const double dt = dts[dts.size() / 2];
   std::vector<std::size_t> run(n, 0);
   for (std::size_t i = 1; i < n; ++i) run[i] = run[i - 1] + (out.t_s[i] - out.t_s[i - 1] > 5.0 * dt ? 1 : 0);
-  auto deviations = [&](const std::vector<double>& r) {
-    std::vector<double> dev(n, 0.0), w;
-    for (std::size_t i = 0; i < n; ++i) {
-      w.clear();
-      for (std::size_t k = i >= 3 ? i - 3 : 0; k < std::min(n, i + 4); ++k)
-        if (k != i && run[k] == run[i]) w.push_back(r[k]);
-      if (w.size() < 3) continue;
-      std::nth_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(w.size() / 2), w.end());
-      dev[i] = r[i] - w[w.size() / 2];
+  // A spike differs from both its neighbours in the same run, in the same direction, by more
+  // than 8 robust standard deviations of the sample-to-sample change; the edge of a lag or of a
+  // step differs from one neighbour only.
+  auto spikes = [&](const std::vector<double>& r) {
+    std::vector<double> diffs;
+    for (std::size_t i = 1; i < n; ++i)
+      if (run[i] == run[i - 1]) diffs.push_back(std::fabs(r[i] - r[i - 1]));
+    std::vector<std::uint8_t> flag(n, 0);
+    if (diffs.size() < 10) return flag;
+    std::nth_element(diffs.begin(), diffs.begin() + static_cast<std::ptrdiff_t>(diffs.size() / 2), diffs.end());
+    const double sigma = 1.4826 * diffs[diffs.size() / 2] / std::sqrt(2.0);
+    if (!(sigma > 0.0)) return flag;
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      if (run[i - 1] != run[i] || run[i + 1] != run[i]) continue;
+      const double a = r[i] - r[i - 1], b = r[i] - r[i + 1];
+      flag[i] = (a > 0.0) == (b > 0.0) && std::fabs(a) > 8.0 * sigma && std::fabs(b) > 8.0 * sigma;
     }
-    return dev;
+    return flag;
   };
-  const std::vector<double> dq = deviations(rq), dp = deviations(rp);
-  auto scale_of = [&](const std::vector<double>& dev) {
-    std::vector<double> a(dev.size());
-    for (std::size_t i = 0; i < dev.size(); ++i) a[i] = std::fabs(dev[i]);
-    std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(a.size() / 2), a.end());
-    return 1.4826 * a[a.size() / 2];
-  };
-  const double sq = scale_of(dq), sp = scale_of(dp);
+  const std::vector<std::uint8_t> fq = spikes(rq), fp = spikes(rp);
   MeasuredRecord kept = out;
   kept.t_s.clear();
   kept.n_rpm.clear();
@@ -294,7 +293,7 @@ MeasuredRecord usable_samples(const MeasuredRecord& rec, const SpeedCurve& curve
   kept.hopper_level.clear();
   kept.hours.clear();
   for (std::size_t i = 0; i < n; ++i) {
-    if ((sq > 0.0 && std::fabs(dq[i]) > 8.0 * sq) || (sp > 0.0 && std::fabs(dp[i]) > 8.0 * sp)) {
+    if (fq[i] || fp[i]) {
       ++ex->outliers;
       continue;
     }

@@ -152,7 +152,10 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
     // Every candidate screened with a quick fit; the ones cross-validated are refitted in full.
     auto try_candidate = [&](const Candidate& c) {
       Trial t;
-      t.fit = fit_candidate(d, c, active, &current_fit.effects, true);
+      // A lag's delay is scanned on the grid: its quick fit is too rough to rank it.
+      bool lag = false;
+      for (const Term& term : c.terms) lag = lag || (term.kind == EffectKind::kScaleLag && current_fit.effects.find(term.kind) == nullptr);
+      t.fit = fit_candidate(d, c, active, &current_fit.effects, !lag);
       if (!t.fit.ok) return;
       t.size = effect_size(d, t.fit.effects, current_fit.effects, active);
       CandidateScore cs;
@@ -171,6 +174,8 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
         const auto kind = static_cast<EffectKind>(k);
         if (d.fixed.find(kind) != nullptr || current_fit.effects.find(kind) != nullptr || !applicable(d, kind)) continue;
         for (const Term& term : terms_of(kind)) {
+          // The curved wear comes in only as the flexible variant of a straight one.
+          if (kind == EffectKind::kFlightWear && term.free_mask != 0x1u) continue;
           Candidate c = current;
           c.terms.push_back(term);
           try_candidate(c);
@@ -213,7 +218,10 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
       sel.tried[t.log].cv_score = cv;
       const double total = penalised_of(o, cv, t.fit.candidate);
       const double error = score_difference_error(blocks, current_blocks);
-      if (total < best_total && current_total - total > o.significance * error) {
+      // A more flexible variant of an effect already named must earn it three times as clearly: it
+      // is there to take up a mis-shaped form, not to follow the drift.
+      const bool upgrade = t.fit.candidate.terms.size() == current.terms.size();
+      if (total < best_total && current_total - total > (upgrade ? 3.0 : 1.0) * o.significance * error) {
         best_total = total;
         best = r;
         best_blocks = std::move(blocks);

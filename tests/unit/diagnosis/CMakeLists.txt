@@ -5,7 +5,8 @@ if(TARGET auger_diagnosis)
   find_package(nlohmann_json REQUIRED)
   auger_add_test(test_diag_diagnose SOURCES test_diagnose.cpp LIBS auger::diagnosis nlohmann_json::nlohmann_json)
 
-  auger_add_test(test_diag_suite SOURCES test_suite.cpp LIBS auger::diagnosis)
+  # The harder set: 36 of its records in CI (about 15-30 s on 2 cores); AUGER_DIAG_SUITE=240 for all.
+  auger_add_test(test_diag_suite SOURCES test_suite.cpp LIBS auger::diagnosis TIMEOUT 600)
 
   # The rates over seeds: one executable, one ctest entry per scenario group so that they run
   # in parallel (ctest -j).

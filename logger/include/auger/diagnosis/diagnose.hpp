@@ -50,7 +50,7 @@ struct Rmse {
 struct Excluded {
   std::size_t standstill = 0;    ///< screw at rest (|n| below kStandstill_rpm): no model applies
   std::size_t outside_grid = 0;  ///< speed outside the model's speeds: `auger predict` refuses those too
-  std::size_t outliers = 0;      ///< an isolated spike of the weigher or the power meter (Hampel filter)
+  std::size_t outliers = 0;      ///< an isolated spike of the weigher or the power meter
 };
 
 /// Below this speed (rpm) a sample is a standstill and is left out of the diagnosis.
@@ -58,8 +58,9 @@ constexpr double kStandstill_rpm = 0.5;
 
 /// The samples of `record` that the model can be compared with: at speed and within the
 /// curve's speeds (a relative 1e-9 beyond its ends allowed), and not an isolated spike: a
-/// sample whose measured-over-model ratio of flow or power lies more than 8 robust standard
-/// deviations from the median of its 7 neighbours in the same run. Counts the rest in `excluded`.
+/// sample whose measured-over-model ratio of flow or power differs from both its neighbours in
+/// the same run, the same way, by more than 8 robust standard deviations of the sample-to-sample
+/// change. Counts the rest in `excluded`.
 MeasuredRecord usable_samples(const MeasuredRecord& record, const SpeedCurve& curve, Excluded* excluded);
 
 struct Diagnosis {
