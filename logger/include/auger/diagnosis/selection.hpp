@@ -19,6 +19,10 @@ struct SelectionOptions {
   double penalty_per_param = 0.01;   ///< held-out score (0.5 ln MSE_Q + 0.5 ln MSE_P) per parameter
   double min_effect = 0.015;         ///< smallest RMS relative change of Q or P worth naming
   std::size_t prescreen = 4;         ///< candidates per step cross-validated (best by fit score)
+  /// An effect is added only when its held-out gain (less the penalty) exceeds this many
+  /// standard errors of the blocks' own gains (score_difference_error): slow drift moves whole
+  /// blocks, and a gain that the blocks do not agree on is drift, not an effect.
+  double significance = 1.0;
 };
 
 /// One candidate tried, for the report.
@@ -32,11 +36,25 @@ struct CandidateScore {
   bool accepted = false;
 };
 
+/// Another explanation that fits within the selection's noise of the chosen one.
+struct Alternative {
+  FitResult fit;                 ///< fitted on all active samples
+  double cv_score = 0.0;         ///< held-out score plus the parameter penalty
+  double implausibility = 0.0;   ///< implausibility() summed over its effects
+};
+
 struct Selection {
   FitResult best;                     ///< the chosen model, fitted on all active samples
   double cv_none = 0.0;               ///< held-out score of the model alone
   double cv_best = 0.0;               ///< held-out score of the chosen model
+  double cv_best_penalised = 0.0;     ///< cv_best plus the parameter penalty
+  double best_implausibility = 0.0;
   std::vector<CandidateScore> tried;  ///< every candidate, in the order tried
+  /// Explanations within `noise` of the chosen one (held-out score plus penalty); the chosen
+  /// one is the most plausible of them (then the best scored).
+  std::vector<Alternative> alternatives;
+  double noise = 0.0;                 ///< the tolerance: twice score_difference_error, at least the penalty
+  bool chosen_by_plausibility = false;///< the chosen one is not the best scored
 };
 
 /// RMS over the active samples of the relative change between two models' predictions, the
@@ -48,6 +66,19 @@ double effect_size(const FitData& data, const EffectSet& a, const EffectSet& b,
 /// residuals of every block pooled.
 double cross_validate(const FitData& data, const Candidate& candidate, const std::vector<std::uint8_t>& active,
                       const EffectSet& start, std::size_t folds);
+
+/// Held-out sums per contiguous block (the residual sums of squares of each channel).
+struct BlockSums {
+  std::vector<double> sq, sp, n;
+};
+
+/// cross_validate, also returning the per-block sums (for the noise of a difference).
+double cross_validate(const FitData& data, const Candidate& candidate, const std::vector<std::uint8_t>& active,
+                      const EffectSet& start, std::size_t folds, BlockSums* blocks);
+
+/// Standard error of the mean over held-out blocks of each block's own log ratio of two
+/// models' residuals (both channels): how well the blocks agree on a difference of scores.
+double score_difference_error(const BlockSums& a, const BlockSums& b);
 
 /// Runs the forward selection on the active samples (the fit part of the record).
 Selection select_effects(const FitData& data, const std::vector<std::uint8_t>& active,
