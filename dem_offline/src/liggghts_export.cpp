@@ -9,12 +9,11 @@
 #include <stdexcept>
 
 #include "auger/dem/contact/registry.hpp"
+#include "auger/units.hpp"
 
 namespace auger::dem {
 
 namespace {
-
-constexpr double kTwoPi = 6.28318530717958647692;
 
 [[noreturn]] void refuse(const std::string& what) {
   throw std::invalid_argument("export liggghts: " + what + " cannot be said in LIGGGHTS 3.8; not exported");
@@ -163,7 +162,7 @@ LiggghtsDeck write_liggghts_deck(System& sys, const LiggghtsDeckOptions& o) {
     const Vec3 axis = m.omega_rad_s > 0 ? m.axis_dir : -m.axis_dir;
     walls << "fix turn_w" << w << " all move/mesh mesh w" << w << " rotate origin " << m.axis_point.x << " "
           << m.axis_point.y << " " << m.axis_point.z << " axis " << axis.x << " " << axis.y << " " << axis.z
-          << " period " << kTwoPi / std::abs(m.omega_rad_s) << "\n";
+          << " period " << 2.0 * kPi / std::abs(m.omega_rad_s) << "\n";
   }
   const double margin = 4.0 * sys.max_radius_m() + 0.01;
   for (int k = 0; k < 3; ++k) {

@@ -28,7 +28,9 @@ void TriangleMesh::weld(double tol_m, int axis, double period_m) {
   };
   struct Hash {
     std::size_t operator()(const Key& k) const {
-      return static_cast<std::size_t>(k.a * 73856093LL ^ k.b * 19349663LL ^ k.c * 83492791LL);
+      // Unsigned: the products of far-off cells wrap instead of overflowing.
+      const auto u = [](long long v) { return static_cast<unsigned long long>(v); };
+      return static_cast<std::size_t>(u(k.a) * 73856093ULL ^ u(k.b) * 19349663ULL ^ u(k.c) * 83492791ULL);
     }
   };
   auto key = [tol_m](const Vec3& v) {

@@ -42,7 +42,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           std::uint64_t back = 0;
           if (!auger::logger::extract_raw(s, buf, sizeof buf, &back)) std::abort();
           std::uint64_t want = raw & mask;
-          if (s.is_signed && s.length < 64 && (want >> (s.length - 1)) & 1u) want |= ~mask;
+          // Signed integers come back sign-extended; a float's bits (SIG_VALTYPE_) as they are.
+          if (s.is_signed && s.type == auger::logger::ValueType::kInteger && s.length < 64 &&
+              (want >> (s.length - 1)) & 1u)
+            want |= ~mask;
           if (back != want) std::abort();
         }
         ++auger_fuzz_signals_round_tripped;

@@ -214,10 +214,12 @@ TEST_CASE("validate_table refuses a table the loaders would, naming the source a
       {"no channels", [](Table& t) { t.channels.clear(); }, "no channels"},
       {"too many channels",
        [](Table& t) {
-         std::vector<double> v;
+         const Table before = t;
          for (std::size_t k = t.channels.size(); k <= kMaxChannels; ++k) t.channels.push_back({"c" + std::to_string(k), ""});
+         std::vector<double> v;
          for (std::size_t p = 0; p < t.point_count(); ++p)
-           for (std::size_t c = 0; c < t.channels.size(); ++c) v.push_back(c < 2 ? t.at(p, c) : 0.0);
+           for (std::size_t c = 0; c < t.channels.size(); ++c)
+             v.push_back(c < before.channels.size() ? before.at(p, c) : 0.0);
          t.values = v;
        },
        "channels"},
