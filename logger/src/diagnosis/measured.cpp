@@ -1,4 +1,5 @@
 #include "auger/diagnosis/measured.hpp"
+#include "auger/logger/sqlite_read_only.hpp"
 
 #include <sqlite3.h>
 
@@ -163,32 +164,6 @@ struct Stmt {
   ~Stmt() { sqlite3_finalize(stmt); }
 };
 
-// Opens a database read-only. A WAL database on read-only media (no -shm file, and no right to
-// make one) cannot be read through the normal read-only open ("attempt to write a readonly
-// database"): then it is opened again as immutable (file:PATH?immutable=1), which reads the
-// main file as it is. Returns an SQLite code; *db is set either way (close it).
-int open_read_only_db(const std::string& path, sqlite3** db) {
-  int rc = sqlite3_open_v2(path.c_str(), db, SQLITE_OPEN_READONLY, nullptr);
-  if (rc == SQLITE_OK) rc = sqlite3_exec(*db, "PRAGMA schema_version", nullptr, nullptr, nullptr);
-  const int primary = rc & 0xFF;
-  if (rc == SQLITE_OK || (primary != SQLITE_READONLY && primary != SQLITE_CANTOPEN && primary != SQLITE_IOERR &&
-                          primary != SQLITE_BUSY))
-    return rc;
-  sqlite3_close(*db);
-  *db = nullptr;
-  std::string uri = "file:";
-  for (const char c : path) {
-    if (c == '?' || c == '#' || c == '%') {
-      char hex[4];
-      std::snprintf(hex, sizeof hex, "%%%02X", static_cast<unsigned char>(c));
-      uri += hex;
-    } else {
-      uri += c;
-    }
-  }
-  uri += "?immutable=1";
-  return sqlite3_open_v2(uri.c_str(), db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
-}
 
 [[noreturn]] void sql_fail(const std::string& path, sqlite3* db, const std::string& what) {
   throw MeasuredError(path + ": " + what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
@@ -209,7 +184,8 @@ MeasuredRecord read_measured_sqlite(const std::string& path) {
   MeasuredRecord r;
   r.source = path;
   Db db;
-  if (open_read_only_db(path, &db.db) != SQLITE_OK) sql_fail(path, db.db, "cannot open the database");
+  if (auger::logger::open_sqlite_read_only(path, &db.db) != SQLITE_OK)
+    sql_fail(path, db.db, "cannot open the database");
   {
     Stmt st;
     if (sqlite3_prepare_v2(db.db, "SELECT key, value FROM plant", -1, &st.stmt, nullptr) == SQLITE_OK) {

@@ -1,4 +1,5 @@
 #include "auger/logger/store.hpp"
+#include "auger/logger/sqlite_read_only.hpp"
 
 #include <sqlite3.h>
 #include <unistd.h>
@@ -50,32 +51,6 @@ std::string column_text(sqlite3_stmt* stmt, int index) {
   return t == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(t));
 }
 
-// Opens a database read-only. A WAL database on read-only media (no -shm file, and no right to
-// make one) cannot be read through the normal read-only open ("attempt to write a readonly
-// database"): then it is opened again as immutable (file:PATH?immutable=1), which reads the
-// main file as it is. Returns an SQLite code; *db is set either way (close it).
-int open_read_only_db(const std::string& path, sqlite3** db) {
-  int rc = sqlite3_open_v2(path.c_str(), db, SQLITE_OPEN_READONLY, nullptr);
-  if (rc == SQLITE_OK) rc = sqlite3_exec(*db, "PRAGMA schema_version", nullptr, nullptr, nullptr);
-  const int primary = rc & 0xFF;
-  if (rc == SQLITE_OK || (primary != SQLITE_READONLY && primary != SQLITE_CANTOPEN && primary != SQLITE_IOERR &&
-                          primary != SQLITE_BUSY))
-    return rc;
-  sqlite3_close(*db);
-  *db = nullptr;
-  std::string uri = "file:";
-  for (const char c : path) {
-    if (c == '?' || c == '#' || c == '%') {
-      char hex[4];
-      std::snprintf(hex, sizeof hex, "%%%02X", static_cast<unsigned char>(c));
-      uri += hex;
-    } else {
-      uri += c;
-    }
-  }
-  uri += "?immutable=1";
-  return sqlite3_open_v2(uri.c_str(), db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
-}
 
 // A read-only connection for the readers, closed by its destructor.
 struct ReadOnlyDb {
@@ -85,7 +60,7 @@ struct ReadOnlyDb {
     if (access(p.c_str(), R_OK) != 0) {
       throw StoreError(p + ": cannot read database: " + std::strerror(errno));
     }
-    const int rc = open_read_only_db(p, &db);
+    const int rc = open_sqlite_read_only(p, &db);
     if (rc != SQLITE_OK) {
       const std::string why = rc_text(db, rc);
       sqlite3_close(db);
@@ -493,7 +468,7 @@ MessagesReader::MessagesReader(const std::string& path) : path_(path) {
   if (access(path.c_str(), R_OK) != 0) {
     throw StoreError(path + ": cannot read database: " + std::strerror(errno));
   }
-  int rc = open_read_only_db(path, &db_);
+  int rc = open_sqlite_read_only(path, &db_);
   if (rc == SQLITE_OK) {
     rc = sqlite3_prepare_v2(db_,
                             "SELECT ts, arbitration_id, extended, remote, error, dlc, data FROM "
