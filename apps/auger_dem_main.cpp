@@ -141,6 +141,9 @@ int main(int argc, char** argv) {
   series->add_option("--block-s", series_block, "block length, s")->check(CLI::PositiveNumber);
   series->add_option("--batches", series_batches, "batch means for the standard errors")->check(CLI::Range(2, 1000));
   series->add_flag("--json", series_json, "print JSON");
+  auto* check = app.add_subcommand("check", "read scenario files and report their faults without running them");
+  std::vector<std::string> check_paths;
+  check->add_option("scenario", check_paths, "scenario .toml files")->required();
   auger::dem_cli::MeshCommand mesh(app);
   auger::dem_cli::CalibrateCommand calibrate(app);
 
@@ -204,6 +207,18 @@ int main(int argc, char** argv) {
       for (const auto& d : ex.deck.differences) std::printf("differs: %s\n", d.c_str());
       std::printf("%zu particles, %llu steps of %.6g s from t = %.6g s; run it: (cd %s && liggghts -in in.auger)\n",
                   ex.particles, static_cast<unsigned long long>(ex.deck.steps), ex.dt_s, ex.start_s, export_dir.c_str());
+    } else if (*check) {
+      // Every file is read; the faults of all of them are printed before the exit status says so.
+      int bad = 0;
+      for (const auto& p : check_paths) {
+        try {
+          std::printf("%s: ok (%s)\n", p.c_str(), auger::dem::check_scenario_file(p).c_str());
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "auger-dem: %s\n", e.what());
+          ++bad;
+        }
+      }
+      if (bad) return 1;
     } else if (*series) {
       const auto st = auger::dem::analyse_series_csv(series_path, series_from, series_block, series_batches);
       if (series_json) {

@@ -85,10 +85,14 @@ GP
 
 entries=()
 for name in "$@"; do
-  # CASE@RPM runs the case at another speed.
+  # CASE@RPM runs the case at another speed; below 50 rpm the window grows to two revolutions.
   case_name=${name%@*}
   rpm_opt=()
-  [ "$case_name" = "$name" ] || rpm_opt=(--speed-rpm "${name#*@}")
+  if [ "$case_name" != "$name" ]; then
+    rpm_opt=(--speed-rpm "${name#*@}")
+    awk -v n="${name#*@}" 'BEGIN { exit !(n < 50) }' &&
+      rpm_opt+=(--measure-s "$(awk -v n="${name#*@}" 'BEGIN { printf "%.3f", 120 / n }')")
+  fi
   scen=$root/dem_offline/scenarios/crosscheck/$case_name.toml
   [ -f "$scen" ] || { echo "crosscheck: no case $scen" >&2; exit 2; }
   dir=$work/$name

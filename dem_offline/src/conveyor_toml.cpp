@@ -123,8 +123,8 @@ void read_run(const Keys& k, Spec& s, double abs_flow_kg_s) {
   o.abs_se = {0.2 * abs_flow_kg_s, 0.01, 0.01};
   try {
     validate(o, 3);
-  } catch (const std::invalid_argument& e) {
-    k.fail("window_blocks", std::string(": ") + e.what());
+  } catch (const InvalidSteadyState& e) {
+    k.fail(e.field.c_str(), std::string(": ") + e.what());
   }
 }
 

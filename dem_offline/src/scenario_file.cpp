@@ -119,6 +119,24 @@ std::vector<std::string> run_scenario_file(const std::string& path, const Scenar
   return out;
 }
 
+std::string check_scenario_file(const std::string& path) {
+  const toml::table root = tomlkeys::parse_file(path);
+  const std::string kind = tomlkeys::case_kind(root, path);
+  if (kind == "general") {
+    load_general_scenario(path);
+  } else if (kind == "periodic_section") {
+    periodic_section_from_file(root, path);
+  } else if (kind == "hopper_conveyor") {
+    hopper_conveyor_from_file(root, path);
+  } else if (kind == "ref160") {
+    load_scenario(path);
+  } else {
+    throw std::runtime_error(path + ": [case] kind '" + kind +
+                             "' is not known (ref160, general, periodic_section, hopper_conveyor)");
+  }
+  return kind;
+}
+
 ExportedCase export_scenario_liggghts(const std::string& path, const ScenarioOverrides& o, const std::string& dir,
                                       std::ostream& progress) {
   const toml::table root = tomlkeys::parse_file(path);

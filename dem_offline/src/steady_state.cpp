@@ -11,7 +11,7 @@ void validate(const SteadyStateOptions& o, std::size_t channels) {
   auto bad = [](const char* field, double v, const char* want) {
     char msg[160];
     std::snprintf(msg, sizeof(msg), "steady state: %s = %g, must be %s", field, v, want);
-    throw std::invalid_argument(msg);
+    throw InvalidSteadyState(field, msg);
   };
   if (!(o.block_s > 0)) bad("block_s", o.block_s, "> 0");
   if (o.window_blocks < 4 || o.window_blocks % 2 != 0) bad("window_blocks", static_cast<double>(o.window_blocks), "even and >= 4");

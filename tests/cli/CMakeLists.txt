@@ -104,3 +104,16 @@ if(TARGET auger-dem)
     set_tests_properties(cli_dem_run_refuses_${t} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "${pass}")
   endforeach()
 endif()
+# auger-dem check: every shipped scenario reads without a fault (a bad window or key in a file
+# that takes an hour to run is found here, in a second); a bad one is named with its line and key.
+if(TARGET auger-dem)
+  file(GLOB_RECURSE shipped_scenarios ${PROJECT_SOURCE_DIR}/dem_offline/scenarios/*.toml)
+  add_test(NAME cli_dem_check_shipped COMMAND auger-dem check ${shipped_scenarios})
+  file(WRITE ${cli_dir}/window19.toml
+    "[case]\nkind = \"periodic_section\"\nD_mm = 160\nd_mm = 70\ns_mm = 75\nfill = 0.3\n"
+    "[run]\nmin_warmup_s = 1.0\nmin_measure_s = 2.4\nmax_s = 3.4\n")
+  add_test(NAME cli_dem_check_names_key COMMAND auger-dem check ${cli_dir}/window19.toml)
+  set_tests_properties(cli_dem_check_names_key PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "window19.toml:10: \\[run\\] max_s : steady state: max_s = 3.4, must be above")
+  set_tests_properties(cli_dem_check_shipped PROPERTIES LABELS cli)
+endif()

@@ -20,6 +20,10 @@ std::string scenario_file_kind(const std::string& path);
 /// to `progress`. Returns the summary, one line per figure. Throws on bad input.
 std::vector<std::string> run_scenario_file(const std::string& path, const ScenarioOverrides& o, std::ostream& progress);
 
+/// Reads and checks a scenario file of any kind without running it; returns its kind. Throws
+/// std::runtime_error naming file, line and key on the first fault.
+std::string check_scenario_file(const std::string& path);
+
 /// A case written for LIGGGHTS, and what both codes need to run and compare it.
 struct ExportedCase {
   std::string kind;

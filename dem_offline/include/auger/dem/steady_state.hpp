@@ -7,7 +7,9 @@
 /// (else its older half is dropped, so a slow trend that the first window's noise hid cannot
 /// stay in the mean), or the run reaches its time limit.
 #include <cstddef>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "auger/dem/measure.hpp"
@@ -27,7 +29,14 @@ struct SteadyStateOptions {
   std::size_t batches = 8;          ///< batch means for the standard errors
 };
 
-/// Checks the options; throws std::invalid_argument naming the field.
+/// A bad option: `field` names it, so that a reader of a file can point at its line.
+struct InvalidSteadyState : std::invalid_argument {
+  InvalidSteadyState(std::string field_name, const std::string& what)
+      : std::invalid_argument(what), field(std::move(field_name)) {}
+  std::string field;
+};
+
+/// Checks the options; throws InvalidSteadyState naming the field.
 void validate(const SteadyStateOptions& o, std::size_t channels);
 
 /// What the detector concluded.
