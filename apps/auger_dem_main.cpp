@@ -26,6 +26,7 @@
 #include "auger/dem/sweep.hpp"
 #include "auger/units.hpp"
 #include "dem_calibrate_cmd.hpp"
+#include "dem_contacts_cmd.hpp"
 #include "dem_mesh_cmd.hpp"
 
 namespace {
@@ -111,6 +112,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, auger::dem::kMaxThreads));
   run->add_option("--restart", restart_path, "continue the run from this checkpoint file");
   run->add_option("--checkpoint", checkpoint_override, "checkpoint file (overrides [output] checkpoint)");
+  std::string contacts_path;
+  std::uint64_t contacts_every = 2000;
+  run->add_option("--contacts", contacts_path, "write the screw's wall contacts to this CSV (ref160, periodic_section)");
+  run->add_option("--contacts-every-steps", contacts_every, "steps between contact samples")->check(CLI::PositiveNumber);
 
   auto* sweep = app.add_subcommand("sweep", "run a grid of cases to steady state into a table (resumable)");
   std::string sweep_path, sweep_out, sweep_shard;
@@ -130,6 +135,9 @@ int main(int argc, char** argv) {
   export_liggghts->add_option("--warmup-s", export_warmup, "warm-up time, s");
   export_liggghts->add_option("--measure-s", export_measure, "measurement time, s");
   export_liggghts->add_option("--speed-rpm", export_rpm, "screw speed, rpm");
+  std::uint64_t export_contacts_every = 0;
+  export_liggghts->add_option("--contacts-every-steps", export_contacts_every,
+                              "also dump the screw's contacts (contacts.dump) this often; 0: none");
 
   auto* series = app.add_subcommand("series", "statistics of a time-series CSV of either code (block and batch means)");
   std::string series_path;
@@ -146,6 +154,7 @@ int main(int argc, char** argv) {
   check->add_option("scenario", check_paths, "scenario .toml files")->required();
   auger::dem_cli::MeshCommand mesh(app);
   auger::dem_cli::CalibrateCommand calibrate(app);
+  auger::dem_cli::ContactsCommand contacts(app);
 
   try {
     app.parse(argc, argv);
@@ -155,6 +164,8 @@ int main(int argc, char** argv) {
   try {
     if (mesh.selected()) {
       mesh.run(std::cout);
+    } else if (contacts.selected()) {
+      contacts.run(std::cout);
     } else if (calibrate.selected()) {
       calibrate.run(std::cout, std::cerr);
     } else if (*bench) {
@@ -192,13 +203,25 @@ int main(int argc, char** argv) {
       o.warmup_s = export_warmup;
       o.measure_s = export_measure;
       if (export_rpm >= 0) o.speed_rpm = export_rpm;
+      if (export_contacts_every > 0) {
+        o.contacts = "contacts.dump";
+        o.contacts_every_steps = export_contacts_every;
+      }
       const auto ex = auger::dem::export_scenario_liggghts(export_path, o, export_dir, std::cerr);
       const nlohmann::json j = {{"scenario", export_path}, {"kind", ex.kind},
                                 {"start_s", ex.start_s}, {"run_s", ex.run_s},
                                 {"warmup_s", ex.warmup_s}, {"n_rpm", ex.speed_rpm},
                                 {"dt_s", ex.dt_s}, {"steps", ex.deck.steps},
                                 {"particles", ex.particles}, {"section_length_m", ex.section_length_m},
-                                {"differences", ex.deck.differences}, {"engine_version", AUGER_VERSION}};
+                                {"differences", ex.deck.differences}, {"engine_version", AUGER_VERSION},
+                                {"census", {{"axis_point", {ex.census.axis_point.x, ex.census.axis_point.y, ex.census.axis_point.z}},
+                                            {"axis_dir", {ex.census.axis_dir.x, ex.census.axis_dir.y, ex.census.axis_dir.z}},
+                                            {"rim_radius_m", ex.census.rim_radius_m},
+                                            {"shaft_radius_m", ex.census.shaft_radius_m},
+                                            {"trough_radius_m", ex.census.trough_radius_m},
+                                            {"u_trough", ex.census.u_trough},
+                                            {"particle_radius_m", ex.census.particle_radius_m},
+                                            {"screw_mesh_index", ex.deck.screw_mesh_index}}}};
       const std::string info = export_dir + "/case.json";
       std::ofstream f(info);
       if (!(f << j.dump(2) << "\n")) throw std::runtime_error(info + ": cannot write");
@@ -246,6 +269,8 @@ int main(int argc, char** argv) {
       o.csv = csv_override;
       o.checkpoint = checkpoint_override;
       o.restart = restart_path;
+      o.contacts = contacts_path;
+      o.contacts_every_steps = contacts_every;
       for (const std::string& line : auger::dem::run_scenario_file(scenario_path, o, std::cerr))
         std::printf("%s\n", line.c_str());
     } else if (*run) {
@@ -258,6 +283,8 @@ int main(int argc, char** argv) {
       if (run_threads >= 0) sc.threads = run_threads;
       if (!checkpoint_override.empty()) sc.checkpoint = checkpoint_override;
       sc.restart = restart_path;
+      sc.contacts = contacts_path;
+      sc.contacts_every_steps = contacts_every;
       const auto s = auger::dem::run_scenario(sc, std::cerr);
       std::printf("particles %zu, steps %llu (%llu in this run), simulated %.3f s, wall %.1f s, %.3f M particle-steps/s\n",
                   s.particles, static_cast<unsigned long long>(s.steps), static_cast<unsigned long long>(s.steps_this_run),

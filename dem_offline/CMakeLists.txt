@@ -15,6 +15,7 @@ add_library(auger_dem
   src/core/contact_history.cpp
   src/core/neighbor_list.cpp
   src/core/wall_probe.cpp
+  src/core/facet_rule.cpp
   src/core/forces.cpp
   src/core/integrator.cpp
   src/core/particle_set.cpp
@@ -43,6 +44,7 @@ add_library(auger_dem
   src/mesh_properties.cpp
   src/liggghts_export.cpp
   src/series_file.cpp
+  src/contact_census.cpp
 )
 add_library(auger::dem ALIAS auger_dem)
 target_include_directories(auger_dem PUBLIC

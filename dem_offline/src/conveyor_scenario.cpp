@@ -138,6 +138,7 @@ ConveyorSystem make_periodic_section(const PeriodicSectionSpec& spec) {
   ConveyorSystem cs;
   cs.section_length_m = spec.pitches * g.s_m;
   cfg.periodic = {0, 0.0, cs.section_length_m};
+  cfg.mesh_contacts = spec.mesh_contacts;
   cs.system = std::make_unique<System>(b.table, cfg);
   System& sys = *cs.system;
   ScrewParams sp = screw_params(g, spec.pitches);
@@ -263,6 +264,11 @@ ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostrea
   ro.steady.min_warmup_s += sys.time_s();  // the pour's time is not warm-up
   ro.steady.max_s += sys.time_s();
   ro.label = "  [section] ";
+  std::optional<WallContactDump> contacts;
+  if (!out.contacts.empty()) {
+    contacts.emplace(out.contacts, cs.screw_wall, out.contacts_every_steps, sys);
+    ro.contacts = &*contacts;
+  }
   ro.on_block = [&](System& s, double t, const std::vector<double>& m, bool settled) {
     if (csv.is_open())
       csv << t << "," << (settled ? "measure" : "warmup") << "," << m[kFlow] << "," << kg_s_to_tph(m[kFlow]) << ","

@@ -16,7 +16,7 @@ using Names = std::vector<const char*>;
 
 const Names kGeometry = {"D_mm", "d_mm", "s_mm", "thickness_mm", "hand", "trough", "clearance_mm", "side_height_mm",
                          "inclination_deg", "segments_per_turn", "radial_divisions"};
-const Names kSection = {"pitches", "fill", "speed_rpm"};
+const Names kSection = {"pitches", "fill", "speed_rpm", "mesh_contacts"};
 const Names kHopper = {"turns", "s_end_mm", "D_end_mm", "total_mass_kg", "scale", "speed_rpm", "schedule_rpm",
                        "schedule_step_s", "hopper_pitches", "hopper_top_mm", "hopper_height_mm", "discharge_mm",
                        "planes", "feed_every_steps"};
@@ -143,6 +143,9 @@ void read_section(const Keys& k, PeriodicSectionSpec& s, bool fill) {
   if (fill) s.fill = k.positive("fill", 1.0);
   if (s.fill > 1.2) k.fail("fill", "must be at most 1.2 (a fraction of the free volume)");
   s.speed_rpm = k.number("speed_rpm", 50.0);
+  s.mesh_contacts = k.choice("mesh_contacts", "nearest", {"nearest", "per_facet"}) == "nearest"
+                        ? SystemConfig::MeshContacts::kNearest
+                        : SystemConfig::MeshContacts::kPerFacet;
 }
 
 void read_hopper(const Keys& k, HopperConveyorSpec& s) {

@@ -85,6 +85,11 @@ LiggghtsDeck write_liggghts_deck(System& sys, const LiggghtsDeckOptions& o) {
   LiggghtsDeck out;
   const MaterialTable& mt = sys.materials();
   const std::string rolling = shared_rolling_model(mt, out.differences);
+  if (sys.config().mesh_contacts == SystemConfig::MeshContacts::kNearest)
+    out.differences.push_back(
+        "mesh contacts: auger-dem counts one contact per touch of a mesh (the nearest feature), LIGGGHTS one per "
+        "triangle whose face or owned edge the sphere touches (near a convex edge: a face and an edge, up to twice "
+        "the force); [case] mesh_contacts = \"per_facet\" runs LIGGGHTS's rule");
   std::filesystem::create_directories(o.dir);
   const Particles& p = sys.particles();
   const SystemConfig& cfg = sys.config();
@@ -145,6 +150,7 @@ LiggghtsDeck write_liggghts_deck(System& sys, const LiggghtsDeckOptions& o) {
       walls << "fix " << name << " all mesh/surface/stress file " << name << ".stl type " << m.material + 1
             << " reference_point " << m.axis_point.x << " " << m.axis_point.y << " " << m.axis_point.z << "   # "
             << m.name << "\n";
+      if (w == o.screw_wall) out.screw_mesh_index = static_cast<int>(mesh_names.size());
       mesh_names.push_back(name);
     }
   }
@@ -194,7 +200,6 @@ LiggghtsDeck write_liggghts_deck(System& sys, const LiggghtsDeckOptions& o) {
   }
 
   const double dt = sys.dt_s();
-  const auto step0 = static_cast<std::uint64_t>(std::llround(sys.time_s() / dt));
   out.steps = static_cast<std::uint64_t>(std::llround(o.run_s / dt));
   const RotatingMesh& screw = *sys.wall_view(o.screw_wall).mesh;
   const Vec3 u = screw.axis_dir;
@@ -221,8 +226,10 @@ LiggghtsDeck write_liggghts_deck(System& sys, const LiggghtsDeckOptions& o) {
   write_pair_matrix(d, mt, "m4", "coefficientFriction", [](const PairProperties& q) { return q.friction; });
   write_pair_matrix(d, mt, "m5", "coefficientRollingFriction",
                     [](const PairProperties& q) { return q.rolling_friction; });
-  d << "pair_style gran " << law << "\npair_coeff * *\n"
-    << "timestep " << dt << "\nreset_timestep " << step0 << "\n";
+  d << "pair_style gran " << law << "\npair_coeff * *\n";
+  // The clock starts at step 0 (LIGGGHTS takes a wall/gran/local compute only there); the
+  // series' time adds the start time.
+  d << "timestep " << dt << "\n";
   if (g > 0.0) {
     const Vec3 e = cfg.gravity_m_s2 * (1.0 / g);
     d << "fix gravity all gravity " << g << " vector " << e.x << " " << e.y << " " << e.z << "\n";
@@ -230,14 +237,22 @@ LiggghtsDeck write_liggghts_deck(System& sys, const LiggghtsDeckOptions& o) {
   d << walls.str() << "fix integrate all nve/sphere\n";
   // The series: flow along the screw axis over the section, force and torque on the screw.
   d << "variable mv atom mass*v" << "xyz"[flow_axis] << "\ncompute momentum all reduce sum v_mv\n"
-    << "variable t equal time\nvariable Q equal c_momentum/" << o.flow_length_m << "\n"
+    << "variable t equal time+" << std::setprecision(17) << sys.time_s() << "\nvariable Q equal c_momentum/" << o.flow_length_m << "\n"
     << "variable T equal " << u.x << "*f_" << sw << "[4]+" << u.y << "*f_" << sw << "[5]+" << u.z << "*f_" << sw
     << "[6]\n";
   for (int c = 1; c <= 6; ++c) d << "variable c" << c << " equal f_" << sw << "[" << c << "]\n";
   d << "fix series all print " << o.sample_every_steps
     << " \"${t},${Q},${T},${c4},${c5},${c6},${c1},${c2},${c3}\" file series.csv screen no title "
-       "\"t_s,Q_kg_s,torque_N_m,Tx_N_m,Ty_N_m,Tz_N_m,Fx_N,Fy_N,Fz_N\"\n"
-    << "thermo " << std::max<std::uint64_t>(1, out.steps / 100) << "\nthermo_style custom step atoms ke c_momentum\n"
+       "\"t_s,Q_kg_s,torque_N_m,Tx_N_m,Ty_N_m,Tz_N_m,Fx_N,Fy_N,Fz_N\"\n";
+  if (o.contacts_every_steps > 0) {
+    // The meshes' contacts for the census of both codes (contact_census.hpp): contact point,
+    // particle, mesh index, triangle, atom id, force on the particle.
+    d << "compute contacts all wall/gran/local pos id force\n"
+      << "dump contacts all local " << o.contacts_every_steps << " contacts.dump";
+    for (int c = 1; c <= 12; ++c) d << " c_contacts[" << c << "]";
+    d << "\n";
+  }
+  d << "thermo " << std::max<std::uint64_t>(1, out.steps / 100) << "\nthermo_style custom step atoms ke c_momentum\n"
     // A sphere thrown out of an open trough leaves the box and is dropped, as auger-dem's
     // runner takes it out below the trough.
     << "thermo_modify lost ignore norm no\n"

@@ -72,6 +72,7 @@ Ref160System make_ref160(const Ref160Options& o) {
   cfg.threads = o.threads;
   cfg.track_energy = o.track_energy;
   cfg.skin_m = o.skin_m;
+  cfg.mesh_contacts = o.mesh_contacts;
   Ref160System out;
   out.system = std::make_unique<System>(mt, cfg);
   System& sys = *out.system;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include <toml++/toml.h>
 
 #include "auger/dem/checkpoint.hpp"
+#include "auger/dem/contact_census.hpp"
 #include "auger/dem/fill_profile.hpp"
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/run_limits.hpp"
@@ -136,11 +138,14 @@ Scenario load_scenario(const std::string& path) {
   sc.source = path;
   check_keys(root, path, "top level", {"case", "run", "output", "measure"});
   if (const toml::table* c = root["case"].as_table()) {
-    check_keys(*c, path, "case", {"kind", "case_dir", "rolling_model", "keep_fraction"});
+    check_keys(*c, path, "case", {"kind", "case_dir", "rolling_model", "keep_fraction", "mesh_contacts"});
     read_key(*c, path, "case", "kind", sc.kind);
     read_key(*c, path, "case", "case_dir", sc.case_dir);
     read_key(*c, path, "case", "rolling_model", sc.rolling_model);
     read_key(*c, path, "case", "keep_fraction", sc.keep_fraction);
+    read_key(*c, path, "case", "mesh_contacts", sc.mesh_contacts);
+    if (sc.mesh_contacts != "nearest" && sc.mesh_contacts != "per_facet")
+      throw std::runtime_error(where(path, *c->get("mesh_contacts")) + ": [case] mesh_contacts must be 'nearest' or 'per_facet'");
     if (!(sc.keep_fraction > 0.0 && sc.keep_fraction <= 1.0))
       throw std::runtime_error(where(path, *c->get("keep_fraction")) + ": [case] keep_fraction must be in (0, 1]");
     if (sc.kind != "ref160")
@@ -193,6 +198,7 @@ Ref160Options ref160_options(const Scenario& sc) {
   o.threads = sc.threads;
   o.rolling_model = sc.rolling_model;
   o.keep_fraction = sc.keep_fraction;
+  o.mesh_contacts = sc.mesh_contacts == "per_facet" ? SystemConfig::MeshContacts::kPerFacet : SystemConfig::MeshContacts::kNearest;
   return o;
 }
 
@@ -276,6 +282,8 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
   };
   const std::size_t nplanes = sc.planes_x_m.size();
   std::vector<double> plane_q(nplanes);
+  std::optional<WallContactDump> contacts;
+  if (!sc.contacts.empty()) contacts.emplace(sc.contacts, c.screw_wall, sc.contacts_every_steps, sys);
   while (done < total) {
     if (sc.vtk_every_s > 0.0 && sys.time_s() >= st.next_vtk - 0.5 * dt) {
       write_vtk();
@@ -285,7 +293,9 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
     std::uint64_t k = 0;
     if (nplanes) sys.begin_interval();
     for (; k < every && done < total; ++k, ++done) {
+      if (contacts) contacts->before_step(sys);
       sys.step();
+      if (contacts) contacts->after_step(sys);
       const WallLoad& ld = sys.wall_load(c.screw_wall);
       tq += ld.axial_torque_N_m;
       tr += ld.rolling_torque_N_m;

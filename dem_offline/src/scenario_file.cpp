@@ -34,6 +34,10 @@ void apply(const ScenarioOverrides& o, Spec& s) {
     s.steady.max_s = s.steady.min_warmup_s + o.measure_s + 2.0 * s.steady.block_s + 1e-9;
     s.steady.rel_tol = 1e6;
   }
+  if (!o.contacts.empty()) {
+    s.outputs.contacts = o.contacts;
+    s.outputs.contacts_every_steps = o.contacts_every_steps;
+  }
   if (!o.csv.empty()) {
     s.outputs.prefix = o.csv;
     if (o.csv.size() > 4 && o.csv.compare(o.csv.size() - 4, 4, ".csv") == 0) s.outputs.prefix.resize(o.csv.size() - 4);
@@ -156,6 +160,10 @@ ExportedCase export_scenario_liggghts(const std::string& path, const ScenarioOve
     d.screw_wall = c.screw_wall;
     d.flow_length_m = Ref160::kPeriod_m;
     d.sample_every_steps = sc.sample_every_steps;
+    ex.census.rim_radius_m = Ref160::kFlightRadius_m;
+    ex.census.shaft_radius_m = Ref160::kShaftRadius_m;
+    ex.census.trough_radius_m = Ref160::kTubeRadius_m;
+    ex.census.particle_radius_m = Ref160::kParticleRadius_m;
     ex.speed_rpm = sc.speed_rpm;
     ex.warmup_s = sc.warmup_s;
     ex.run_s = sc.warmup_s + sc.measure_s;
@@ -168,6 +176,13 @@ ExportedCase export_scenario_liggghts(const std::string& path, const ScenarioOve
     d.screw_wall = cs.screw_wall;
     d.flow_length_m = cs.section_length_m;
     d.sample_every_steps = s.sample_every_steps;
+    const ConveyorGeometry& g = s.geometry;
+    ex.census.rim_radius_m = 0.5 * g.D_m;
+    ex.census.shaft_radius_m = 0.5 * g.d_m;
+    ex.census.trough_radius_m = g.trough_radius_m();
+    ex.census.u_trough = g.trough == ConveyorGeometry::Trough::kUTrough;
+    const SizeDistribution& sz = s.material.sizes;
+    ex.census.particle_radius_m = sz.smallest_m() == sz.largest_m() ? sz.largest_m() : 0.0;
     ex.speed_rpm = s.speed_rpm;
     ex.warmup_s = s.steady.min_warmup_s;
     ex.run_s = s.steady.max_s;
@@ -179,6 +194,10 @@ ExportedCase export_scenario_liggghts(const std::string& path, const ScenarioOve
                                 "' is not exported (ref160, periodic_section)");
   }
   d.run_s = ex.run_s;
+  if (!o.contacts.empty()) d.contacts_every_steps = o.contacts_every_steps;
+  const RotatingMesh& screw = sys->mesh(d.screw_wall);
+  ex.census.axis_point = screw.axis_point;
+  ex.census.axis_dir = screw.axis_dir;
   ex.start_s = sys->time_s();
   ex.deck = write_liggghts_deck(*sys, d);
   ex.dt_s = sys->dt_s();

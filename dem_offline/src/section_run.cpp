@@ -27,7 +27,9 @@ SectionRunResult run_section_to_steady_state(System& sys, const SectionRunOption
     double q = 0, tq = 0, pw = 0;
     Vec3 f;
     for (std::uint64_t k = 0; k < steps_per_block; ++k) {
+      if (o.contacts) o.contacts->before_step(sys);
       sys.step();
+      if (o.contacts) o.contacts->after_step(sys);
       const WallLoad& ld = sys.wall_load(o.screw_wall);
       tq += ld.axial_torque_N_m;
       pw += ld.power_W;

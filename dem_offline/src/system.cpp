@@ -14,6 +14,7 @@
 
 #include "auger/dem/contact/registry.hpp"
 #include "core/engine_state.hpp"
+#include "core/facet_rule.hpp"
 #include "system_regions.hpp"
 
 namespace auger::dem {
@@ -91,6 +92,13 @@ void System::set_cylinder_start(std::size_t wall, double axial_m) {
 
 std::size_t System::wall_count() const { return impl_->walls.size(); }
 const WallLoad& System::wall_load(std::size_t wall) const { return impl_->loads.at(wall); }
+void System::record_wall_contacts(std::int64_t wall) {
+  if (wall >= static_cast<std::int64_t>(impl_->walls.size()))
+    throw std::out_of_range("record_wall_contacts: no wall " + std::to_string(wall));
+  impl_->record_wall = wall < 0 ? -1 : wall;
+  impl_->record.clear();
+}
+const std::vector<WallContactRecord>& System::wall_contact_record() const { return impl_->record; }
 const std::string& System::wall_name(std::size_t wall) const { return impl_->walls.at(wall).name; }
 
 const RotatingMesh& System::mesh(std::size_t wall) const {
@@ -201,6 +209,8 @@ void System::setup() {
     }
     const double margin = m.r_max + m.skin;
     ms->bins = MeshBins(ms->def.mesh, margin, margin);
+    if (cfg_.mesh_contacts == SystemConfig::MeshContacts::kPerFacet)
+      ms->facet_bits = engine::per_facet_active_features(ms->def.mesh);
     ms->cand.assign(p_.size(), {});
     ms->build_pos.assign(p_.size(), Vec3{1e300, 1e300, 1e300});
   }

@@ -39,3 +39,11 @@ if(TARGET auger-dem)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck_small.sh $<TARGET_FILE:auger-dem> ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_small)
   set_tests_properties(dem_crosscheck_small PROPERTIES LABELS "validation;crosscheck" SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+# LIGGGHTS 3.8 against the analytic force of a sphere on a convex faceted edge (its per-facet
+# contact rule, which auger-dem's [case] mesh_contacts = "per_facet" reproduces); skipped without it.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME dem_crosscheck_facet_ridge
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/facet_ridge.py ${CMAKE_CURRENT_BINARY_DIR}/facet_ridge)
+  set_tests_properties(dem_crosscheck_facet_ridge PROPERTIES LABELS "validation;crosscheck" SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

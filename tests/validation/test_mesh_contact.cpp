@@ -11,10 +11,12 @@
 #include "auger/dem/mesh.hpp"
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/system.hpp"
+#include "auger/units.hpp"
 #include "dem_test_util.hpp"
 
 using namespace auger::dem;
 using auger::dem::testing::cement_materials;
+using auger::kPi;
 
 namespace {
 
@@ -95,6 +97,64 @@ TEST_CASE("a sphere in a concave corner of a mesh touches both faces") {
   CHECK(-sys.wall_load(0).force_N.x == doctest::Approx(hertz).epsilon(1e-9));
   CHECK(-sys.wall_load(0).force_N.z == doctest::Approx(hertz).epsilon(1e-9));
   CHECK(sys.wall_load(0).contacts == 2);
+}
+
+// Two flat strips meeting at a convex edge along y (x = 0), each falling theta/2 away from it:
+// a faceted convex surface such as a flight rim's.
+TriangleMesh convex_ridge(double theta_rad) {
+  const double a = 0.01, z = -a * std::tan(0.5 * theta_rad);
+  TriangleMesh m;
+  m.add_triangle({0, -a, 0}, {a, -a, z}, {a, a, z});
+  m.add_triangle({0, -a, 0}, {a, a, z}, {0, a, 0});
+  m.add_triangle({0, -a, 0}, {0, a, 0}, {-a, a, z});
+  m.add_triangle({0, -a, 0}, {-a, a, z}, {-a, -a, z});
+  m.weld(1e-12);
+  return m;
+}
+
+TEST_CASE("near a convex facet edge a sphere feels the Hertz force of its overlap; LIGGGHTS's per-facet rule adds the edge") {
+  // A sphere at height kR - delta above a 4-degree ridge, offset x0 from the edge. The solid's
+  // surface nearest to it is the face of the strip below it (its foot lies on that face once
+  // x0 > h sin(theta/2)) or the edge: one touch, Hertz of kR - that distance. LIGGGHTS 3.8
+  // also counts the edge of the other strip, which it owns (the triangle of higher index),
+  // at kR - distance to the edge: up to twice the force (tests/validation/facet_ridge.py runs
+  // LIGGGHTS on the same). Offsets on the side of the lower triangles, whose neighbour owns it.
+  const double theta = 4.0 * kPi / 180.0, delta = 1e-4, h = kR - delta;
+  const MaterialTable mt = cement_materials(0.5, 0.3, 0.0, 0.3, 0.0);
+  auto hertz = [&](double d) { return d > 0 ? 4.0 / 3.0 * mt.pair(0, 1).E_star * std::sqrt(kR) * std::pow(d, 1.5) : 0.0; };
+  for (const double x0 : {0.0, 1.5e-4, 3e-4, 5e-4, 1e-3}) {
+    CAPTURE(x0);
+    const Vec3 n{std::sin(0.5 * theta), 0, std::cos(0.5 * theta)};  // the x > 0 strip's normal
+    const double foot_x = x0 - (x0 * n.x + h * n.z) * n.x;
+    const double d_edge = std::hypot(x0, h);
+    const double d_face = foot_x > 0 ? x0 * n.x + h * n.z : d_edge;
+    for (const auto rule : {SystemConfig::MeshContacts::kNearest, SystemConfig::MeshContacts::kPerFacet}) {
+      SystemConfig cfg;
+      cfg.gravity_m_s2 = {0, 0, 0};
+      cfg.mesh_contacts = rule;
+      System sys(mt, cfg);
+      RotatingMesh rm;
+      rm.mesh = convex_ridge(theta);
+      rm.material = 1;
+      sys.add_mesh(rm);
+      sys.add_particle({x0, 0.001, h}, {}, kR, 0);
+      sys.initialize();
+      const double f = norm(sys.wall_load(0).force_N);
+      if (rule == SystemConfig::MeshContacts::kNearest) {
+        CHECK(f == doctest::Approx(hertz(kR - d_face)).epsilon(1e-9));
+        CHECK(sys.wall_load(0).contacts == 1);
+      } else {
+        const bool both = foot_x > 0 && d_edge < kR;
+        CHECK(sys.wall_load(0).contacts == (both ? 2u : 1u));
+        if (!both) CHECK(f == doctest::Approx(hertz(kR - d_face)).epsilon(1e-9));
+        // Two forces along different normals: their sum's length lies between the larger and the sum.
+        if (both) {
+          CHECK(f > hertz(kR - d_face) * 1.05);
+          CHECK(f <= hertz(kR - d_face) + hertz(kR - d_edge) + 1e-12);
+        }
+      }
+    }
+  }
 }
 
 TEST_CASE("a sphere rolling over a tiled plane behaves as on an analytic plane") {

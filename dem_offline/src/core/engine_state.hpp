@@ -40,6 +40,7 @@ struct MeshState {
   // Per particle: triangle | (shift + 1) << 30, and its distance at the last build (m).
   std::vector<std::vector<std::pair<std::uint32_t, float>>> cand;
   std::vector<Vec3> build_pos;  // mesh-frame position at the last candidate build
+  std::vector<std::uint8_t> facet_bits;  // MeshContacts::kPerFacet: active features (core/facet_rule.hpp)
 };
 
 struct WallDef {
@@ -85,6 +86,7 @@ struct ThreadAcc {
   std::size_t contacts = 0;
   double max_overlap_ratio = 0.0;
   std::int64_t max_overlap_wall = -1;  ///< the wall of the deepest overlap; -1: a pair
+  std::vector<WallContactRecord> record;  ///< the recorded wall's contacts (record_wall >= 0)
 };
 
 /// The periodic boundary as the contact code needs it: axis (-1: none), length, half length.
@@ -139,6 +141,8 @@ struct EngineState {
   HistoryStore wall_hist;       // extra history per wall slot (kWallSlots rows per particle)
   std::vector<ThreadAcc> acc;
   int nthreads = 1;
+  std::int64_t record_wall = -1;           // System::record_wall_contacts
+  std::vector<WallContactRecord> record;   // its contacts at the last force evaluation
 
   // scratch for rebuilds
   std::vector<std::uint32_t> cell_of, cell_start, order;

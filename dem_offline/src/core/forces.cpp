@@ -42,6 +42,7 @@ void begin_thread(ThreadAcc& acc, std::size_t nwalls) {
   acc.contacts = 0;
   acc.max_overlap_ratio = 0.0;
   acc.max_overlap_wall = -1;
+  acc.record.clear();
 }
 
 template <bool kEnergy>
@@ -199,6 +200,8 @@ void wall_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& 
     fi += res.force;
     ti += cross(s.n * arm, res.tangential) + res.rolling_torque;
     add_wall_load(acc.loads[k.wall], k, res);
+    if (static_cast<std::int64_t>(k.wall) == m.record_wall) [[unlikely]]
+      acc.record.push_back({static_cast<std::uint32_t>(i), p.x[i] + s.n * arm, res.force, res.rolling_torque, k.overlap});
     ++acc.contacts;
     if (k.overlap > acc.max_overlap_ratio * Ri) {
       acc.max_overlap_ratio = k.overlap / Ri;
@@ -256,7 +259,9 @@ ForceTotals reduce_threads(EngineState& m) {
     m.loads[w] = WallLoad{};
     m.loads[w].work_J = work;
   }
+  m.record.clear();
   for (auto& a : m.acc) {
+    if (m.record_wall >= 0) m.record.insert(m.record.end(), a.record.begin(), a.record.end());
     s.contacts += a.contacts;
     if (a.max_overlap_ratio > s.max_overlap) {
       s.max_overlap = a.max_overlap_ratio;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/engine_state.hpp"
+#include "core/facet_rule.hpp"
 
 namespace auger::dem::engine {
 
@@ -134,6 +135,25 @@ inline bool repeats_touch(const TriangleMesh& mesh, const Hit* hits, const int* 
   return !keep;
 }
 
+// LIGGGHTS 3.8's rule (MeshContacts::kPerFacet): hit h counts when its feature is active in
+// its triangle, and a face hit only once among coplanar neighbours.
+inline bool per_facet_keeps(const MeshState& ms, const Hit* hits, const int* accepted, int na, const Hit& ht) {
+  if (!(ms.facet_bits[ht.tri] & feature_bit(ht.f))) return false;
+  if (ht.f != Feature::kFace) return true;
+  const TriangleMesh& mesh = ms.def.mesh;
+  const std::uint32_t* tv = &mesh.triangles[3 * ht.tri];
+  for (int a = 0; a < na; ++a) {
+    const Hit& o = hits[accepted[a]];
+    if (o.f != Feature::kFace || !coplanar_normals(o.n, ht.n)) continue;
+    const std::uint32_t* ov = &mesh.triangles[3 * o.tri];
+    int shared = 0;
+    for (int q = 0; q < 3; ++q)
+      for (int k = 0; k < 3; ++k) shared += mesh.topology[tv[q]] == mesh.topology[ov[k]];
+    if (shared >= 2) return false;
+  }
+  return true;
+}
+
 // Exact contacts with a turning mesh, nearest first, without those that repeat a touch
 // already counted; each as a world-frame contact with the mesh's velocity at its point.
 inline void detect_mesh(MeshState& ms, std::uint32_t w, std::size_t i, const Vec3 x, double r, double skin,
@@ -146,7 +166,9 @@ inline void detect_mesh(MeshState& ms, std::uint32_t w, std::size_t i, const Vec
   int na = 0;
   for (int h = 0; h < nh; ++h) {
     const Hit& ht = hits[h];
-    if (repeats_touch(rm.mesh, hits, accepted, na, ht, r)) continue;
+    if (ms.facet_bits.empty() ? repeats_touch(rm.mesh, hits, accepted, na, ht, r)
+                              : !per_facet_keeps(ms, hits, accepted, na, ht))
+      continue;
     accepted[na++] = h;
     const Vec3 nw = ms.rot.apply(ht.n);
     const Vec3 u = rm.axis_dir;

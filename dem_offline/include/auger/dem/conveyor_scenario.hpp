@@ -69,6 +69,8 @@ struct ConveyorOutputs {
   std::size_t fill_bins = 15;
   std::size_t velocity_ny = 24, velocity_nz = 24;
   double velocity_x_lo_m = 0.0, velocity_x_hi_m = -1.0;  ///< slice; hi < lo: one pitch from the middle of the screw
+  std::string contacts;                  ///< the screw's wall contacts (WallContactDump); empty: none
+  std::uint64_t contacts_every_steps = 2000;
 };
 
 struct PeriodicSectionSpec {
@@ -77,6 +79,7 @@ struct PeriodicSectionSpec {
   ConveyorMaterial material;
   double fill = 1.0;  ///< fraction of the free volume x bulk density to pour in
   double speed_rpm = 50.0;
+  SystemConfig::MeshContacts mesh_contacts = SystemConfig::MeshContacts::kNearest;  ///< [case] mesh_contacts
   PourOptions pour;
   int threads = 0;
   double dt_s = 0.0;  ///< 0: rayleigh_fraction x the Rayleigh time

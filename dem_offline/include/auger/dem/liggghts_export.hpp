@@ -16,6 +16,7 @@ struct LiggghtsDeckOptions {
   double flow_length_m = 0.0;      ///< Q = sum m v_axis / flow_length_m (the section length)
   double run_s = 0.0;              ///< simulated time to run from the present state, s
   std::uint64_t sample_every_steps = 10;
+  std::uint64_t contacts_every_steps = 0;  ///< > 0: the meshes' contacts into contacts.dump this often
   std::string title;               ///< one line for the deck's head
 };
 
@@ -24,6 +25,7 @@ struct LiggghtsDeck {
   std::string deck;                ///< path of the input script (in.auger)
   std::vector<std::string> files;  ///< every file written, the deck first
   std::uint64_t steps = 0;         ///< steps the deck runs
+  int screw_mesh_index = 0;        ///< the screw's index among the meshes (contacts.dump's column 7)
   /// Where LIGGGHTS's physics differs from auger-dem's for this case, one line each (also in
   /// the deck's head): the comparison must name them.
   std::vector<std::string> differences;

@@ -38,6 +38,7 @@ struct Ref160Options {
   double keep_fraction = 1.0;  ///< keep only this fraction of the spheres, the lowest ones (0, 1]
   double skin_m = 0.0;                        ///< 0: the engine default
   std::string rolling_model = "cdt";          ///< rolling law of both pairs (contact/registry.hpp)
+  SystemConfig::MeshContacts mesh_contacts = SystemConfig::MeshContacts::kNearest;
 };
 
 /// A built case: the system and the index of the screw and tube walls.

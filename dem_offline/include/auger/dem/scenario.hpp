@@ -27,6 +27,7 @@ struct Scenario {
   std::string kind = "ref160";
   std::string case_dir;
   std::string rolling_model = "cdt";
+  std::string mesh_contacts = "nearest";    ///< [case]: nearest or per_facet (SystemConfig::MeshContacts)
   double keep_fraction = 1.0;
   double speed_rpm = 50.0;
   double warmup_s = 1.0;
@@ -44,7 +45,9 @@ struct Scenario {
   std::vector<double> planes_x_m;    ///< flow planes x = const (normal +x), m
   std::size_t fill_bins = 0;         ///< bins of the fill profile over the period; 0: none
   std::uint64_t fill_every_steps = 100;
-  std::string restart;               ///< checkpoint to continue from (command line); empty: fresh start
+  std::string restart;
+  std::string contacts;                        ///< the screw's wall contacts (WallContactDump); empty: none
+  std::uint64_t contacts_every_steps = 2000;               ///< checkpoint to continue from (command line); empty: fresh start
 };
 
 /// Parses a scenario file. Throws std::runtime_error naming the file, line and key on bad

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "auger/dem/contact_census.hpp"
 #include "auger/dem/liggghts_export.hpp"
 #include "auger/dem/scenario_general.hpp"
 
@@ -35,6 +36,7 @@ struct ExportedCase {
   double dt_s = 0.0;
   double section_length_m = 0.0;
   std::size_t particles = 0;
+  CensusGeometry census;     ///< the screw and trough, for census_of_contacts on either code's contacts
 };
 
 /// `auger-dem export liggghts FILE -o DIR`: builds the scenario as its runner does, up to the
@@ -42,6 +44,8 @@ struct ExportedCase {
 /// the pour, the same seed giving the same state), and writes it with write_liggghts_deck.
 /// The deck runs the scenario's warm-up plus measurement (or the overrides' warmup_s and
 /// measure_s). hopper_conveyor (inlet and outlet) and general are refused by name.
+/// o.contacts_every_steps > 0 with a non-empty o.contacts also writes the screw's contacts
+/// (contacts.dump) that often.
 ExportedCase export_scenario_liggghts(const std::string& path, const ScenarioOverrides& o, const std::string& dir,
                                       std::ostream& progress);
 

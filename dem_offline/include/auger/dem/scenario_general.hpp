@@ -22,6 +22,8 @@ struct ScenarioOverrides {
   std::string csv;
   std::string checkpoint;
   std::string restart;
+  std::string contacts;                    ///< the screw's contacts file (ref160, periodic_section)
+  std::uint64_t contacts_every_steps = 2000;
 };
 
 /// A parsed general scenario: everything needed to build the system, and how to run it.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "auger/dem/contact_census.hpp"
 #include "auger/dem/steady_state.hpp"
 #include "auger/dem/system.hpp"
 
@@ -25,6 +26,7 @@ struct SectionRunOptions {
   /// in N) and whether the detector has found the onset: time series, fill profiles and
   /// velocity fields are sampled here.
   std::function<void(System&, double t_end_s, const std::vector<double>& means, bool settled)> on_block;
+  WallContactDump* contacts = nullptr;  ///< the screw's contacts, written at its sample steps
 };
 
 /// Channels of the steady-state detector, in this order.

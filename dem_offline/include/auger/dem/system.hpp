@@ -39,6 +39,13 @@ struct SystemConfig {
   /// The largest radius the lists are built for (m); 0: the largest present or due from an
   /// inlet at initialize(). Particles added later may not be larger.
   double max_radius_m = 0.0;
+  /// Which touches of a sphere with a triangle mesh count. kNearest: one contact per touch of
+  /// the surface (the nearest feature; neighbours of the same smooth or convex surface and
+  /// shared edges and corners once). kPerFacet: LIGGGHTS 3.8's rule, one contact per triangle
+  /// whose face or owned edge or corner the sphere touches: near a convex edge a sphere then
+  /// touches one face and the other's edge, up to twice the force of its overlap (the
+  /// cross-code check, docs/study/crosscheck.md; not for production runs).
+  enum class MeshContacts : std::uint8_t { kNearest, kPerFacet } mesh_contacts = MeshContacts::kNearest;
 };
 
 /// Energy bookkeeping (valid when SystemConfig::track_energy is on).
@@ -139,6 +146,11 @@ class System {
   const SystemConfig& config() const { return cfg_; }
   std::size_t wall_count() const;
   const WallLoad& wall_load(std::size_t wall) const;
+  /// From the next force evaluation on, keep each contact of this wall (wall_contact_record());
+  /// a negative wall stops. A diagnosis: it costs a branch per wall contact when off.
+  void record_wall_contacts(std::int64_t wall);
+  /// The recorded contacts of the last force evaluation, in particle order.
+  const std::vector<WallContactRecord>& wall_contact_record() const;
   const std::string& wall_name(std::size_t wall) const;
   /// The current turn of a rotating mesh, rad.
   double mesh_angle_rad(std::size_t wall) const;

@@ -1,5 +1,6 @@
 #pragma once
 /// Analytic walls and meshes that turn about an axis.
+#include <cstdint>
 #include <string>
 
 #include "auger/dem/material.hpp"
@@ -37,6 +38,17 @@ struct RotatingMesh {
   double omega_rad_s = 0.0;
   MaterialIndex material = 0;
   std::string name = "mesh";
+};
+
+/// One contact of a particle with a wall in a force evaluation, as System::record_wall_contacts
+/// keeps it: where the wall's load comes from (the torque split over a screw's faces, rim and
+/// shaft, and the spheres pinched under its rim).
+struct WallContactRecord {
+  std::uint32_t particle = 0;
+  Vec3 point;                       ///< contact point, world frame
+  Vec3 force_on_particle_N;         ///< the wall's force on the particle
+  Vec3 rolling_torque_on_particle_N_m;
+  double overlap_m = 0.0;
 };
 
 /// The load of the particles on one wall over the last step.
