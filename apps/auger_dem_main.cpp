@@ -116,6 +116,9 @@ int main(int argc, char** argv) {
   std::uint64_t contacts_every = 2000;
   run->add_option("--contacts", contacts_path, "write the screw's wall contacts to this CSV (ref160, periodic_section)");
   run->add_option("--contacts-every-steps", contacts_every, "steps between contact samples")->check(CLI::PositiveNumber);
+  std::string mesh_contacts_override;
+  run->add_option("--mesh-contacts", mesh_contacts_override, "mesh contact rule (overrides [case] mesh_contacts)")
+      ->check(CLI::IsMember({"nearest", "per_facet"}));
 
   auto* sweep = app.add_subcommand("sweep", "run a grid of cases to steady state into a table (resumable)");
   std::string sweep_path, sweep_out, sweep_shard;
@@ -271,6 +274,7 @@ int main(int argc, char** argv) {
       o.restart = restart_path;
       o.contacts = contacts_path;
       o.contacts_every_steps = contacts_every;
+      o.mesh_contacts = mesh_contacts_override;
       for (const std::string& line : auger::dem::run_scenario_file(scenario_path, o, std::cerr))
         std::printf("%s\n", line.c_str());
     } else if (*run) {
@@ -285,6 +289,7 @@ int main(int argc, char** argv) {
       sc.restart = restart_path;
       sc.contacts = contacts_path;
       sc.contacts_every_steps = contacts_every;
+      if (!mesh_contacts_override.empty()) sc.mesh_contacts = mesh_contacts_override;
       const auto s = auger::dem::run_scenario(sc, std::cerr);
       std::printf("particles %zu, steps %llu (%llu in this run), simulated %.3f s, wall %.1f s, %.3f M particle-steps/s\n",
                   s.particles, static_cast<unsigned long long>(s.steps), static_cast<unsigned long long>(s.steps_this_run),

@@ -9,13 +9,17 @@
 # cross-check resumes with the runs it has not finished. Hours of CPU time for the REF-160
 # cases: run by hand, not in CI (CI runs tests/validation/crosscheck_small.sh).
 # AUGER_DEM and LIGGGHTS name the binaries (default: build/apps/auger-dem, liggghts).
-# Usage: scripts/crosscheck.sh [--work DIR] [--results FILE] [--block-s S] [--batches N]
-#                              [--codes auger,liggghts] CASE[@RPM]...
+# The code auger_per_facet (in --codes) runs auger-dem with LIGGGHTS's mesh contact rule
+# (--mesh-contacts per_facet): the controlled run that shows that rule's share; its rows go to
+# --controlled FILE, auger's and liggghts's to --results FILE.
+# Usage: scripts/crosscheck.sh [--work DIR] [--results FILE] [--controlled FILE] [--block-s S]
+#                              [--batches N] [--codes auger,liggghts,auger_per_facet] CASE[@RPM]...
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dem=${AUGER_DEM:-$root/build/apps/auger-dem}
 work=$root/build/crosscheck
 results=""
+controlled=""
 block_s=0.1
 batches=8
 codes=auger,liggghts
@@ -23,10 +27,11 @@ while [ $# -gt 0 ]; do
   case $1 in
     --work) work=$2; shift 2 ;;
     --results) results=$2; shift 2 ;;
+    --controlled) controlled=$2; shift 2 ;;
     --block-s) block_s=$2; shift 2 ;;
     --batches) batches=$2; shift 2 ;;
     --codes) codes=$2; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     -*) echo "crosscheck: unknown option $1" >&2; exit 2 ;;
     *) break ;;
   esac
@@ -53,13 +58,13 @@ auger_speed() {  # "... M particle-steps/s" (ref160) or particles, steps and wal
 plot_series() {
   local dir=$1 name=$2 from=$3 plots_t=() plots_q=() code file ct cq ci
   command -v gnuplot >/dev/null || return 0
-  for code in auger liggghts; do
+  for code in auger liggghts auger_per_facet; do
     file=$dir/$code/series.csv
     [ -f "$dir/$code/done" ] || continue
     # Column numbers from the header (the first line that is not a comment).
     read -r ct cq < <(awk -F, '!/^#/ { for (i = 1; i <= NF; ++i) { if ($i == "torque_N_m") t = i; if ($i == "Q_kg_s") q = i }
                                       print t, q; exit }' "$file")
-    ci=$([ "$code" = auger ] && echo 1 || echo 2)
+    case $code in auger) ci=1 ;; liggghts) ci=2 ;; *) ci=3 ;; esac
     plots_t+=("'$file' every ::1 using 1:$ct with lines lc $ci title '$code'")
     plots_q+=("'$file' every ::1 using 1:(\$$cq*3.6) with lines lc $ci title '$code'")
   done
@@ -84,6 +89,7 @@ GP
 }
 
 entries=()
+controlled_entries=()
 for name in "$@"; do
   # CASE@RPM runs the case at another speed; below 50 rpm the window grows to two revolutions.
   case_name=${name%@*}
@@ -112,24 +118,27 @@ for name in "$@"; do
       { echo "crosscheck: LIGGGHTS failed on $name: $(tail -n 3 "$dir/liggghts/screen.txt")" >&2; exit 1; }
     touch "$dir/liggghts/done"
   fi
-  if [[ $codes == *auger* ]] && [ ! -f "$dir/auger/done" ]; then
-    echo "== $name: auger-dem (log $dir/auger/progress.log)"
+  for code in auger auger_per_facet; do
+    [[ ,$codes, == *,$code,* ]] && [ ! -f "$dir/$code/done" ] || continue
+    mkdir -p "$dir/$code"
+    rule=(); [ "$code" = auger ] || rule=(--mesh-contacts per_facet)
+    echo "== $name: auger-dem ${rule[*]} (log $dir/$code/progress.log)"
     # One thread, as LIGGGHTS runs on one rank.
-    OMP_WAIT_POLICY=passive "$dem" run "$scen" "${rpm_opt[@]}" --threads 1 --csv "$dir/auger/series.csv" \
-      >"$dir/auger/summary.txt" 2>"$dir/auger/progress.log" ||
-      { echo "crosscheck: auger-dem failed on $name: $(tail -n 3 "$dir/auger/progress.log")" >&2; exit 1; }
-    touch "$dir/auger/done"
-  fi
+    OMP_WAIT_POLICY=passive "$dem" run "$scen" "${rpm_opt[@]}" "${rule[@]}" --threads 1 --csv "$dir/$code/series.csv" \
+      >"$dir/$code/summary.txt" 2>"$dir/$code/progress.log" ||
+      { echo "crosscheck: auger-dem failed on $name: $(tail -n 3 "$dir/$code/progress.log")" >&2; exit 1; }
+    touch "$dir/$code/done"
+  done
   printf '\n%s at %s rpm, window from t = %s s (simulated)\n' "$name" "$rpm" "$from"
-  printf '%-10s %22s %24s %12s %32s %14s\n' code "Q t/h" "torque N m" "P kW (4 m)" "force on screw N (x y z)" "M p-steps/s"
+  printf '%-16s %22s %24s %12s %32s %14s\n' code "Q t/h" "torque N m" "P kW (4 m)" "force on screw N (x y z)" "M p-steps/s"
   declare -A q qse tq tqse
-  for code in auger liggghts; do
+  for code in auger liggghts auger_per_facet; do
     [ -f "$dir/$code/done" ] || continue
     "$dem" series "$dir/$code/series.csv" --from-s "$from" --block-s "$block_s" --batches "$batches" --json \
       >"$dir/$code/stats.json"
     s=$dir/$code/stats.json
-    if [ "$code" = auger ]; then speed=$(auger_speed "$dir/auger/progress.log" | tail -n 1)
-      [ "$speed" != 0 ] || speed=$(auger_speed "$dir/auger/summary.txt")
+    if [ "$code" != liggghts ]; then speed=$(auger_speed "$dir/$code/progress.log" | tail -n 1)
+      [ "$speed" != 0 ] || speed=$(auger_speed "$dir/$code/summary.txt")
     else speed=$(liggghts_speed "$dir/liggghts/log.liggghts"); fi
     q[$code]=$(jq -r '.columns.Q_kg_s.mean * 3.6' "$s"); qse[$code]=$(jq -r '.columns.Q_kg_s.se * 3.6' "$s")
     tq[$code]=$(jq -r '.columns.torque_N_m.mean' "$s"); tqse[$code]=$(jq -r '.columns.torque_N_m.se' "$s")
@@ -137,27 +146,32 @@ for name in "$@"; do
       '(.columns.torque_N_m.mean | fabs) * $n * 0.10471975511965977 * 4.0 / $L / 1000' "$s")
     force=$(jq -r '[.columns.Fx_N.mean, .columns.Fy_N.mean, .columns.Fz_N.mean] |
                    map(if . == null then "-" else (. * 10 | round / 10 | tostring) end) | join(" ")' "$s")
-    printf '%-10s %12.4f +- %-7.4f %13.4f +- %-8.4f %12.4f %32s %14.3f\n' "$code" "${q[$code]}" "${qse[$code]}" \
+    printf '%-16s %12.4f +- %-7.4f %13.4f +- %-8.4f %12.4f %32s %14.3f\n' "$code" "${q[$code]}" "${qse[$code]}" \
       "${tq[$code]}" "${tqse[$code]}" "$p" "$force" "$(echo "$speed" | awk '{print $1 / 1e6}')"
-    entries+=("$(jq -c --arg case "$case_name" --arg code "$code" --argjson n "$rpm" --argjson p "$p" --argjson speed "$speed" \
+    row=$(jq -c --arg case "$case_name" --arg code "$code" --argjson n "$rpm" --argjson p "$p" --argjson speed "$speed" \
       '{case: $case, code: $code, n_rpm: $n, Q_tph: (.columns.Q_kg_s.mean * 3.6), Q_se_tph: (.columns.Q_kg_s.se * 3.6),
         torque_Nm: .columns.torque_N_m.mean, torque_se_Nm: .columns.torque_N_m.se, P_kW_4m: $p,
-        particle_steps_per_s: $speed, window_s: [.from_s, .to_s], drift_z_torque: .columns.torque_N_m.drift_z}' "$s")")
+        particle_steps_per_s: $speed, window_s: [.from_s, .to_s], drift_z_torque: .columns.torque_N_m.drift_z}' "$s")
+    if [ "$code" = auger_per_facet ]; then controlled_entries+=("$row"); else entries+=("$row"); fi
   done
   plot_series "$dir" "$name" "$from"
-  if [ -n "${q[auger]:-}" ] && [ -n "${q[liggghts]:-}" ]; then
-    awk -v qa="${q[auger]}" -v ql="${q[liggghts]}" -v ta="${tq[auger]}" -v tl="${tq[liggghts]}" \
-      'BEGIN { printf "%-10s %22.3f %24.3f\n", "ratio L/a", ql / qa, tl / ta }'
-  fi
+  for code in auger auger_per_facet; do
+    [ -n "${q[$code]:-}" ] && [ -n "${q[liggghts]:-}" ] || continue
+    awk -v qa="${q[$code]}" -v ql="${q[liggghts]}" -v ta="${tq[$code]}" -v tl="${tq[liggghts]}" -v c="$code" \
+      'BEGIN { printf "%-16s %22.3f %24.3f\n", "ratio L/" c, ql / qa, tl / ta }'
+  done
   unset q qse tq tqse
 done
-if [ -n "$results" ] && [ ${#entries[@]} -gt 0 ]; then
-  # Replace the entries of the same case and code; keep the others.
-  mkdir -p "$(dirname "$results")"
-  [ -f "$results" ] || echo '[]' >"$results"
-  printf '%s\n' "${entries[@]}" | jq -s --slurpfile old "$results" \
+# Rows replace those of the same case, code and speed in FILE; the others are kept.
+merge_rows() {  # FILE ROW...
+  local file=$1; shift
+  mkdir -p "$(dirname "$file")"
+  [ -f "$file" ] || echo '[]' >"$file"
+  printf '%s\n' "$@" | jq -s --slurpfile old "$file" \
     '. as $new | ($old[0] | map(select(. as $o | $new | all(.case != $o.case or .code != $o.code or .n_rpm != $o.n_rpm)))) + $new' \
-    >"$results.tmp"
-  mv "$results.tmp" "$results"
-  echo "results: $results"
-fi
+    >"$file.tmp"
+  mv "$file.tmp" "$file"
+  echo "results: $file"
+}
+[ -z "$results" ] || [ ${#entries[@]} -eq 0 ] || merge_rows "$results" "${entries[@]}"
+[ -z "$controlled" ] || [ ${#controlled_entries[@]} -eq 0 ] || merge_rows "$controlled" "${controlled_entries[@]}"

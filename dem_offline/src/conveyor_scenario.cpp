@@ -49,8 +49,9 @@ Built materials_of(const ConveyorMaterial& m) {
 }
 
 SystemConfig config_of(const ConveyorGeometry& g, const ConveyorMaterial& m, int threads, double dt_s,
-                       double rayleigh_fraction, double max_overlap_fraction) {
+                       double rayleigh_fraction, double max_overlap_fraction, SystemConfig::MeshContacts mesh_contacts) {
   SystemConfig c;
+  c.mesh_contacts = mesh_contacts;
   const double a = g.inclination_deg * kPi / 180.0;
   c.gravity_m_s2 = {-kGravity_m_s2 * std::sin(a), 0.0, -kGravity_m_s2 * std::cos(a)};
   c.dt_s = dt_s;
@@ -134,11 +135,10 @@ ConveyorSystem make_periodic_section(const PeriodicSectionSpec& spec) {
   if (!(spec.fill > 0 && spec.fill <= 1.2)) throw std::invalid_argument("periodic section: fill must be in (0, 1.2]");
   Built b = materials_of(spec.material);
   SystemConfig cfg = config_of(g, spec.material, spec.threads, spec.dt_s, spec.rayleigh_fraction,
-                                   spec.max_overlap_fraction);
+                               spec.max_overlap_fraction, spec.mesh_contacts);
   ConveyorSystem cs;
   cs.section_length_m = spec.pitches * g.s_m;
   cfg.periodic = {0, 0.0, cs.section_length_m};
-  cfg.mesh_contacts = spec.mesh_contacts;
   cs.system = std::make_unique<System>(b.table, cfg);
   System& sys = *cs.system;
   ScrewParams sp = screw_params(g, spec.pitches);
@@ -311,7 +311,7 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
     throw std::invalid_argument("hopper conveyor: a speed schedule needs an output prefix (its record is the result)");
   Built b = materials_of(spec.material);
   System sys(b.table, config_of(g, spec.material, spec.threads, spec.dt_s, spec.rayleigh_fraction,
-                                   spec.max_overlap_fraction));
+                                spec.max_overlap_fraction, spec.mesh_contacts));
   const double R = g.trough_radius_m(), t = g.thickness_m;
   double h = g.side_height();
   const double rmax = spec.material.sizes.largest_m();

@@ -19,7 +19,7 @@ const Names kGeometry = {"D_mm", "d_mm", "s_mm", "thickness_mm", "hand", "trough
 const Names kSection = {"pitches", "fill", "speed_rpm", "mesh_contacts"};
 const Names kHopper = {"turns", "s_end_mm", "D_end_mm", "total_mass_kg", "scale", "speed_rpm", "schedule_rpm",
                        "schedule_step_s", "hopper_pitches", "hopper_top_mm", "hopper_height_mm", "discharge_mm",
-                       "planes", "feed_every_steps"};
+                       "planes", "feed_every_steps", "mesh_contacts"};
 const Names kMaterial = {"density_kg_m3", "shear_modulus_Pa", "poisson", "wall_shear_modulus_Pa", "wall_poisson",
                          "restitution", "friction", "rolling_friction", "rolling_model", "rolling_damping",
                          "cohesion_model", "cohesion_energy_density_J_m3", "wall_restitution", "wall_friction",
@@ -138,14 +138,17 @@ void read_output(const Keys& k, ConveyorOutputs& o) {
   o.velocity_x_hi_m = mm_to_m(k.number("velocity_x_hi_mm", -1.0));
 }
 
+SystemConfig::MeshContacts read_mesh_contacts(const Keys& k) {
+  return k.choice("mesh_contacts", "nearest", {"nearest", "per_facet"}) == "nearest" ? SystemConfig::MeshContacts::kNearest
+                                                                                      : SystemConfig::MeshContacts::kPerFacet;
+}
+
 void read_section(const Keys& k, PeriodicSectionSpec& s, bool fill) {
   s.pitches = static_cast<int>(k.integer("pitches", 3, 1));
   if (fill) s.fill = k.positive("fill", 1.0);
   if (s.fill > 1.2) k.fail("fill", "must be at most 1.2 (a fraction of the free volume)");
   s.speed_rpm = k.number("speed_rpm", 50.0);
-  s.mesh_contacts = k.choice("mesh_contacts", "nearest", {"nearest", "per_facet"}) == "nearest"
-                        ? SystemConfig::MeshContacts::kNearest
-                        : SystemConfig::MeshContacts::kPerFacet;
+  s.mesh_contacts = read_mesh_contacts(k);
 }
 
 void read_hopper(const Keys& k, HopperConveyorSpec& s) {
@@ -155,6 +158,7 @@ void read_hopper(const Keys& k, HopperConveyorSpec& s) {
   s.total_mass_kg = k.positive("total_mass_kg", 150.0);
   s.scale = k.positive("scale", 1.0);
   s.speed_rpm = k.number("speed_rpm", s.speed_rpm);
+  s.mesh_contacts = read_mesh_contacts(k);
   s.hopper_pitches = k.positive("hopper_pitches", 2.0);
   if (k.has("hopper_top_mm")) {
     const auto v = k.numbers("hopper_top_mm");

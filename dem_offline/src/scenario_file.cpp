@@ -20,6 +20,12 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double 
   return buf;
 }
 
+SystemConfig::MeshContacts mesh_contacts_rule(const std::string& name) {
+  if (name == "nearest") return SystemConfig::MeshContacts::kNearest;
+  if (name == "per_facet") return SystemConfig::MeshContacts::kPerFacet;
+  throw std::invalid_argument("mesh contacts '" + name + "': must be nearest or per_facet");
+}
+
 template <class Spec>
 void apply(const ScenarioOverrides& o, Spec& s) {
   if (o.speed_rpm > -1e299) s.speed_rpm = o.speed_rpm;
@@ -34,6 +40,7 @@ void apply(const ScenarioOverrides& o, Spec& s) {
     s.steady.max_s = s.steady.min_warmup_s + o.measure_s + 2.0 * s.steady.block_s + 1e-9;
     s.steady.rel_tol = 1e6;
   }
+  if (!o.mesh_contacts.empty()) s.mesh_contacts = mesh_contacts_rule(o.mesh_contacts);
   if (!o.contacts.empty()) {
     s.outputs.contacts = o.contacts;
     s.outputs.contacts_every_steps = o.contacts_every_steps;

@@ -27,7 +27,8 @@ struct Built {
 };
 
 // Two spheres in a tube with a turning screw, periodic along x.
-Built build(const std::string& rolling = "cdt_elastic") {
+Built build(const std::string& rolling = "cdt_elastic",
+            SystemConfig::MeshContacts rule = SystemConfig::MeshContacts::kNearest) {
   MaterialTable mt;
   const auto grain = mt.add({"grain", 1500.0, 1.0e7, 0.25});
   const auto steel = mt.add({"steel", 7800.0, 2.0e7, 0.3});
@@ -39,6 +40,7 @@ Built build(const std::string& rolling = "cdt_elastic") {
   SystemConfig cfg;
   cfg.dt_s = 1e-5;
   cfg.periodic = {0, 0.0, 0.1};
+  cfg.mesh_contacts = rule;
   Built b;
   b.sys = std::make_unique<System>(mt, cfg);
   ScrewParams sp = constant_pitch_screw(0.08, 0.03, 0.05, 0.004, 2.0);
@@ -81,9 +83,14 @@ TEST_CASE("export liggghts: materials, pairs, walls, rotation, start state and s
   CHECK(deck.find("rotate origin 0 0 0 axis -1 -0 -0 period 1.5707963267948966") != std::string::npos);
   CHECK(deck.find("variable Q equal c_momentum/0.10000000000000001") != std::string::npos);
   CHECK(deck.find("run 1000") != std::string::npos);
-  // cdt_elastic is LIGGGHTS's own law: no rolling difference but the wall spin is named.
-  REQUIRE(d.differences.size() == 1);
+  // The clock starts at step 0; the series' time adds the start time.
+  CHECK(deck.find("reset_timestep") == std::string::npos);
+  CHECK(deck.find("variable t equal time+0\n") != std::string::npos);
+  CHECK(deck.find("wall/gran/local") == std::string::npos);  // no contacts asked for
+  // cdt_elastic is LIGGGHTS's own law: no rolling difference but the wall spin and the mesh rule are named.
+  REQUIRE(d.differences.size() == 2);
   CHECK(d.differences[0].find("against a wall") != std::string::npos);
+  CHECK(d.differences[1].find("mesh contacts") != std::string::npos);
   const std::string data = slurp(o.dir + "/particles.data");
   CHECK(data.find("2 atoms\n2 atom types") != std::string::npos);
   CHECK(data.find("0 0.10000000000000001 xlo xhi") != std::string::npos);
@@ -94,12 +101,29 @@ TEST_CASE("export liggghts: materials, pairs, walls, rotation, start state and s
   std::filesystem::remove_all(o.dir);
 }
 
+TEST_CASE("export liggghts: with LIGGGHTS's mesh rule no mesh difference is named; the contacts dump when asked") {
+  Built b = build("cdt_elastic", SystemConfig::MeshContacts::kPerFacet);
+  LiggghtsDeckOptions o{std::string(AUGER_BINARY_DIR) + "/liggghts_deck_pf", b.screw, 0.1, 0.01, 10, "t", 50};
+  const LiggghtsDeck d = write_liggghts_deck(*b.sys, o);
+  REQUIRE(d.differences.size() == 1);
+  CHECK(d.differences[0].find("against a wall") != std::string::npos);
+  CHECK(d.screw_mesh_index == 0);
+  const std::string deck = slurp(d.deck);
+  // LIGGGHTS takes the compute only at step 0, after the wall fix it reads.
+  const auto compute = deck.find("compute contacts all wall/gran/local pos id force\n");
+  REQUIRE(compute != std::string::npos);
+  CHECK(compute > deck.find("fix meshes all wall/gran"));
+  CHECK(deck.find("dump contacts all local 50 contacts.dump c_contacts[1]") != std::string::npos);
+  CHECK(deck.find("c_contacts[12]\n") != std::string::npos);
+  std::filesystem::remove_all(o.dir);
+}
+
 TEST_CASE("export liggghts: auger-dem's own CDT is named as a difference; what LIGGGHTS cannot say is refused") {
   {
     Built b = build("cdt");
     LiggghtsDeckOptions o{std::string(AUGER_BINARY_DIR) + "/liggghts_deck_cdt", b.screw, 0.1, 0.01, 10, "t"};
     const LiggghtsDeck d = write_liggghts_deck(*b.sys, o);
-    REQUIRE(d.differences.size() == 2);
+    REQUIRE(d.differences.size() == 3);
     CHECK(d.differences[0].find("full normal force") != std::string::npos);
     std::filesystem::remove_all(o.dir);
   }

@@ -166,6 +166,7 @@ struct SpeedStep {
 struct HopperConveyorSpec {
   ConveyorGeometry geometry{0.160, 0.070, 0.075, 0.005, Hand::kRight, ConveyorGeometry::Trough::kUTrough};
   double turns = 10.0;              ///< screw length in pitches
+  SystemConfig::MeshContacts mesh_contacts = SystemConfig::MeshContacts::kNearest;  ///< [case] mesh_contacts
   /// Beyond the paper's screw: the pitch at the discharge end (linear in the flight angle from
   /// geometry.s_m) and the outer diameter there (tapered flight); <= 0: as at the inlet end.
   double pitch_end_m = 0.0, outer_diameter_end_m = 0.0;

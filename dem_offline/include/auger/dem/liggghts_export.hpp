@@ -16,8 +16,8 @@ struct LiggghtsDeckOptions {
   double flow_length_m = 0.0;      ///< Q = sum m v_axis / flow_length_m (the section length)
   double run_s = 0.0;              ///< simulated time to run from the present state, s
   std::uint64_t sample_every_steps = 10;
-  std::uint64_t contacts_every_steps = 0;  ///< > 0: the meshes' contacts into contacts.dump this often
   std::string title;               ///< one line for the deck's head
+  std::uint64_t contacts_every_steps = 0;  ///< > 0: the meshes' contacts into contacts.dump this often
 };
 
 /// What was written.

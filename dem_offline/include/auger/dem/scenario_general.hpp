@@ -24,6 +24,7 @@ struct ScenarioOverrides {
   std::string restart;
   std::string contacts;                    ///< the screw's contacts file (ref160, periodic_section)
   std::uint64_t contacts_every_steps = 2000;
+  std::string mesh_contacts;               ///< "nearest" or "per_facet" (SystemConfig::MeshContacts); empty: keep
 };
 
 /// A parsed general scenario: everything needed to build the system, and how to run it.
