@@ -7,6 +7,7 @@
 //   core/neighbor_list.cpp      cell grid, half list, history carry-over (System::rebuild)
 //   core/wall_detection.hpp     plane, cylinder and mesh contact detection (inline, per particle)
 //   core/wall_probe.cpp         touches_wall(), the probe before and during a run
+//   core/facet_rule.cpp         LIGGGHTS's per-facet mesh contact rule (MeshContacts::kPerFacet)
 //   core/forces.cpp             the force evaluation: pairs, thread sums, wall contacts, checks
 //   core/integrator.cpp         velocity Verlet (System::step)
 //   core/particle_set.cpp       particles added, grown into and removed during a run
