@@ -9,6 +9,7 @@
 
 #include "auger/dem/contact_census.hpp"
 #include "auger/dem/system.hpp"
+#include "validation/dem_test_util.hpp"
 
 using namespace auger::dem;
 
@@ -27,16 +28,6 @@ CensusGeometry screw() {
   g.trough_radius_m = 0.055;
   g.particle_radius_m = 0.003;
   return g;
-}
-
-MaterialTable materials() {
-  MaterialTable t;
-  t.add({"cement", 1675.0, 1.0e7, 0.25});
-  t.add({"steel", 7800.0, 1.0e7, 0.25});
-  t.set_pair(0, 0, {0.5, 0.5, 0.0});
-  t.set_pair(0, 1, {0.5, 0.5, 0.0});
-  t.set_pair(1, 1, {0.5, 0.5, 0.0});
-  return t;
 }
 
 }  // namespace
@@ -102,7 +93,7 @@ TEST_CASE("census: LIGGGHTS's dump local reads the same, counts a sphere's two c
 TEST_CASE("the engine's record of a wall's contacts adds up to the wall's load, and stops when asked") {
   SystemConfig cfg;
   cfg.gravity_m_s2 = {0, 0, -9.81};
-  System sys(materials(), cfg);
+  System sys(testing::cement_materials(0.5, 0.5, 0.0, 0.5, 0.0), cfg);
   sys.add_plane({{0, 0, 0}, {0, 0, 1}, 1, "floor"});
   for (int k = 0; k < 5; ++k) sys.add_particle({0.01 * k, 0, 0.0029 - 1e-5 * k}, {0.01, 0, 0}, 0.003, 0);
   sys.initialize();
