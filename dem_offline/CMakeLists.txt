@@ -27,6 +27,7 @@ add_library(auger_dem
   src/measure.cpp
   src/ref160.cpp
   src/scenario.cpp
+  src/run_limits.cpp
   src/toml_keys.cpp
   src/scenario_parts.cpp
   src/scenario_mesh.cpp

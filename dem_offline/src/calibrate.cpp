@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "auger/dem/regions.hpp"
+#include "auger/dem/run_limits.hpp"
 #include "auger/dem/system.hpp"
 #include "auger/estimator/plot.hpp"
 
@@ -22,6 +23,7 @@ constexpr double kPi = 3.14159265358979323846;
 void settle(System& sys, double speed_m_s, double min_s, double max_s) {
   sys.initialize();  // fixes dt before it is read; a no-op after the first step
   const double t0 = sys.time_s();
+  (void)run_steps(max_s, sys.dt_s(), "calibration: max_settle_s");
   const auto chunk = static_cast<std::uint64_t>(std::max(1.0, std::round(0.005 / sys.dt_s())));
   for (;;) {
     sys.step(chunk);

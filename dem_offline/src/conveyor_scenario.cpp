@@ -13,6 +13,7 @@
 
 #include "auger/dem/fill_profile.hpp"
 #include "auger/dem/mesh_properties.hpp"
+#include "auger/dem/run_limits.hpp"
 #include "auger/dem/section_run.hpp"
 #include "auger/dem/velocity_field.hpp"
 #include "auger/units.hpp"
@@ -193,6 +194,7 @@ PourReport pour_in_layers(System& sys, const Region& region, double mass_kg, con
     ++rep.layers;
     if (r.inserted == 0) break;  // no free place left
     if (!sys.steps()) sys.initialize();
+    (void)run_steps(o.max_settle_s, sys.dt_s(), "[pour] max_settle_s");
     const auto chunk = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(0.01 / sys.dt_s())));
     const double ts = sys.time_s();
     for (;;) {

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "auger/dem/run_limits.hpp"
 #include "auger/dem/system.hpp"
 
 namespace auger::dem {
@@ -63,6 +64,7 @@ void place(std::size_t n, double rc, double h, const HeapTestConfig& c, std::mt1
 // Steps until the rms speed is below the threshold (checked every 5 ms), within [min, max] s.
 void settle(System& sys, const HeapTestConfig& c) {
   const double t0 = sys.time_s();
+  (void)run_steps(c.max_settle_s, sys.dt_s(), "heap test: max_settle_s");
   const auto chunk = static_cast<std::uint64_t>(std::max(1.0, std::round(0.005 / sys.dt_s())));
   for (;;) {
     sys.step(chunk);

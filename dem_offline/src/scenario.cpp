@@ -225,9 +225,8 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
     sys.initialize();
   }
   const double dt = sys.dt_s();
-  const auto n_warm = static_cast<std::uint64_t>(std::llround(sc.warmup_s / dt));
-  const auto n_meas = static_cast<std::uint64_t>(std::llround(sc.measure_s / dt));
-  const std::uint64_t total = n_warm + n_meas;
+  const std::uint64_t n_warm = run_steps(sc.warmup_s, dt, sc.source + ": [run] warmup_s");
+  const std::uint64_t total = run_steps(sc.warmup_s + sc.measure_s, dt, sc.source + ": [run] warmup_s + measure_s");
   const std::uint64_t every = sc.sample_every_steps;
   const double np = static_cast<double>(sys.particles().size());
   const bool append = !sc.restart.empty();

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "auger/dem/fill_profile.hpp"
+#include "auger/dem/run_limits.hpp"
 #include "auger/dem/vtk.hpp"
 #include "scenario_mesh.hpp"
 #include "scenario_parts.hpp"
@@ -315,8 +316,8 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
   GeneralRunSummary s;
   s.particles_start = sys.particles().size();
   const double dt = sys.dt_s();
-  const auto n_warm = static_cast<std::uint64_t>(std::llround(sc.warmup_s / dt));
-  const auto total = n_warm + static_cast<std::uint64_t>(std::llround(sc.measure_s / dt));
+  const std::uint64_t n_warm = run_steps(sc.warmup_s, dt, sc.source + ": [run] warmup_s");
+  const std::uint64_t total = run_steps(sc.warmup_s + sc.measure_s, dt, sc.source + ": [run] warmup_s + measure_s");
   const std::size_t nw = g.torque_walls.size(), np = sc.flow_planes.size();
   std::ofstream csv;
   if (!sc.csv.empty()) {

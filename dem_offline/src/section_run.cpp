@@ -7,6 +7,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "auger/dem/run_limits.hpp"
 #include "auger/units.hpp"
 
 namespace auger::dem {
@@ -17,6 +18,7 @@ SectionRunResult run_section_to_steady_state(System& sys, const SectionRunOption
   sys.initialize();
   SteadyStateDetector det(o.steady, kSectionChannels);
   const double dt = sys.dt_s();
+  (void)run_steps(o.steady.max_s - sys.time_s(), dt, "max_s of the steady-state run");
   const auto steps_per_block = std::max<std::uint64_t>(
       o.sample_every_steps, static_cast<std::uint64_t>(std::llround(o.steady.block_s / dt)));
   const double np = static_cast<double>(sys.particles().size());

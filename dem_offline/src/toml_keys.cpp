@@ -10,23 +10,6 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace auger::dem {
-
-void check_dt(double dt_s, const std::string& where) {
-  if (dt_s == 0.0 || (dt_s >= kMinDt_s && dt_s <= kMaxDt_s)) return;
-  std::ostringstream os;
-  os << where << ": dt_s must be 0 (automatic) or within " << kMinDt_s << " .. " << kMaxDt_s << " s (is " << dt_s << ")";
-  throw std::runtime_error(os.str());
-}
-
-void check_threads(long long threads, const std::string& where) {
-  if (threads >= 0 && threads <= kMaxThreads) return;
-  throw std::runtime_error(where + ": threads must be within 0 .. " + std::to_string(kMaxThreads) + " (is " +
-                           std::to_string(threads) + ")");
-}
-
-}  // namespace auger::dem
-
 namespace auger::dem::tomlkeys {
 
 namespace {

@@ -116,6 +116,7 @@ Store::Store(const std::string& path, const StoreOptions& options) : path_(path)
     throw StoreError(path + ": database file is read-only (" + std::strerror(errno) +
                      "); nothing was written");
   }
+  const bool existed = access(path.c_str(), F_OK) == 0;
   int rc = sqlite3_open_v2(path.c_str(), &db_,
                            SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
@@ -130,6 +131,17 @@ Store::Store(const std::string& path, const StoreOptions& options) : path_(path)
     }
     sqlite3_extended_result_codes(db_, 1);
     sqlite3_busy_timeout(db_, 5000);
+    // Rows appended to a damaged file could not be read back with the rest: refuse it before
+    // anything is written (a read of every page, once per opening).
+    if (existed) {
+      sqlite3_stmt* check = nullptr;
+      rc = sqlite3_prepare_v2(db_, "PRAGMA quick_check(1)", -1, &check, nullptr);
+      if (rc != SQLITE_OK) fail(rc, "cannot check the database");
+      rc = sqlite3_step(check);
+      const std::string verdict = rc == SQLITE_ROW ? column_text(check, 0) : rc_text(db_, rc);
+      sqlite3_finalize(check);
+      if (verdict != "ok") throw StoreError(path + ": the database is damaged (" + verdict + "); nothing was written");
+    }
     // A 64 MiB page cache: a second of frames stays in memory until its commit.
     exec("PRAGMA cache_size=-65536");
     // journal_mode returns the mode it set: anything but "wal" is an error.

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "auger/dem/run_limits.hpp"
 #include "auger/dem/scenario.hpp"
 #include "auger/dem/scenario_file.hpp"
 #include "auger/dem/scenario_general.hpp"
@@ -222,6 +223,43 @@ measure_s = 0.1
   CHECK(error_of("dem_gen_rayleigh.toml", box + "[system]\nrayleigh_fraction = 1e-300\n").find("rayleigh_fraction") !=
         std::string::npos);
   CHECK(error_of("dem_gen_dt_ok.toml", box + "[system]\ndt_s = 1e-5\nthreads = 2\n") == "");
+}
+
+TEST_CASE("general scenario: a run of more steps than the limit is refused before its first step") {
+  const std::string text = std::string(kMaterials) + R"(
+[[plane]]
+name = "floor"
+point_m = [0, 0, 0]
+normal = [0, 0, 1]
+material = "steel"
+[[insert]]
+region = { shape = "box", lo_m = [-0.03, -0.03, 0.01], hi_m = [0.03, 0.03, 0.08] }
+radius_m = 0.003
+material = "glass"
+count = 10
+seed = 3
+[system]
+dt_s = 1e-9
+[run]
+measure_s = 10
+)";
+  const std::string path = write("dem_gen_long.toml", text);
+  const GeneralScenario sc = load_general_scenario(path);
+  std::ostringstream quiet;
+  std::string e;
+  try {
+    (void)run_general_scenario(sc, {}, quiet);
+  } catch (const std::runtime_error& err) {
+    e = err.what();
+  }
+  CHECK(e.find("dem_gen_long.toml: [run] warmup_s + measure_s: 10 s at a timestep of 1e-09 s is 1e+10 steps, above the "
+               "limit of 1e+09") != std::string::npos);
+  std::remove(path.c_str());
+  // The limit itself, and times that are not a count of steps.
+  CHECK(run_steps(1e4, 1e-5, "t") == 1000000000u);
+  CHECK_THROWS_WITH_AS(run_steps(1e4 + 1.0, 1e-5, "t"), doctest::Contains("above the limit"), std::runtime_error);
+  CHECK_THROWS_WITH_AS(run_steps(-1.0, 1e-5, "t"), doctest::Contains("must be 0 or more"), std::runtime_error);
+  CHECK_THROWS_AS(run_steps(std::nan(""), 1e-5, "t"), std::runtime_error);
 }
 
 TEST_CASE("general scenario: insertion targets that cannot be reached are refused") {

@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -477,4 +479,20 @@ TEST_CASE("a damaged database is an error for status, not a short summary") {
     std::fclose(fp);
   }
   CHECK_THROWS_AS(summarize_store(path, 1, 1), StoreError);
+
+  // Opening it to write (a replay or the logger) is refused, and the file stays as it was.
+  auto bytes = [&path] {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string before = bytes();
+  std::string refused;
+  try {
+    Store again(path);
+  } catch (const StoreError& e) {
+    refused = e.what();
+  }
+  CHECK(refused.find("damaged.sqlite: the database is damaged") != std::string::npos);
+  CHECK(refused.find("nothing was written") != std::string::npos);
+  CHECK(bytes() == before);
 }

@@ -21,9 +21,16 @@ constexpr double kMaxParticles = 2e7;
 /// Segments of a generated mesh (per turn, turns x per turn, around, along) at most.
 constexpr double kMaxMeshSegments = 1e7;
 
+/// Steps one run may take at most: at a 1e-5 s step that is 1e4 s of conveying, weeks of CPU
+/// for a conveyor charge; what lies beyond is a mistyped time or timestep.
+constexpr double kMaxRunSteps = 1e9;
+
 /// Throws std::runtime_error("<where>: dt_s ... ") unless dt_s is 0 or within the limits.
 void check_dt(double dt_s, const std::string& where);
 /// Throws std::runtime_error("<where>: threads ... ") unless 0 <= threads <= kMaxThreads.
 void check_threads(long long threads, const std::string& where);
+/// The steps of `seconds` at dt_s; throws std::runtime_error("<where>: ...") when they are more
+/// than kMaxRunSteps or not a count (a negative or NaN time).
+std::uint64_t run_steps(double seconds, double dt_s, const std::string& where);
 
 }  // namespace auger::dem
