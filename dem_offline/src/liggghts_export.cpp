@@ -47,6 +47,8 @@ std::string shared_rolling_model(const MaterialTable& mt, std::vector<std::strin
       if (p.contact_model != "hertz_mindlin") refuse("contact law '" + p.contact_model + "'");
       if (p.cohesion_model != "none") refuse("cohesion '" + p.cohesion_model + "' (not exported yet)");
       if (p.rolling_model == "epsd") refuse("EPSD rolling (not exported yet)");
+      // Both forms of CDT are LIGGGHTS's `cdt`; any other law is refused, not exported as cdt.
+      if (p.rolling_model != "cdt" && p.rolling_model != "cdt_elastic") refuse("rolling law '" + p.rolling_model + "'");
       if (!model.empty() && p.rolling_model != model) refuse("pairs with different rolling laws");
       model = p.rolling_model;
     }

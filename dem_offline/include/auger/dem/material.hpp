@@ -30,7 +30,7 @@ struct PairProperties {
   double friction = 0.5;           ///< Coulomb sliding friction mu >= 0
   double rolling_friction = 0.0;   ///< rolling resistance coefficient mu_r >= 0
   std::string contact_model = "hertz_mindlin";  ///< normal and tangential law
-  std::string rolling_model = "cdt";            ///< "cdt" or "epsd"
+  std::string rolling_model = "cdt";            ///< "cdt", "cdt_elastic" (LIGGGHTS 3.8's form) or "epsd"
   double rolling_damping = 0.0;    ///< epsd: viscous rolling damping ratio eta_r >= 0
   std::string cohesion_model = "none";          ///< "none" or "sjkr"
   double cohesion_energy_density_J_m3 = 0.0;    ///< sjkr: k in F = k A, >= 0
