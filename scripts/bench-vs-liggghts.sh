@@ -54,7 +54,12 @@ build_liggghts() {
   mkdir -p "$work/src-tree"
   tar -xf "$tar" -C "$work/src-tree" --strip-components=1
   local src=$work/src-tree/src
+  # What a current g++ and a machine without VTK need: the mesh VTK dump includes VTK unguarded
+  # (left out), and the code is C++98 (a pointer compared with 0, a cast of an rvalue stream).
+  rm -f "$src/dump_mesh_vtk.cpp" "$src/dump_mesh_vtk.h"
+  sed -i 's/->numneigh > 0)/->numneigh != 0)/' "$src/finish.cpp"
   sed -e 's/-DLAMMPS_VTK//' -e 's/^VTK_INC *=.*/VTK_INC =/' -e 's/^VTK_LIB *=.*/VTK_LIB =/' \
+      -e 's/^CCFLAGS *=\(.*\)/CCFLAGS =\1 -std=gnu++98/' \
       "$src/MAKE/Makefile.mpi" > "$src/MAKE/Makefile.bench"
   (cd "$src" && make -j"$(nproc)" bench > "$work/build.log" 2>&1) ||
     { echo "bench-vs-liggghts: the LIGGGHTS build failed; see $work/build.log" >&2; exit 1; }

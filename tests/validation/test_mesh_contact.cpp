@@ -243,7 +243,13 @@ TEST_CASE("REF-160 screw turning: no particle passes through the flight, and the
   const double work = ld.work_J;
   const double change = total() - e0;
   const double diss = sys.energy().dissipated_J;
-  MESSAGE("screw work " << work << " J, dissipated " << diss << " J, energy change " << change << " J");
+  const double residual = (work - (diss + change)) / work;
+  MESSAGE("screw work " << work << " J, dissipated " << diss << " J, energy change " << change << " J, residual "
+                        << residual * 100 << " % of the work");
   CHECK(work > 0.0);
-  CHECK(std::abs(work - (diss + change)) < 0.05 * work);
+  // The residual is -0.73 % here and -0.61 % at half the timestep: not the integrator's error
+  // but the incremental tangential spring's (its stiffness follows the overlap, so its stored
+  // energy changes without work), as in any Mindlin-type law. 1.5 % holds that with room; with the
+  // rolling law's dissipation left out of the ledger the residual is 68 %.
+  CHECK(std::abs(residual) < 0.015);
 }
