@@ -32,7 +32,13 @@ inline void detect_cylinder(const CylinderWall& cy, double start, std::uint32_t 
   const double along = dot(d, cy.axis);
   if (along < start) return;
   d -= along * cy.axis;
-  const double rl = norm(d);
+  // Most particles are clear of the tube: decided without the square root, with a margin that
+  // leaves every case near contact to the exact test below (the same result, bit for bit).
+  const double r2 = norm2(d);
+  const double clear = cy.inside ? cy.radius_m - r : r + cy.radius_m;
+  if (cy.inside && clear > 0.0 && r2 < clear * clear * (1.0 - 1e-9)) return;
+  if (!cy.inside && r2 > clear * clear * (1.0 + 1e-9)) return;
+  const double rl = std::sqrt(r2);
   if (!(rl > 0.0)) return;
   const double ov = cy.inside ? rl + r - cy.radius_m : cy.radius_m + r - rl;
   if (ov > 0.0) out.push({w, ov, d * ((cy.inside ? -1.0 : 1.0) / rl), {}, {}, {}, {}});
@@ -73,6 +79,7 @@ inline int exact_hits(const MeshState& ms, std::size_t i, const Vec3 pm, double 
   const int pa = pf.pa;
   const double L = pf.L;
   int nh = 0;
+  if (ms.cand[i].empty()) return 0;  // most particles: no triangle within reach
   // A triangle is at least its build distance minus the particle's move since away.
   const double moved = std::sqrt(norm2(pm - ms.build_pos[i])) + 1e-6 * r;  // float rounding
   for (const auto& cd : ms.cand[i]) {

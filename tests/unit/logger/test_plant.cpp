@@ -126,3 +126,29 @@ TEST_CASE("a table header that starts with neither a key nor a quote is refused 
   CHECK(error_of(replace(kPlant, "[monitor]", "[,monitor]")).find("dir/plant.toml:21: a table header must start with a key") == 0);
   CHECK(error_of(replace(kPlant, "[monitor]", "[[ =monitor]]")).find("dir/plant.toml:21: a table header") == 0);
 }
+
+TEST_CASE("bytes that are not UTF-8 are refused before toml++ sees them, in a string or a comment too") {
+  const std::string comment = replace(kPlant, "[monitor]", "[monitor]  # ");
+  for (const std::string bad : {"\xC3", "\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80", "\xE2\x82", "\xFF", "\x80"}) {
+    INFO("bytes " << bad.size());
+    CHECK(error_of(replace(comment, "[monitor]  # ", "[monitor]  # " + bad)).find("dir/plant.toml:21: not UTF-8") == 0);
+    CHECK(error_of(replace(kPlant, "speed = \"", "speed = \"" + bad)).find("dir/plant.toml:17: not UTF-8") == 0);
+  }
+  // Well-formed UTF-8 in a comment stays allowed: 2, 3 and 4 bytes.
+  CHECK(error_of(replace(comment, "[monitor]  # ", "[monitor]  # \xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80")) == "no error");
+}
+
+TEST_CASE("what toml++ 3 assumes away is refused first: found by libFuzzer") {
+  // Where toml++ would test a character above ASCII as whitespace (an unreachable point in its
+  // release build): after a value that is not followed by a line end (U+FDFF, U+00E9).
+  const std::string after_value = error_of(replace(kPlant, "[monitor]", "[monitor]\nx =0\"co\xEF\xB7\xBFy"));
+  CHECK(after_value.find("dir/plant.toml:22: ") == 0);
+  CHECK(after_value.find("shown as '~'") != std::string::npos);
+  CHECK(error_of(replace(kPlant, "[monitor]", "[monitor]\nx\xC3\xA9 = 1")).find("shown as '~'") != std::string::npos);
+  // Above ASCII inside a string and a comment is fine (U+00B0, U+00B5).
+  CHECK(error_of(replace(kPlant, "[monitor]", "[monitor] # \xC2\xB0" "C and \xC2\xB5m")) == "no error");
+  CHECK(error_of(replace(kPlant, "name = \"test\"", "name = \"F\xC3\xB6rderschnecke 3\"")) == "no error");
+  // A bracket closed by the other kind, and a carriage return alone.
+  CHECK(error_of(replace(kPlant, "[monitor]", "[monitor]\nx = { a = [1, }")).find("dir/plant.toml:22: '}' closes a '['") == 0);
+  CHECK(error_of(replace(kPlant, "[monitor]", "[monitor]\r-")).find("dir/plant.toml:21: a carriage return") == 0);
+}
