@@ -117,9 +117,11 @@ void refuse_unparseable(std::string_view text, const std::string& file) {
     ++line;
   }
   if (!any_high) return;
+  // A byte order mark at the start is toml++'s to skip: it stays in the copy.
+  const std::size_t bom = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
   std::string ascii(text);
-  for (char& c : ascii)
-    if (static_cast<unsigned char>(c) >= 0x80) c = '~';
+  for (std::size_t i = bom; i < ascii.size(); ++i)
+    if (static_cast<unsigned char>(ascii[i]) >= 0x80) ascii[i] = '~';
   try {
     (void)toml::parse(std::string_view(ascii), std::string_view(file));
   } catch (const toml::parse_error& e) {

@@ -148,6 +148,8 @@ TEST_CASE("what toml++ 3 assumes away is refused first: found by libFuzzer") {
   // Above ASCII inside a string and a comment is fine (U+00B0, U+00B5).
   CHECK(error_of(replace(kPlant, "[monitor]", "[monitor] # \xC2\xB0" "C and \xC2\xB5m")) == "no error");
   CHECK(error_of(replace(kPlant, "name = \"test\"", "name = \"F\xC3\xB6rderschnecke 3\"")) == "no error");
+  CHECK(error_of("\xEF\xBB\xBF" + kPlant) == "no error");  // a byte order mark, as some editors write
+  CHECK(error_of(replace(kPlant, "[monitor]", "[monitor]\n\xEF\xBB\xBFx = 1")).find("shown as '~'") != std::string::npos);
   // A bracket closed by the other kind, and a carriage return alone.
   CHECK(error_of(replace(kPlant, "[monitor]", "[monitor]\nx = { a = [1, }")).find("dir/plant.toml:22: '}' closes a '['") == 0);
   CHECK(error_of(replace(kPlant, "[monitor]", "[monitor]\r-")).find("dir/plant.toml:21: a carriage return") == 0);
