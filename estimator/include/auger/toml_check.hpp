@@ -42,7 +42,8 @@ void unknown_keys(const toml::table& table, const std::string& file, const std::
 /// undefined behaviour in a release one; libFuzzer finds each):
 /// - a NUL byte, a carriage return alone (not before a line feed), and bytes that are not UTF-8;
 /// - a table header that does not start with a key character or a quote (`[,monitor]`);
-/// - a bracket closed by the other kind (`[1, }`);
+/// - a bracket closed by the other kind (`[1, }`; brackets are tracked over lines outside
+///   strings and comments, and a multi-line string's lines are read as if outside);
 /// - a character above ASCII anywhere toml++ might test it as whitespace (its test of
 ///   U+00A1..U+0499 and other ranges reaches an unreachable point): outside strings and
 ///   comments, and after a line-ending backslash. toml++ itself says where strings are: a copy
