@@ -1,5 +1,8 @@
 #pragma once
-// Shared set-up for the DEM validation tests: the REF-160 cement model (README table).
+// Shared set-up for the DEM tests: the REF-160 cement model (README table) and scratch files.
+#include <fstream>
+#include <string>
+
 #include "auger/dem/material.hpp"
 
 namespace auger::dem::testing {
@@ -15,6 +18,13 @@ inline MaterialTable cement_materials(double e, double mu_pp, double mur_pp, dou
   t.set_pair(0, 1, {e, mu_pw, mur_pw});
   t.set_pair(1, 1, {e, mu_pw, mur_pw});
   return t;
+}
+
+/// Writes `text` to NAME in the build folder (AUGER_BINARY_DIR) and returns its path.
+inline std::string write_scratch(const std::string& name, const std::string& text) {
+  const std::string path = std::string(AUGER_BINARY_DIR) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
 }
 
 }  // namespace auger::dem::testing

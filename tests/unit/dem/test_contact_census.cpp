@@ -12,14 +12,9 @@
 #include "validation/dem_test_util.hpp"
 
 using namespace auger::dem;
+using auger::dem::testing::write_scratch;
 
 namespace {
-
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = std::string(AUGER_BINARY_DIR) + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 CensusGeometry screw() {
   CensusGeometry g;
@@ -39,7 +34,7 @@ TEST_CASE("census: a rim contact of a pinched sphere, a flight-face and a shaft 
   // = y F_z - z F_y = 0 - (-0.05)(0.4) = 0.02 N m. A flight-face contact at radius 35 mm with an
   // axial force, no torque; a shaft contact at 20 mm with a tangential force 0.1 N in +z at y =
   // 0.02 on the particle: the screw gets -0.1 N z: torque = 0.02 (-0.1) = -0.002 N m.
-  const std::string ours = write("census_ours.csv",
+  const std::string ours = write_scratch("census_ours.csv",
                                  "# auger-dem wall contacts\n"
                                  "t_s,particle,radius_m,cx,cy,cz,px,py,pz,fx,fy,fz\n"
                                  "# sample 0.5\n"
@@ -69,7 +64,7 @@ TEST_CASE("census: a rim contact of a pinched sphere, a flight-face and a shaft 
 TEST_CASE("census: LIGGGHTS's dump local reads the same, counts a sphere's two contacts once as a sphere") {
   // Step 100 at dt 0.01 from t0 = 0.5: t = 1.5. Two contacts of atom 7 on neighbouring rim
   // triangles, one of another mesh (index 1, left out), one without force (not a contact).
-  const std::string dump = write("census.dump",
+  const std::string dump = write_scratch("census.dump",
                                  "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ENTRIES\n4\nITEM: BOX BOUNDS pp ff ff\n"
                                  "0 0.05\n-0.1 0.1\n-0.1 0.1\nITEM: ENTRIES c_c[1] c_c[2]\n"
                                  "0 0 -0.05 0 0 -0.0525 0 11 7 0 -0.4 -3 \n"
@@ -84,7 +79,7 @@ TEST_CASE("census: LIGGGHTS's dump local reads the same, counts a sphere's two c
   CHECK(c.pinched.torque_N_m == doctest::Approx(0.04));
   CHECK_THROWS_WITH_AS(census_of_contacts(dump, screw(), 2.0, 0.01, 0, 0.5), doctest::Contains("no sample at t >="),
                        std::runtime_error);
-  const std::string bad = write("census_bad.dump", "ITEM: TIMESTEP\n1\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS\n"
+  const std::string bad = write_scratch("census_bad.dump", "ITEM: TIMESTEP\n1\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS\n"
                                                    "0 1\n0 1\n0 1\nITEM: ENTRIES x\n1 2 3\n");
   CHECK_THROWS_WITH_AS(census_of_contacts(bad, screw(), 0.0, 0.01), doctest::Contains("census_bad.dump:10: expected 12"),
                        std::runtime_error);

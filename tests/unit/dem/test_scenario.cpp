@@ -12,17 +12,11 @@
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/scenario.hpp"
 #include "auger/dem/system.hpp"
+#include "validation/dem_test_util.hpp"
 #include <iterator>
 
 using namespace auger::dem;
-
-namespace {
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = std::string(AUGER_BINARY_DIR) + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-}  // namespace
+using auger::dem::testing::write_scratch;
 
 TEST_CASE("batch means: the standard error of independent batches") {
   // Batches with means 1, 2, 3, 4: se = sd(means) / sqrt(4) = 1.29099 / 2.
@@ -37,7 +31,7 @@ TEST_CASE("batch means: the standard error of independent batches") {
 }
 
 TEST_CASE("scenario files: values read, mistakes named with file and line") {
-  const std::string ok = write("dem_scn_ok.toml",
+  const std::string ok = write_scratch("dem_scn_ok.toml",
                                "[case]\nkind = \"ref160\"\n[run]\nspeed_rpm = 30\nmeasure_s = 0.5\nbatches = 4\n"
                                "[output]\ncsv = \"x.csv\"\n");
   const Scenario s = load_scenario(ok);
@@ -45,7 +39,7 @@ TEST_CASE("scenario files: values read, mistakes named with file and line") {
   CHECK(s.measure_s == 0.5);
   CHECK(s.batches == 4);
   CHECK(s.csv == "x.csv");
-  const std::string bad = write("dem_scn_bad.toml", "[run]\nspeed_rpm = 30\nspeed = 4\n");
+  const std::string bad = write_scratch("dem_scn_bad.toml", "[run]\nspeed_rpm = 30\nspeed = 4\n");
   try {
     load_scenario(bad);
     FAIL("no error");
@@ -54,9 +48,9 @@ TEST_CASE("scenario files: values read, mistakes named with file and line") {
     CHECK(w.find("dem_scn_bad.toml:3") != std::string::npos);
     CHECK(w.find("speed") != std::string::npos);
   }
-  const std::string typed = write("dem_scn_type.toml", "[run]\nspeed_rpm = \"fast\"\n");
+  const std::string typed = write_scratch("dem_scn_type.toml", "[run]\nspeed_rpm = \"fast\"\n");
   CHECK_THROWS_AS(load_scenario(typed), std::runtime_error);
-  const std::string syntax = write("dem_scn_syntax.toml", "[run\n");
+  const std::string syntax = write_scratch("dem_scn_syntax.toml", "[run\n");
   CHECK_THROWS_AS(load_scenario(syntax), std::runtime_error);
   std::remove(ok.c_str());
   std::remove(bad.c_str());
@@ -65,7 +59,7 @@ TEST_CASE("scenario files: values read, mistakes named with file and line") {
 }
 
 TEST_CASE("scenario files: checkpoint, flow planes and fill profile keys") {
-  const std::string ok = write("dem_scn_measure.toml",
+  const std::string ok = write_scratch("dem_scn_measure.toml",
                                "[output]\ncheckpoint = \"run.ckpt\"\ncheckpoint_every_s = 0.5\n"
                                "[measure]\nplanes_x_m = [0.0, 0.1125]\nfill_bins = 15\nfill_every_steps = 50\n");
   const Scenario s = load_scenario(ok);
@@ -75,7 +69,7 @@ TEST_CASE("scenario files: checkpoint, flow planes and fill profile keys") {
   CHECK(s.planes_x_m[1] == 0.1125);
   CHECK(s.fill_bins == 15);
   CHECK(s.fill_every_steps == 50);
-  const std::string unknown = write("dem_scn_measure_bad.toml", "[measure]\nfill_bins = 15\nplanes = [0.0]\n");
+  const std::string unknown = write_scratch("dem_scn_measure_bad.toml", "[measure]\nfill_bins = 15\nplanes = [0.0]\n");
   try {
     load_scenario(unknown);
     FAIL("no error");
@@ -83,7 +77,7 @@ TEST_CASE("scenario files: checkpoint, flow planes and fill profile keys") {
     CHECK(std::string(e.what()).find("dem_scn_measure_bad.toml:3") != std::string::npos);
     CHECK(std::string(e.what()).find("planes") != std::string::npos);
   }
-  const std::string typed = write("dem_scn_measure_type.toml", "[measure]\n\nplanes_x_m = [0.0, \"a\"]\n");
+  const std::string typed = write_scratch("dem_scn_measure_type.toml", "[measure]\n\nplanes_x_m = [0.0, \"a\"]\n");
   try {
     load_scenario(typed);
     FAIL("no error");
@@ -105,7 +99,7 @@ TEST_CASE("the shipped REF-160 scenario parses and the case loads") {
   CHECK(c.system->particles().size() > 100);
   CHECK(c.system->mesh(c.screw_wall).mesh.triangle_count() == 18376);  // README
   CHECK(read_xyz(o.case_dir + "/settled_xyz.txt.gz").size() == 19076);
-  CHECK_THROWS_AS(read_xyz(write("dem_bad.xyz", "1 0.1 0.2\n")), std::runtime_error);
+  CHECK_THROWS_AS(read_xyz(write_scratch("dem_bad.xyz", "1 0.1 0.2\n")), std::runtime_error);
 }
 
 #include "auger/dem/vtk.hpp"
@@ -153,8 +147,8 @@ TEST_CASE("a truncated REF-160 start state, a non-finite coordinate or a repeate
   o.case_dir = dir;
   CHECK_THROWS_WITH_AS(make_ref160(o), doctest::Contains("holds 4998 spheres; the REF-160 start state has 19076"),
                        std::runtime_error);
-  CHECK_THROWS_WITH_AS(read_xyz(write("dem_twice.xyz", "1 0.1 0.2 0.3\n2 0.1 0.2 0.4\n1 0.2 0.2 0.3\n")),
+  CHECK_THROWS_WITH_AS(read_xyz(write_scratch("dem_twice.xyz", "1 0.1 0.2 0.3\n2 0.1 0.2 0.4\n1 0.2 0.2 0.3\n")),
                        doctest::Contains("dem_twice.xyz:3: sphere id 1 given twice"), std::runtime_error);
-  CHECK_THROWS_WITH_AS(read_xyz(write("dem_nan.xyz", "1 0.1 nan 0.3\n")), doctest::Contains("dem_nan.xyz:1"),
+  CHECK_THROWS_WITH_AS(read_xyz(write_scratch("dem_nan.xyz", "1 0.1 nan 0.3\n")), doctest::Contains("dem_nan.xyz:1"),
                        std::runtime_error);
 }

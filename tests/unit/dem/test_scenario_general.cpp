@@ -14,16 +14,12 @@
 #include "auger/dem/scenario_general.hpp"
 #include "auger/dem/screw_geometry.hpp"
 #include "auger/dem/system.hpp"
+#include "validation/dem_test_util.hpp"
 
 using namespace auger::dem;
+using auger::dem::testing::write_scratch;
 
 namespace {
-
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = std::string(AUGER_BINARY_DIR) + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 const char* kMaterials = R"([case]
 kind = "general"
@@ -49,9 +45,18 @@ friction = 0.5
 rolling_friction = 0.1
 )";
 
+// A steel floor at z = 0 (appended to kMaterials).
+const char* kFloor = R"(
+[[plane]]
+name = "floor"
+point_m = [0, 0, 0]
+normal = [0, 0, 1]
+material = "steel"
+)";
+
 // The error message of loading `text`, or "" when it loads.
 std::string error_of(const std::string& name, const std::string& text) {
-  const std::string path = write(name, text);
+  const std::string path = write_scratch(name, text);
   try {
     (void)load_general_scenario(path);
   } catch (const std::runtime_error& e) {
@@ -112,13 +117,7 @@ TEST_CASE("general scenario: errors name file, line and key") {
 }
 
 TEST_CASE("general scenario: spheres dropped on a floor keep their count and settle") {
-  const std::string text = std::string(kMaterials) + R"(
-[[plane]]
-name = "floor"
-point_m = [0, 0, 0]
-normal = [0, 0, 1]
-material = "steel"
-[[plane]]
+  const std::string text = std::string(kMaterials) + kFloor + R"([[plane]]
 point_m = [-0.03, 0, 0]
 normal = [1, 0, 0]
 material = "steel"
@@ -146,7 +145,7 @@ sample_every_steps = 100
 [output]
 progress_every_s = 100
 )";
-  const std::string path = write("dem_gen_drop.toml", text);
+  const std::string path = write_scratch("dem_gen_drop.toml", text);
   CHECK(scenario_file_kind(path) == "general");
   const GeneralScenario sc = load_general_scenario(path);
   REQUIRE(sc.inserts.size() == 1);
@@ -204,13 +203,7 @@ TEST_CASE("general scenario: screw segments of both hands convey both halves to 
 }
 
 TEST_CASE("general scenario: absurd run values are refused where the file is read") {
-  const std::string box = std::string(kMaterials) + R"(
-[[plane]]
-name = "floor"
-point_m = [0, 0, 0]
-normal = [0, 0, 1]
-material = "steel"
-[run]
+  const std::string box = std::string(kMaterials) + kFloor + R"([run]
 measure_s = 0.1
 )";
   CHECK(error_of("dem_gen_nan_g.toml", box + "[system]\ngravity_m_s2 = [0, 0, nan]\n").find("must hold finite numbers") !=
@@ -226,13 +219,7 @@ measure_s = 0.1
 }
 
 TEST_CASE("general scenario: a run of more steps than the limit is refused before its first step") {
-  const std::string text = std::string(kMaterials) + R"(
-[[plane]]
-name = "floor"
-point_m = [0, 0, 0]
-normal = [0, 0, 1]
-material = "steel"
-[[insert]]
+  const std::string text = std::string(kMaterials) + kFloor + R"([[insert]]
 region = { shape = "box", lo_m = [-0.03, -0.03, 0.01], hi_m = [0.03, 0.03, 0.08] }
 radius_m = 0.003
 material = "glass"
@@ -243,7 +230,7 @@ dt_s = 1e-9
 [run]
 measure_s = 10
 )";
-  const std::string path = write("dem_gen_long.toml", text);
+  const std::string path = write_scratch("dem_gen_long.toml", text);
   const GeneralScenario sc = load_general_scenario(path);
   std::ostringstream quiet;
   std::string e;
@@ -263,13 +250,7 @@ measure_s = 10
 }
 
 TEST_CASE("general scenario: insertion targets that cannot be reached are refused") {
-  const std::string head = std::string(kMaterials) + R"(
-[[plane]]
-name = "floor"
-point_m = [0, 0, 0]
-normal = [0, 0, 1]
-material = "steel"
-[run]
+  const std::string head = std::string(kMaterials) + kFloor + R"([run]
 measure_s = 0.1
 [[insert]]
 radius_m = 0.003
@@ -277,7 +258,7 @@ material = "glass"
 seed = 3
 )";
   auto build_error = [](const std::string& name, const std::string& text) {
-    const std::string path = write(name, text);
+    const std::string path = write_scratch(name, text);
     try {
       const GeneralScenario sc = load_general_scenario(path);
       (void)build_general_system(sc);
@@ -302,10 +283,10 @@ seed = 3
 TEST_CASE("scenario files: a folder or an empty file is refused, not run as the default case") {
   CHECK_THROWS_WITH_AS(scenario_file_kind(std::string(AUGER_BINARY_DIR)), doctest::Contains("is a folder"),
                        std::runtime_error);
-  const std::string empty = write("dem_empty.toml", "");
+  const std::string empty = write_scratch("dem_empty.toml", "");
   CHECK(scenario_file_kind(empty) == "ref160");
   CHECK_THROWS_WITH_AS(load_scenario(empty), doctest::Contains("nothing to run"), std::runtime_error);
-  const std::string comments = write("dem_comments.toml", "# only a comment\n\n");
+  const std::string comments = write_scratch("dem_comments.toml", "# only a comment\n\n");
   CHECK_THROWS_WITH_AS(load_scenario(comments), doctest::Contains("nothing to run"), std::runtime_error);
   CHECK_THROWS_WITH_AS(load_scenario(std::string(AUGER_BINARY_DIR)), doctest::Contains("is a folder"), std::runtime_error);
 }

@@ -8,18 +8,10 @@
 #include <string>
 
 #include "auger/dem/series_file.hpp"
+#include "validation/dem_test_util.hpp"
 
 using namespace auger::dem;
-
-namespace {
-
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = std::string(AUGER_BINARY_DIR) + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-}  // namespace
+using auger::dem::testing::write_scratch;
 
 TEST_CASE("series: rows before the window are left out, blocks averaged, batch means over the blocks") {
   // Rows every 0.01 s; a warm-up value 100 before t = 1; then blocks of 0.1 s whose means are
@@ -31,7 +23,7 @@ TEST_CASE("series: rows before the window are left out, blocks averaged, batch m
       const double t = 1.0 + 0.1 * b + 0.01 * r, v = (b + 1) + (r % 2 ? -0.5 : 0.5);
       text += std::to_string(t) + ",measure," + std::to_string(v) + "," + std::to_string(-v) + "\n";
     }
-  const std::string path = write("series_blocks.csv", text);
+  const std::string path = write_scratch("series_blocks.csv", text);
   const SeriesFileStats st = analyse_series_csv(path, 1.0 + 1e-9, 0.1, 4);
   CHECK(st.rows == 80);
   CHECK(st.blocks == 8);
@@ -51,15 +43,15 @@ TEST_CASE("series: rows before the window are left out, blocks averaged, batch m
 TEST_CASE("series: a flat noisy series shows no drift; too short a window and bad rows are refused") {
   std::string text = "t_s,Q_kg_s\n";
   for (int k = 1; k <= 1600; ++k) text += std::to_string(0.001 * k) + "," + std::to_string(2.0 + ((k * 7919) % 13 - 6) * 0.01) + "\n";
-  const std::string path = write("series_flat.csv", text);
+  const std::string path = write_scratch("series_flat.csv", text);
   const SeriesFileStats st = analyse_series_csv(path, 0.0, 0.1, 8);
   CHECK(st.blocks == 16);
   CHECK(st.column("Q_kg_s").stats.mean == doctest::Approx(2.0).epsilon(1e-3));
   CHECK(std::abs(st.column("Q_kg_s").drift_z) < 3.0);
   CHECK_THROWS_WITH_AS(analyse_series_csv(path, 1.0, 0.1, 8), doctest::Contains("fewer than 2 x 8"), std::runtime_error);
-  const std::string bad = write("series_bad.csv", "t_s,Q_kg_s\n0.1,1\n0.2,nan\n");
+  const std::string bad = write_scratch("series_bad.csv", "t_s,Q_kg_s\n0.1,1\n0.2,nan\n");
   CHECK_THROWS_WITH_AS(analyse_series_csv(bad, 0.0, 0.1, 1), doctest::Contains("series_bad.csv:3"), std::runtime_error);
-  const std::string no_t = write("series_no_t.csv", "time,Q\n0.1,1\n");
+  const std::string no_t = write_scratch("series_no_t.csv", "time,Q\n0.1,1\n");
   CHECK_THROWS_WITH_AS(analyse_series_csv(no_t, 0.0, 0.1, 1), doctest::Contains("no t_s"), std::runtime_error);
   std::remove(path.c_str());
   std::remove(bad.c_str());
