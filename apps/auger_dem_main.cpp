@@ -20,6 +20,7 @@
 #include "auger/dem/conveyor_case.hpp"
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/run_limits.hpp"
+#include "auger/dem/run_stop.hpp"
 #include "auger/dem/scenario.hpp"
 #include "auger/dem/scenario_file.hpp"
 #include "auger/dem/series_file.hpp"
@@ -112,6 +113,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, auger::dem::kMaxThreads));
   run->add_option("--restart", restart_path, "continue the run from this checkpoint file");
   run->add_option("--checkpoint", checkpoint_override, "checkpoint file (overrides [output] checkpoint)");
+  double checkpoint_every = -1.0;
+  run->add_option("--checkpoint-every-s", checkpoint_every,
+                  "simulated seconds between checkpoints (overrides [output] checkpoint_every_s)")
+      ->check(CLI::NonNegativeNumber);
+  double stop_at = -1.0;
+  run->add_option("--stop-at-s", stop_at, "stop with the checkpoint at this simulated time, s (ref160, periodic_section)")
+      ->check(CLI::NonNegativeNumber);
   std::string contacts_path;
   std::uint64_t contacts_every = 2000;
   run->add_option("--contacts", contacts_path, "write the screw's wall contacts to this CSV (ref160, periodic_section)");
@@ -164,6 +172,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  // A long run that gets SIGINT or SIGTERM writes its checkpoint and stops (run_stop.hpp).
+  if (*run) auger::dem::install_stop_signals();
   try {
     if (mesh.selected()) {
       mesh.run(std::cout);
@@ -271,6 +281,8 @@ int main(int argc, char** argv) {
       o.threads = run_threads;
       o.csv = csv_override;
       o.checkpoint = checkpoint_override;
+      o.checkpoint_every_s = checkpoint_every;
+      o.stop_at_s = stop_at;
       o.restart = restart_path;
       o.contacts = contacts_path;
       o.contacts_every_steps = contacts_every;
@@ -286,6 +298,8 @@ int main(int argc, char** argv) {
       if (rpm_override >= 0) sc.speed_rpm = rpm_override;
       if (run_threads >= 0) sc.threads = run_threads;
       if (!checkpoint_override.empty()) sc.checkpoint = checkpoint_override;
+      if (checkpoint_every >= 0) sc.checkpoint_every_s = checkpoint_every;
+      if (stop_at >= 0) sc.stop_at_s = stop_at;
       sc.restart = restart_path;
       sc.contacts = contacts_path;
       sc.contacts_every_steps = contacts_every;
@@ -314,6 +328,9 @@ int main(int argc, char** argv) {
       if (!s.fill_csv.empty()) std::printf("fill profile: %s\n", s.fill_csv.c_str());
       if (!sc.checkpoint.empty()) std::printf("checkpoint: %s\n", sc.checkpoint.c_str());
     }
+  } catch (const auger::dem::RunStopped& e) {
+    std::fprintf(stderr, "auger-dem: %s\n", e.what());
+    return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "auger-dem: %s\n", e.what());
     return 1;

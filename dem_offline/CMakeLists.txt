@@ -28,6 +28,7 @@ add_library(auger_dem
   src/ref160.cpp
   src/scenario.cpp
   src/run_limits.cpp
+  src/run_stop.cpp
   src/toml_keys.cpp
   src/scenario_parts.cpp
   src/scenario_mesh.cpp
@@ -40,6 +41,7 @@ add_library(auger_dem
   src/vtk.cpp
   src/steady_state.cpp
   src/section_run.cpp
+  src/section_checkpoint.cpp
   src/conveyor_case.cpp
   src/screw_geometry.cpp
   src/mesh_properties.cpp

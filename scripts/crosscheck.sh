@@ -6,8 +6,9 @@
 # reads both time series through one rule (window from the end of the warm-up, block means,
 # batch-mean standard errors, a drift test of the window's halves).
 # A finished run is kept (DIR/CASE/{auger,liggghts}/done) and not run again: a stopped
-# cross-check resumes with the runs it has not finished. Hours of CPU time for the REF-160
-# cases: run by hand, not in CI (CI runs tests/validation/crosscheck_small.sh).
+# cross-check resumes with the runs it has not finished, auger-dem's from their checkpoints
+# (LIGGGHTS's start again). Hours of CPU time for the REF-160 cases: run by hand, not in CI
+# (CI runs tests/validation/crosscheck_small.sh).
 # AUGER_DEM and LIGGGHTS name the binaries (default: build/apps/auger-dem, liggghts).
 # The code auger_per_facet (in --codes) runs auger-dem with LIGGGHTS's mesh contact rule
 # (--mesh-contacts per_facet): the controlled run that shows that rule's share; its rows go to
@@ -31,7 +32,7 @@ while [ $# -gt 0 ]; do
     --block-s) block_s=$2; shift 2 ;;
     --batches) batches=$2; shift 2 ;;
     --codes) codes=$2; shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     -*) echo "crosscheck: unknown option $1" >&2; exit 2 ;;
     *) break ;;
   esac
@@ -122,11 +123,18 @@ for name in "$@"; do
     [[ ,$codes, == *,$code,* ]] && [ ! -f "$dir/$code/done" ] || continue
     mkdir -p "$dir/$code"
     rule=(); [ "$code" = auger ] || rule=(--mesh-contacts per_facet)
-    echo "== $name: auger-dem ${rule[*]} (log $dir/$code/progress.log)"
+    # A checkpoint every 0.5 s of simulated time: a stopped run (SIGTERM, a session's end)
+    # goes on from its last one when the cross-check is started again.
+    ck=$dir/$code/run.ckpt
+    again=(--restart "$ck")
+    [ -f "$ck" ] || { again=(); : >"$dir/$code/progress.log"; }
+    echo "== $name: auger-dem ${rule[*]} ${again[*]} (log $dir/$code/progress.log)"
     # One thread, as LIGGGHTS runs on one rank.
+    rc=0
     OMP_WAIT_POLICY=passive "$dem" run "$scen" "${rpm_opt[@]}" "${rule[@]}" --threads 1 --csv "$dir/$code/series.csv" \
-      >"$dir/$code/summary.txt" 2>"$dir/$code/progress.log" ||
-      { echo "crosscheck: auger-dem failed on $name: $(tail -n 3 "$dir/$code/progress.log")" >&2; exit 1; }
+      --checkpoint "$ck" --checkpoint-every-s 0.5 "${again[@]}" >"$dir/$code/summary.txt" 2>>"$dir/$code/progress.log" || rc=$?
+    if [ "$rc" = 3 ]; then echo "crosscheck: $name stopped with a checkpoint; run the same command again to go on" >&2; exit 3; fi
+    [ "$rc" = 0 ] || { echo "crosscheck: auger-dem failed on $name: $(tail -n 3 "$dir/$code/progress.log")" >&2; exit 1; }
     touch "$dir/$code/done"
   done
   printf '\n%s at %s rpm, window from t = %s s (simulated)\n' "$name" "$rpm" "$from"

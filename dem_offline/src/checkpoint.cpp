@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -86,6 +87,29 @@ std::string read_checkpoint_file(const std::string& path) {
   std::string payload = all.substr(kHeader);
   if (crc_of(payload) != crc) throw std::runtime_error(path + ": checkpoint checksum mismatch (corrupt file)");
   return payload;
+}
+
+bool open_series(std::ofstream& f, const std::string& path, std::uint64_t bytes) {
+  if (bytes > 0) {
+    std::error_code ec;
+    const auto have = std::filesystem::file_size(path, ec);
+    if (ec || have < bytes)
+      throw std::runtime_error(path + ": " + (ec ? std::string("missing") : std::to_string(have) + " bytes") +
+                               ", but it held " + std::to_string(bytes) +
+                               " bytes at the checkpoint: not this run's series (nothing was changed)");
+    std::filesystem::resize_file(path, bytes);
+    f.open(path, std::ios::out | std::ios::app);
+  } else {
+    f.open(path, std::ios::out | std::ios::trunc);
+  }
+  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  return bytes == 0;
+}
+
+std::uint64_t series_bytes(std::ofstream& f, const std::string& path) {
+  f.flush();
+  if (!f) throw std::runtime_error(path + ": write failed (disk full?)");
+  return std::filesystem::file_size(path);
 }
 
 }  // namespace auger::dem

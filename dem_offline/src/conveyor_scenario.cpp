@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "auger/dem/checkpoint.hpp"
 #include "auger/dem/fill_profile.hpp"
 #include "auger/dem/mesh_properties.hpp"
 #include "auger/dem/run_limits.hpp"
@@ -18,6 +19,7 @@
 #include "auger/dem/velocity_field.hpp"
 #include "auger/units.hpp"
 #include "conveyor_plots.hpp"
+#include "section_checkpoint.hpp"
 #include "auger/dem/scenario_general.hpp"
 
 namespace auger::dem {
@@ -230,7 +232,11 @@ ConveyorSystem prepare_periodic_section(const PeriodicSectionSpec& spec, PourRep
 
 ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostream& progress) {
   ConveyorResult res;
-  ConveyorSystem cs = prepare_periodic_section(spec, res.pour, progress);
+  const bool restart = !spec.restart.empty();
+  if (restart && !spec.outputs.contacts.empty())
+    throw std::invalid_argument("periodic section: a restarted run cannot go on with a contacts file; run without it");
+  // A restart builds the same section without pouring: the checkpoint brings the particles.
+  ConveyorSystem cs = restart ? make_periodic_section(spec) : prepare_periodic_section(spec, res.pour, progress);
   System& sys = *cs.system;
   const ConveyorGeometry& g = spec.geometry;
   const double L = cs.section_length_m, R = g.trough_radius_m();
@@ -249,22 +255,45 @@ ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostrea
   const double vx_lo = out.velocity_x_hi_m > out.velocity_x_lo_m ? out.velocity_x_lo_m : 0.5 * (L - g.s_m);
   const double vx_hi = out.velocity_x_hi_m > out.velocity_x_lo_m ? out.velocity_x_hi_m : vx_lo + g.s_m;
   VelocityField vel(vx_lo, vx_hi, -R, R, -R, top, out.velocity_ny, out.velocity_nz, L);
+  SectionCheckpoint ck;
+  if (restart) {
+    ck = load_section_checkpoint(sys.restore_checkpoint(spec.restart), spec.restart, fill, vel);
+    res.pour = ck.pour;
+    if (sys.mesh(cs.screw_wall).omega_rad_s != cs.omega_rad_s)
+      progress << "restart: the screw speed of the checkpoint is kept, not " << spec.speed_rpm << " rpm\n";
+    progress << "periodic section: continuing from " << spec.restart << " at t = " << sys.time_s() << " s\n";
+  } else {
+    ck.pour = res.pour;
+    ck.start_s = sys.time_s();
+    ck.log.next_checkpoint_s = ck.start_s + out.checkpoint_every_s;
+  }
   std::ofstream csv;
-  if (!out.prefix.empty()) {
-    csv.open(out.prefix + ".csv");
-    if (!csv) throw std::runtime_error(out.prefix + ".csv: cannot open for writing");
-    csv << "# periodic section D " << g.D_m << " d " << g.d_m << " s " << g.s_m << " m, " << spec.pitches
-        << " pitches, speed " << spec.speed_rpm << " rpm, fill asked " << spec.fill << "; block means\n"
-        << "t_s,phase,Q_kg_s,Q_tph,torque_N_m,power_W,Fx_N,Fy_N,Fz_N\n"
-        << std::setprecision(8);
+  const std::string csv_path = out.prefix.empty() ? std::string() : out.prefix + ".csv";
+  if (!csv_path.empty()) {
+    if (open_series(csv, csv_path, restart ? ck.csv_bytes : 0))
+      csv << "# periodic section D " << g.D_m << " d " << g.d_m << " s " << g.s_m << " m, " << spec.pitches
+          << " pitches, speed " << spec.speed_rpm << " rpm, fill asked " << spec.fill << "; block means\n"
+          << "t_s,phase,Q_kg_s,Q_tph,torque_N_m,power_W,Fx_N,Fy_N,Fz_N\n";
+    csv << std::setprecision(8);
   }
   SectionRunOptions ro;
   ro.section_length_m = L;
   ro.screw_wall = cs.screw_wall;
   ro.sample_every_steps = spec.sample_every_steps;
   ro.steady = spec.steady;
-  ro.steady.min_warmup_s += sys.time_s();  // the pour's time is not warm-up
-  ro.steady.max_s += sys.time_s();
+  ro.steady.min_warmup_s += ck.start_s;  // the pour's time is not warm-up
+  ro.steady.max_s += ck.start_s;
+  ro.log = &ck.log;
+  ro.stop_at_s = out.stop_at_s;
+  auto write_checkpoint = [&](System& s) {
+    if (csv.is_open()) ck.csv_bytes = series_bytes(csv, csv_path);
+    s.write_checkpoint(out.checkpoint, save_section_checkpoint(ck, fill, vel));
+    return out.checkpoint;
+  };
+  if (!out.checkpoint.empty()) {
+    ro.checkpoint_every_s = out.checkpoint_every_s;
+    ro.checkpoint = write_checkpoint;
+  }
   ro.label = "  [section] ";
   std::optional<WallContactDump> contacts;
   if (!out.contacts.empty()) {
@@ -282,6 +311,7 @@ ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostrea
     }
   };
   const SectionRunResult r = run_section_to_steady_state(sys, ro, progress);
+  if (!out.checkpoint.empty()) (void)write_checkpoint(sys);
   res.steady = r.steady;
   res.steps = sys.steps();
   res.wall_s = r.wall_s;

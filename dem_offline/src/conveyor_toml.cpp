@@ -30,7 +30,7 @@ const Names kPour = {"settle_speed_m_s", "min_settle_s", "max_settle_s", "max_la
 const Names kRun = {"threads", "dt_s", "rayleigh_fraction", "max_overlap_fraction", "sample_every_steps", "block_s",
                     "window_blocks", "rel_tol", "target_rel_se", "min_warmup_s", "min_measure_s", "max_s", "batches"};
 const Names kOutput = {"prefix", "png", "fill_bins", "velocity_ny", "velocity_nz", "velocity_x_lo_mm",
-                       "velocity_x_hi_mm"};
+                       "velocity_x_hi_mm", "checkpoint", "checkpoint_every_s"};
 
 void allow(const Keys& k, std::initializer_list<const Names*> lists, std::initializer_list<const char*> more = {}) {
   std::set<std::string> known(more.begin(), more.end());
@@ -136,6 +136,9 @@ void read_output(const Keys& k, ConveyorOutputs& o) {
   o.velocity_nz = static_cast<std::size_t>(k.integer("velocity_nz", 24, 1));
   o.velocity_x_lo_m = mm_to_m(k.number("velocity_x_lo_mm", 0.0));
   o.velocity_x_hi_m = mm_to_m(k.number("velocity_x_hi_mm", -1.0));
+  o.checkpoint = k.string("checkpoint", "");
+  o.checkpoint_every_s = k.number("checkpoint_every_s", 0.0);
+  if (!(o.checkpoint_every_s >= 0.0)) k.fail("checkpoint_every_s", "must be >= 0");
 }
 
 SystemConfig::MeshContacts read_mesh_contacts(const Keys& k) {

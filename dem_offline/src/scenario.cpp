@@ -15,6 +15,7 @@
 #include <toml++/toml.h>
 
 #include "auger/dem/checkpoint.hpp"
+#include "auger/dem/run_stop.hpp"
 #include "auger/dem/contact_census.hpp"
 #include "auger/dem/fill_profile.hpp"
 #include "auger/dem/ref160.hpp"
@@ -81,9 +82,10 @@ struct RunnerState {
   std::uint64_t fill_samples = 0;
   std::int32_t snapshot = 0;
   double next_vtk = 0.0, next_checkpoint = 0.0;
+  std::uint64_t csv_bytes = 0, planes_csv_bytes = 0;  // the series' lengths when it was written
 };
 
-constexpr std::uint32_t kRunnerTag = 0x52554e31u;  // "RUN1"
+constexpr std::uint32_t kRunnerTag = 0x52554e32u;  // "RUN2"
 
 std::string save_runner(const RunnerState& r) {
   ByteWriter w;
@@ -93,13 +95,14 @@ std::string save_runner(const RunnerState& r) {
   for (const auto& p : r.planes) w.put_vector(p);
   w.put_vector(r.fill_mass); w.put_vector(r.fill_volume); w.put(r.fill_samples);
   w.put(r.snapshot); w.put(r.next_vtk); w.put(r.next_checkpoint);
+  w.put(r.csv_bytes); w.put(r.planes_csv_bytes);
   return w.bytes();
 }
 
 RunnerState load_runner(const std::string& bytes, const std::string& file, std::size_t planes, std::size_t bins) {
   ByteReader rd(bytes, file);
   RunnerState r;
-  if (rd.get<std::uint32_t>("runner tag") != kRunnerTag) rd.fail("no auger-dem run state in this checkpoint");
+  if (rd.get<std::uint32_t>("runner tag") != kRunnerTag) rd.fail("no REF-160 run state of this auger-dem in this checkpoint (another scenario kind, or an older version)");
   rd.get_vector(r.q, "flow samples");
   rd.get_vector(r.torque, "torque samples", r.q.size());
   rd.get_vector(r.power, "power samples", r.q.size());
@@ -117,6 +120,8 @@ RunnerState load_runner(const std::string& bytes, const std::string& file, std::
   r.snapshot = rd.get<std::int32_t>("snapshot counter");
   r.next_vtk = rd.get<double>("next snapshot");
   r.next_checkpoint = rd.get<double>("next checkpoint");
+  r.csv_bytes = rd.get<std::uint64_t>("series length");
+  r.planes_csv_bytes = rd.get<std::uint64_t>("plane series length");
   if (!rd.at_end()) rd.fail("unread bytes after the run state");
   return r;
 }
@@ -229,15 +234,10 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
   const std::uint64_t total = run_steps(sc.warmup_s + sc.measure_s, dt, sc.source + ": [run] warmup_s + measure_s");
   const std::uint64_t every = sc.sample_every_steps;
   const double np = static_cast<double>(sys.particles().size());
-  const bool append = !sc.restart.empty();
-  const auto mode = append ? std::ios::app : std::ios::trunc;
-
   std::ofstream csv, planes_csv;
   RunSummary s;
   if (!sc.csv.empty()) {
-    csv.open(sc.csv, std::ios::out | mode);
-    if (!csv) throw std::runtime_error(sc.csv + ": cannot open for writing");
-    if (!append)
+    if (open_series(csv, sc.csv, st.csv_bytes))
       csv << "# scenario: " << sc.source << "\n# case: REF-160, speed_rpm: " << sc.speed_rpm << ", dt_s: " << dt
           << ", particles: " << sys.particles().size() << "\n"
           << "# torque: axial torque of the particles on the screw, rolling-resistance torque included; "
@@ -247,9 +247,7 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
     csv << std::setprecision(8);
     if (!sc.planes_x_m.empty()) {
       s.planes_csv = sibling_csv(sc.csv, "planes");
-      planes_csv.open(s.planes_csv, std::ios::out | mode);
-      if (!planes_csv) throw std::runtime_error(s.planes_csv + ": cannot open for writing");
-      if (!append) {
+      if (open_series(planes_csv, s.planes_csv, st.planes_csv_bytes)) {
         planes_csv << "# scenario: " << sc.source << "\n# mass flow through planes x = const (normal +x, periodic "
                       "images counted), per sample interval; Q_momentum_kg_s = sum m v_x / L for comparison\n"
                    << "t_s,phase,Q_momentum_kg_s";
@@ -272,6 +270,8 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
                    sys.mesh_angle_rad(c.screw_wall));
   };
   auto checkpoint = [&] {
+    if (csv.is_open()) st.csv_bytes = series_bytes(csv, sc.csv);
+    if (planes_csv.is_open()) st.planes_csv_bytes = series_bytes(planes_csv, s.planes_csv);
     if (sc.fill_bins > 0) {
       st.fill_mass = fill.mass_sum();
       st.fill_volume = fill.volume_sum();
@@ -284,6 +284,10 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
   std::optional<WallContactDump> contacts;
   if (!sc.contacts.empty()) contacts.emplace(sc.contacts, c.screw_wall, sc.contacts_every_steps, sys);
   while (done < total) {
+    if (stop_requested() || sys.time_s() >= sc.stop_at_s) [[unlikely]] {
+      if (!sc.checkpoint.empty()) checkpoint();
+      throw run_stopped(sys.time_s(), sc.checkpoint);
+    }
     if (sc.vtk_every_s > 0.0 && sys.time_s() >= st.next_vtk - 0.5 * dt) {
       write_vtk();
       st.next_vtk += sc.vtk_every_s;
@@ -326,8 +330,6 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
     if (!sc.checkpoint.empty() && sc.checkpoint_every_s > 0.0 && sys.time_s() >= st.next_checkpoint - 0.5 * dt &&
         done < total) {
       st.next_checkpoint += sc.checkpoint_every_s;
-      if (csv.is_open()) csv.flush();
-      if (planes_csv.is_open()) planes_csv.flush();
       checkpoint();
     }
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
+#include <type_traits>
 
 #include "auger/dem/conveyor_scenario.hpp"
 #include "auger/dem/scenario.hpp"
@@ -49,8 +50,14 @@ void apply(const ScenarioOverrides& o, Spec& s) {
     s.outputs.prefix = o.csv;
     if (o.csv.size() > 4 && o.csv.compare(o.csv.size() - 4, 4, ".csv") == 0) s.outputs.prefix.resize(o.csv.size() - 4);
   }
-  if (!o.checkpoint.empty() || !o.restart.empty())
-    throw std::invalid_argument("checkpoint and restart are not available for the conveyor kinds yet");
+  if (!o.checkpoint.empty()) s.outputs.checkpoint = o.checkpoint;
+  if (o.checkpoint_every_s >= 0.0) s.outputs.checkpoint_every_s = o.checkpoint_every_s;
+  if (o.stop_at_s >= 0.0) s.outputs.stop_at_s = o.stop_at_s;
+  if constexpr (std::is_same_v<Spec, PeriodicSectionSpec>) {
+    s.restart = o.restart;
+  } else if (!o.restart.empty() || !s.outputs.checkpoint.empty() || o.stop_at_s >= 0.0) {
+    throw std::invalid_argument("checkpoint, restart and stop-at are not available for a hopper conveyor yet");
+  }
 }
 
 void common_lines(const ConveyorResult& r, double length_m, std::vector<std::string>& out,

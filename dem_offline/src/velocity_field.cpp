@@ -4,6 +4,8 @@
 #include <fstream>
 #include <iomanip>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace auger::dem {
 
@@ -50,6 +52,15 @@ void VelocityField::write_csv(const std::string& path, const std::string& commen
   for (std::size_t j = 0; j < ny_; ++j)
     for (std::size_t k = 0; k < nz_; ++k)
       f << y_centre_m(j) << "," << z_centre_m(k) << "," << occupancy(j, k) << "," << mean_vx_m_s(j, k) << "\n";
+}
+
+void VelocityField::set_sums(std::vector<double> vx_sum, std::vector<double> visits, std::size_t samples) {
+  if (vx_sum.size() != vx_sum_.size() || visits.size() != visits_.size())
+    throw std::invalid_argument("velocity field: " + std::to_string(vx_sum.size()) + " bins restored, " +
+                                std::to_string(vx_sum_.size()) + " configured");
+  vx_sum_ = std::move(vx_sum);
+  visits_ = std::move(visits);
+  samples_ = samples;
 }
 
 }  // namespace auger::dem

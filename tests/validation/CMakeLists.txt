@@ -38,6 +38,10 @@ if(TARGET auger-dem)
   add_test(NAME dem_crosscheck_small
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck_small.sh $<TARGET_FILE:auger-dem> ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_small)
   set_tests_properties(dem_crosscheck_small PROPERTIES LABELS "validation;crosscheck" SKIP_RETURN_CODE 77 TIMEOUT 600)
+  # SIGTERM: the checkpoint is written and the restart goes on bit for bit (seconds).
+  add_test(NAME dem_stop_restart
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stop_restart.sh $<TARGET_FILE:auger-dem> ${CMAKE_CURRENT_BINARY_DIR}/stop_restart)
+  set_tests_properties(dem_stop_restart PROPERTIES LABELS "validation" TIMEOUT 600)
 endif()
 # LIGGGHTS 3.8 against the analytic force of a sphere on a convex faceted edge (its per-facet
 # contact rule, which auger-dem's [case] mesh_contacts = "per_facet" reproduces); skipped without it.

@@ -194,3 +194,24 @@ TEST_CASE("bad, corrupt, truncated and mismatched checkpoints are rejected with 
   CHECK(error_of(*build(1), path_of("dem_ck_missing.bin")).find("cannot open") != std::string::npos);
   std::remove(file.c_str());
 }
+
+TEST_CASE("a restarted run's series is cut back to its length at the checkpoint; a shorter one is refused") {
+  const std::string p = path_of("dem_ck_series.csv");
+  {
+    std::ofstream f;
+    CHECK(open_series(f, p, 0));  // new: the caller writes the header
+    f << "t_s,x\n0.1,1\n";
+    CHECK(series_bytes(f, p) == 12);
+    f << "0.2,2\n";  // written after the checkpoint, before a kill
+  }
+  {
+    std::ofstream f;
+    CHECK_FALSE(open_series(f, p, 12));
+    f << "0.2,3\n";
+  }
+  CHECK(slurp(p) == "t_s,x\n0.1,1\n0.2,3\n");
+  std::ofstream f;
+  CHECK_THROWS_WITH_AS(open_series(f, p, 1000), doctest::Contains("held 1000 bytes at the checkpoint"), std::runtime_error);
+  CHECK(slurp(p) == "t_s,x\n0.1,1\n0.2,3\n");  // nothing changed
+  std::remove(p.c_str());
+}

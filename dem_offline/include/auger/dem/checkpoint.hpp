@@ -10,6 +10,7 @@
 ///   payload
 #include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -103,5 +104,15 @@ void write_checkpoint_file(const std::string& path, const std::string& payload);
 /// Reads and checks a checkpoint file: magic, version, byte order, length and checksum.
 /// Returns the payload. Throws std::runtime_error naming the file and the fault.
 std::string read_checkpoint_file(const std::string& path);
+
+/// Opens a run's series file (a time-series CSV beside its checkpoints). A new run (`bytes`
+/// 0) writes it anew and gets true: the caller writes the header. A restarted run cuts it back
+/// to `bytes`, its length at the checkpoint, and appends (the rows written after the
+/// checkpoint are written again) and gets false. Throws std::runtime_error naming the file
+/// when it cannot be opened, or is missing or shorter than `bytes` (not this run's series;
+/// then nothing is changed).
+bool open_series(std::ofstream& f, const std::string& path, std::uint64_t bytes);
+/// The length of an open series file, flushed first: what its checkpoint records.
+std::uint64_t series_bytes(std::ofstream& f, const std::string& path);
 
 }  // namespace auger::dem

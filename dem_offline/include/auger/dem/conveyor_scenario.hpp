@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -71,6 +72,11 @@ struct ConveyorOutputs {
   double velocity_x_lo_m = 0.0, velocity_x_hi_m = -1.0;  ///< slice; hi < lo: one pitch from the middle of the screw
   std::string contacts;                  ///< the screw's wall contacts (WallContactDump); empty: none
   std::uint64_t contacts_every_steps = 2000;
+  /// Checkpoint file (periodic section only): written every checkpoint_every_s of simulated
+  /// time (0: only when the run ends) so that `restart` can continue the run. Empty: none.
+  std::string checkpoint;
+  double checkpoint_every_s = 0.0;
+  double stop_at_s = std::numeric_limits<double>::infinity();  ///< SectionRunOptions's
 };
 
 struct PeriodicSectionSpec {
@@ -88,6 +94,9 @@ struct PeriodicSectionSpec {
   std::uint64_t sample_every_steps = 10;
   SteadyStateOptions steady;  ///< channels flow, torque, power
   ConveyorOutputs outputs;
+  /// A checkpoint of this scenario to continue from (no pour; the series CSV is cut back to
+  /// what it held then and appended to). Empty: a new run.
+  std::string restart;
 };
 
 /// Free volume of a periodic section: the trough's cross-section (polygonal bottom as meshed,

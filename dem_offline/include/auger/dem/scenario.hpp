@@ -2,6 +2,7 @@
 /// TOML scenarios for `auger-dem run`, and the benchmark of `auger-dem bench`.
 #include <cstdint>
 #include <iosfwd>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ struct Scenario {
   std::string vtk_prefix = "snapshot";  ///< files <prefix>_particles_<k>.vtu, <prefix>_screw_<k>.vtp
   std::string checkpoint;            ///< checkpoint file; empty: none
   double checkpoint_every_s = 0.0;   ///< simulated time between checkpoints; 0: only at the end
+  /// Stop with the checkpoint at the first sample interval at or past this simulated time (a run
+  /// split on purpose); RunStopped (run_stop.hpp) is thrown.
+  double stop_at_s = std::numeric_limits<double>::infinity();
   std::vector<double> planes_x_m;    ///< flow planes x = const (normal +x), m
   std::size_t fill_bins = 0;         ///< bins of the fill profile over the period; 0: none
   std::uint64_t fill_every_steps = 100;

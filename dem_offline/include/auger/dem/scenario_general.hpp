@@ -21,6 +21,8 @@ struct ScenarioOverrides {
   int threads = -1;
   std::string csv;
   std::string checkpoint;
+  double checkpoint_every_s = -1.0;
+  double stop_at_s = -1.0;  ///< stop with a checkpoint at this simulated time (ref160, periodic_section)
   std::string restart;
   std::string contacts;                    ///< the screw's contacts file (ref160, periodic_section)
   std::uint64_t contacts_every_steps = 2000;

@@ -29,6 +29,11 @@ class VelocityField {
   double mean_vx_m_s(std::size_t j, std::size_t k) const;
   /// Particle visits of bin (j, k) per sample.
   double occupancy(std::size_t j, std::size_t k) const;
+  /// The raw sums (for a checkpoint) and setting them back. set_sums throws
+  /// std::invalid_argument when the bin count differs.
+  const std::vector<double>& vx_sum() const { return vx_sum_; }
+  const std::vector<double>& visits() const { return visits_; }
+  void set_sums(std::vector<double> vx_sum, std::vector<double> visits, std::size_t samples);
   /// Writes y_m,z_m,occupancy,vx_mean_m_s (one row per bin). Throws std::runtime_error on I/O.
   void write_csv(const std::string& path, const std::string& comment) const;
 
