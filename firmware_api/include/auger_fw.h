@@ -180,7 +180,8 @@ typedef struct auger_fw_measurement {
   double speed_rad_s;  /**< measured screw speed, rad/s */
   double power_W;      /**< measured drive power, W */
   double flow_kg_s;    /**< weighed mass flow, kg/s */
-  double hopper_level; /**< 0..1; clamped to that range (NaN: 0) */
+  double hopper_level; /**< 0..1; clamped to that range (NaN: no level sensor, as for
+                            feed_head's and hopper_shear's form without one) */
   double hours;        /**< operating hours (NaN: 0) */
 } auger_fw_measurement_t;
 

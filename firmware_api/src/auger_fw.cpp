@@ -146,7 +146,7 @@ __attribute__((noinline)) auger::Query make_query(const State& s, double speed_r
   q.pitch_m = s.geometry_m[2];
   q.speed_rad_s = speed_rad_s;
   for (std::size_t i = 0; i < AUGER_FW_MAX_EXTRA_AXES; ++i) q.extra[i] = s.extra[i];
-  q.hopper_level = hopper_level;
+  auger::set_hopper_level(q, hopper_level);
   q.hours = hours;
   q.time_s = time_s;
   return q;
@@ -331,10 +331,10 @@ void auger_fw_monitor_step(auger_fw_t* self, const auger_fw_measurement_t* in, u
   } else {
     quality |= AUGER_FW_Q_SPEED_INVALID;
   }
-  double hopper = r.hopper_level;
-  if (!is_finite(hopper) || hopper < 0.0 || hopper > 1.0) {
+  double hopper = r.hopper_level;  // missing (NaN): no level (auger::set_hopper_level)
+  if (is_finite(hopper) && (hopper < 0.0 || hopper > 1.0)) {
     quality |= AUGER_FW_Q_INPUT_CLAMPED;
-    hopper = !is_finite(hopper) ? 0.0 : (hopper < 0.0 ? 0.0 : 1.0);
+    hopper = hopper < 0.0 ? 0.0 : 1.0;
   }
   double hours = r.hours;
   if (!is_finite(hours) || hours < 0.0) {

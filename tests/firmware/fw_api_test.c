@@ -327,6 +327,33 @@ static void test_conditions(void) {
   }
 }
 
+/* A missing hopper level (NaN) is no level sensor, as in the diagnosis: feed_head's form without
+   one takes the level as 1 (Q = Q_m (1 + h_q), P = P_m (1 + h_p)), not 0; it is not flagged.
+   A measured level 0.5 gives 1 + 0.5 h. */
+static void test_missing_level(void) {
+  const double n = 45.0, h_q = 0.2, h_p = 0.5;
+  auger_fw_config_t c = paper_config();
+  auger_fw_measurement_t meas;
+  auger_fw_monitor_out_t out;
+  const double qm = analytic_flow_tph(160.0, 70.0, 75.0, n, 0.45);
+  const double pm = analytic_power_interp_kW(160.0, n);
+
+  CHECK_STATUS(auger_fw_init(&fw, &c, fw_blob_feed, fw_blob_feed_len), AUGER_FW_OK);
+  meas.speed_rad_s = n * RPM;
+  meas.power_W = pm * 1e3;
+  meas.flow_kg_s = qm * TPH;
+  meas.hopper_level = (double)NAN;
+  meas.hours = 0.0;
+  auger_fw_monitor_step(&fw, &meas, 1000000u, &out);
+  CHECK(out.quality == 0u);
+  CHECK_NEAR(out.predicted_flow_kg_s, qm * (1.0 + h_q) * TPH, 1e-12);
+  CHECK_NEAR(out.predicted_power_W, pm * (1.0 + h_p) * 1e3, 1e-9);
+  meas.hopper_level = 0.5;
+  auger_fw_monitor_step(&fw, &meas, 1000000u, &out);
+  CHECK_NEAR(out.predicted_flow_kg_s, qm * (1.0 + 0.5 * h_q) * TPH, 1e-12);
+  CHECK_NEAR(out.predicted_power_W, pm * (1.0 + 0.5 * h_p) * 1e3, 1e-9);
+}
+
 /* Set when this build has no speed suggestion: `fw_api_test suggest` then exits with
    kSkipExitCode, which ctest reports as skipped. */
 static int suggest_skipped = 0;
@@ -804,6 +831,7 @@ int main(int argc, char **argv) {
   test_predict();
   test_effects();
   test_conditions();
+  test_missing_level();
   test_monitor_band();
   test_monitor_flow_band();
   test_monitor_model_error();

@@ -33,6 +33,7 @@ inline std::vector<TableSpec> table_specs() {
        {{"effect", "flight_wear w_per_kh=0.05"},
         {"effect", "hopper_shear c_kW=0.1"},
         {"effect", "material_change t0_s=100 m=1.2"}}},
+      {"feed", false, {{"effect", "feed_head h_q=0.2 h_p=0.5"}}},
       {"bad_effect", false, {{"effect", "warp_drive x=1"}}},
       {"fill", true, {}},
   };

@@ -226,6 +226,7 @@ MeasuredRecord read_measured_sqlite(const std::string& path) {
     sql_fail(path, db.db, "table samples (t_s, n_rpm, P_kW, Q_tph, ...) cannot be read");
   int rc = SQLITE_ROW;
   std::size_t row = 0;
+  bool any_level = false;  // a logger without a level signal writes NULL in every row
   while ((rc = sqlite3_step(st.stmt)) == SQLITE_ROW) {
     ++row;
     double v[6];
@@ -246,6 +247,7 @@ MeasuredRecord read_measured_sqlite(const std::string& path) {
                             " is not a number");
       }
       v[c] = sqlite3_column_double(st.stmt, c);
+      any_level = any_level || c == 4;
       if (!std::isfinite(v[c])) {
         throw MeasuredError(path + ": table samples, row " + std::to_string(row) + ", column '" + kNames[c] +
                             "' is not finite");
@@ -262,6 +264,8 @@ MeasuredRecord read_measured_sqlite(const std::string& path) {
   }
   if (rc != SQLITE_DONE) sql_fail(path, db.db, "reading table samples");
   if (r.size() == 0) throw MeasuredError(path + ": table samples holds no complete sample");
+  // No level in any row: a plant without a level sensor (auger::set_hopper_level's rule).
+  r.has_hopper_level = r.has_hopper_level && any_level;
   return r;
 }
 

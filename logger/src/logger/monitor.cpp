@@ -167,7 +167,7 @@ bool Monitor::predict(double speed_rad_s, double hopper_level, double hours, dou
   q.shaft_diameter_m = plant_.shaft_diameter_m;
   q.pitch_m = plant_.pitch_m;
   q.speed_rad_s = speed_rad_s;
-  q.hopper_level = std::isfinite(hopper_level) ? hopper_level : 0.0;
+  set_hopper_level(q, hopper_level);
   q.hours = std::isfinite(hours) ? hours : 0.0;
   q.time_s = t_s;
   Prediction p;
@@ -182,7 +182,7 @@ bool Monitor::update_suggestion(double hopper_level, double hours, double t_s) {
   g.outer_diameter_m = plant_.outer_diameter_m;
   g.shaft_diameter_m = plant_.shaft_diameter_m;
   g.pitch_m = plant_.pitch_m;
-  g.hopper_level = std::isfinite(hopper_level) ? hopper_level : 0.0;
+  set_hopper_level(g, hopper_level);
   g.hours = std::isfinite(hours) ? hours : 0.0;
   g.time_s = t_s;
   const double before = suggestion_.speed_rad_s;

@@ -119,5 +119,13 @@ TEST_CASE("the logger's SQLite database: TEXT, NULL or non-finite numbers are re
   const MeasuredRecord r = load_measured(path);
   CHECK(r.size() == 2);
   CHECK(r.duplicates_dropped == 1);
+  // A level column with no number in any row: a plant without a level sensor, no level.
+  CHECK_FALSE(r.has_hopper_level);
+  CHECK(r.has_hours);
+  make("(0, 50, 0.25, 4.2, NULL, 1), (1, 60, 0.3, 5.0, 0.4, 2)");
+  const MeasuredRecord some = load_measured(path);
+  CHECK(some.has_hopper_level);
+  CHECK(some.hopper_level[0] == 0.0);  // a NULL among numbers: a missing reading, 0
+  CHECK(some.hopper_level[1] == 0.4);
   std::remove(path.c_str());
 }

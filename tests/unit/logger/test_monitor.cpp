@@ -215,6 +215,26 @@ TEST_CASE("a longer conveyor than the table's takes proportionally more power") 
   CHECK(kg_s_to_tph(q) == doctest::Approx(0.05 * 50).epsilon(1e-9));
 }
 
+TEST_CASE("without a hopper level the model's feed_head takes the level as 1, as the diagnosis does") {
+  Model model;
+  model.table.metadata.emplace_back("effect", "feed_head h_q=0.2 h_p=0.5");
+  model.blob = encode_augtab(model.table);
+  REQUIRE(model.view.open(model.blob.data(), model.blob.size()) == Status::kOk);
+  REQUIRE(model.estimator.open(&model.view) == Status::kOk);
+  const DbcDatabase db = parse_dbc(kDbc, "m.dbc");
+  Monitor m(plant(2.0), db, model.estimator);  // no level signal bound
+  double q = 0, pw = 0;
+  REQUIRE(m.predict(rpm_to_rad_s(50), std::nan(""), 0, 0, &q, &pw));
+  CHECK(kg_s_to_tph(q) == doctest::Approx(0.05 * 50 * 1.2).epsilon(1e-9));
+  CHECK(W_to_kW(pw) == doctest::Approx(0.004 * 50 * 1.5).epsilon(1e-9));
+  REQUIRE(m.predict(rpm_to_rad_s(50), 0.5, 0, 0, &q, &pw));  // a measured level
+  CHECK(kg_s_to_tph(q) == doctest::Approx(0.05 * 50 * 1.1).epsilon(1e-9));
+  // The live samples of a plant without a level sensor predict the same.
+  const Run r = simulate(m, db, false);
+  CHECK(std::isnan(r.samples.back().hopper_level));
+  CHECK(r.samples.back().Q_pred_tph == doctest::Approx(0.05 * 80 * 1.2).epsilon(1e-9));
+}
+
 TEST_CASE("a signal that stops is missing after stale_s, not held forever") {
   Model model;
   const DbcDatabase db = parse_dbc(kDbc, "m.dbc");

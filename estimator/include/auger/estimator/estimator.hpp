@@ -22,6 +22,16 @@ struct Query {
   double time_s = 0.0;        ///< for effects
 };
 
+/// The one rule for a hopper-level reading, for every caller that has one (the logger's monitor,
+/// the firmware): a number is the level; a missing reading (NaN or infinite: no sensor, or none
+/// fresh) is no level, and the effects take their form without a sensor (EffectInputs::
+/// has_hopper_level: feed_head's level 1, no hopper_shear), as the diagnosis fits a record
+/// without a level. Range checks are the caller's.
+inline void set_hopper_level(Query& q, double level) {
+  q.has_hopper_level = level - level == 0.0;  // finite (NaN - NaN and inf - inf are NaN)
+  q.hopper_level = q.has_hopper_level ? level : 0.0;
+}
+
 struct Prediction {
   double flow_kg_s = 0.0;   ///< with the model's effects
   double power_W = 0.0;     ///< with the model's effects
