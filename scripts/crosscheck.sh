@@ -6,9 +6,9 @@
 # reads both time series through one rule (window from the end of the warm-up, block means,
 # batch-mean standard errors, a drift test of the window's halves).
 # A finished run is kept (DIR/CASE/{auger,liggghts}/done) and not run again: a stopped
-# cross-check resumes with the runs it has not finished, auger-dem's from their checkpoints
-# (LIGGGHTS's start again). Hours of CPU time for the REF-160 cases: run by hand, not in CI
-# (CI runs tests/validation/crosscheck_small.sh).
+# cross-check resumes with the runs it has not finished, auger-dem's from their checkpoints,
+# LIGGGHTS's from its forced restart (scripts/liggghts-resume.sh). Hours of CPU time for the
+# REF-160 cases: run by hand, not in CI (CI runs tests/validation/crosscheck_small.sh).
 # AUGER_DEM and LIGGGHTS name the binaries (default: build/apps/auger-dem, liggghts).
 # The code auger_per_facet (in --codes) runs auger-dem with LIGGGHTS's mesh contact rule
 # (--mesh-contacts per_facet): the controlled run that shows that rule's share; its rows go to
@@ -114,9 +114,22 @@ for name in "$@"; do
   rpm=$(jq -r .n_rpm "$info")
   length=$(jq -r .section_length_m "$info")
   if [[ $codes == *liggghts* ]] && [ ! -f "$dir/liggghts/done" ]; then
-    echo "== $name: LIGGGHTS ($(jq -r .particles "$info") particles, $(jq -r .steps "$info") steps; log $dir/liggghts/log.liggghts)"
-    (cd "$dir/liggghts" && OMP_NUM_THREADS=1 "$liggghts" -in in.auger -log log.liggghts >screen.txt 2>&1) ||
-      { echo "crosscheck: LIGGGHTS failed on $name: $(tail -n 3 "$dir/liggghts/screen.txt")" >&2; exit 1; }
+    # Stopped by SIGTERM (a session's end), LIGGGHTS leaves a forced restart and quits with
+    # status 0; scripts/liggghts-resume.sh goes on from it (equal in statistics, not bit for bit).
+    if compgen -G "$dir/liggghts/restart_forced_liggghts_*.data" >/dev/null; then
+      echo "== $name: LIGGGHTS from its last forced restart (log $dir/liggghts/log.resume)"
+      rc=0
+      LIGGGHTS=$liggghts "$root/scripts/liggghts-resume.sh" "$dir/liggghts" || rc=$?
+      if [ "$rc" = 3 ]; then echo "crosscheck: $name stopped again; run the same command again to go on" >&2; exit 3; fi
+      [ "$rc" = 0 ] || { echo "crosscheck: the LIGGGHTS resume failed on $name" >&2; exit 1; }
+    else
+      echo "== $name: LIGGGHTS ($(jq -r .particles "$info") particles, $(jq -r .steps "$info") steps; log $dir/liggghts/log.liggghts)"
+      (cd "$dir/liggghts" && OMP_NUM_THREADS=1 "$liggghts" -in in.auger -log log.liggghts >screen.txt 2>&1) ||
+        { echo "crosscheck: LIGGGHTS failed on $name: $(tail -n 3 "$dir/liggghts/screen.txt")" >&2; exit 1; }
+      if compgen -G "$dir/liggghts/restart_forced_liggghts_*.data" >/dev/null; then
+        echo "crosscheck: LIGGGHTS was stopped on $name; run the same command again to go on" >&2; exit 3
+      fi
+    fi
     touch "$dir/liggghts/done"
   fi
   for code in auger auger_per_facet; do

@@ -357,7 +357,7 @@ void auger_fw_monitor_step(auger_fw_t* self, const auger_fw_measurement_t* in, u
         // The delay line holds LagFilter::kCapacity samples; fed at most every tau / (capacity
         // - 2) it always spans tau, whatever the cycle time. Between feedings the output holds.
         const double tau = lag_effect->params[0];
-        const double period_s = tau / static_cast<double>(LagFilter::kCapacity - 2);
+        const double period_s = LagFilter::feed_period_s(tau);
         const double since_s = static_cast<double>(s->time_us - s->lag_last_push_us) / 1e6;
         const double q_tph = auger::kg_s_to_tph(p.flow_kg_s);
         bool push = false;

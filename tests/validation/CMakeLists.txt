@@ -42,6 +42,11 @@ if(TARGET auger-dem)
   add_test(NAME dem_stop_restart
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stop_restart.sh $<TARGET_FILE:auger-dem> ${CMAKE_CURRENT_BINARY_DIR}/stop_restart)
   set_tests_properties(dem_stop_restart PROPERTIES LABELS "validation" TIMEOUT 600)
+  # LIGGGHTS stopped by SIGTERM and resumed from its forced restart (scripts/liggghts-resume.sh):
+  # the series complete, and equal to a straight run's in its statistics; skipped without it.
+  add_test(NAME dem_liggghts_resume
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_resume.sh $<TARGET_FILE:auger-dem> ${CMAKE_CURRENT_BINARY_DIR}/liggghts_resume)
+  set_tests_properties(dem_liggghts_resume PROPERTIES LABELS "validation;crosscheck" SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 # LIGGGHTS 3.8 against the analytic force of a sphere on a convex faceted edge (its per-facet
 # contact rule, which auger-dem's [case] mesh_contacts = "per_facet" reproduces); skipped without it.

@@ -157,6 +157,7 @@ Monitor::Monitor(const PlantConfig& plant, const DbcDatabase& dbc, const Estimat
     // progress resistance, CEMA 350 / DIN 15262 form P = Q L g lambda); the table holds one length.
     length_factor_ = plant_.length_m / table_length;
   }
+  lag_effect_ = estimator_.effects().find(EffectKind::kScaleLag);
   update_suggestion(0.0, 0.0, 0.0);
 }
 
@@ -272,7 +273,25 @@ void Monitor::emit_sample(double t_s, std::vector<Sample>* samples, std::vector<
   s.hopper_level = level;
   s.hours = hours;
   double q_pred = kNaN, p_pred = kNaN, unused = 0.0;
-  if (std::isfinite(n_delayed)) predict(n_delayed, level, hours, t_s, &q_pred, &unused);
+  if (lag_effect_ != nullptr) {
+    // The flow at the present speed, delayed by tau_s and smoothed over T_s (scale_lag).
+    double q_now = kNaN;
+    if (std::isfinite(n) && predict(n, level, hours, t_s, &q_now, &unused)) {
+      const double tau = lag_effect_->params[0];
+      if (!lag_started_) {
+        lag_.reset(tau, lag_effect_->params[1], kg_s_to_tph(q_now));
+        lag_started_ = true;
+        lag_fed_s_ = -1e300;
+      }
+      if (t_s - lag_fed_s_ >= LagFilter::feed_period_s(tau)) {
+        lag_out_tph_ = lag_.step(t_s, kg_s_to_tph(q_now));
+        lag_fed_s_ = t_s;
+      }
+    }
+    q_pred = tph_to_kg_s(lag_out_tph_);
+  } else if (std::isfinite(n_delayed)) {
+    predict(n_delayed, level, hours, t_s, &q_pred, &unused);
+  }
   if (std::isfinite(n)) predict(n, level, hours, t_s, &unused, &p_pred);
   s.Q_pred_tph = kg_s_to_tph(q_pred);
   s.P_pred_kW = W_to_kW(p_pred);
@@ -327,6 +346,8 @@ void Monitor::process(const CanFrame& frame, std::vector<Sample>* samples, std::
       // A gap in the record: no samples of made-up values across it.
       next_sample_index_ = static_cast<long long>(std::ceil(t / period - 1e-9));
       speed_history_.clear();
+      lag_started_ = false;  // a new run: the lag starts from its flow, as the diagnosis resets it
+      lag_out_tph_ = kNaN;
     }
     while (static_cast<double>(next_sample_index_) * period <= t) {
       emit_sample(static_cast<double>(next_sample_index_) * period, samples, events);

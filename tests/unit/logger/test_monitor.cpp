@@ -215,6 +215,40 @@ TEST_CASE("a longer conveyor than the table's takes proportionally more power") 
   CHECK(kg_s_to_tph(q) == doctest::Approx(0.05 * 50).epsilon(1e-9));
 }
 
+TEST_CASE("a model with scale_lag delays and smooths the predicted flow in place of flow_delay_s") {
+  auto run_with = [](const char* lag, Run* r) {
+    Model model;
+    model.table.metadata.emplace_back("effect", lag);
+    model.blob = encode_augtab(model.table);
+    REQUIRE(model.view.open(model.blob.data(), model.blob.size()) == Status::kOk);
+    REQUIRE(model.estimator.open(&model.view) == Status::kOk);
+    const DbcDatabase db = parse_dbc(kDbc, "m.dbc");
+    Monitor m(plant(0.0), db, model.estimator);  // the plant file names no delay
+    *r = simulate(m, db, false);
+  };
+  Run pure, smooth;
+  run_with("scale_lag tau_s=2 T_s=0", &pure);
+  int checked = 0;
+  for (const Sample& s : pure.samples) {
+    const double t = s.t_s - 100.0;
+    if (t < 2.2 || std::fabs(t - 12.0) < 0.25) continue;
+    INFO("t = " << t);
+    CHECK(s.Q_pred_tph == doctest::Approx(0.05 * speed_at(t - 2.0)).epsilon(1e-9));
+    CHECK(std::fabs(s.Q_resid_tph) < 0.0015);
+    ++checked;
+  }
+  CHECK(checked > 150);
+  // First order over T = 1 s after the delay: 1 s after the delayed step (2 -> 4 t/h) the flow
+  // has gone 1 - 1/e of the way (within the 0.1 s sampling).
+  run_with("scale_lag tau_s=2 T_s=1", &smooth);
+  const Sample* at13 = nullptr;
+  for (const Sample& s : smooth.samples)
+    if (std::fabs(s.t_s - 113.0) < 1e-6) at13 = &s;
+  REQUIRE(at13 != nullptr);
+  CHECK(at13->Q_pred_tph == doctest::Approx(4.0 - 2.0 * std::exp(-1.0)).epsilon(0.04));
+  CHECK(smooth.samples.back().Q_pred_tph == doctest::Approx(4.0).epsilon(1e-3));
+}
+
 TEST_CASE("without a hopper level the model's feed_head takes the level as 1, as the diagnosis does") {
   Model model;
   model.table.metadata.emplace_back("effect", "feed_head h_q=0.2 h_p=0.5");

@@ -86,6 +86,9 @@ bool apply_effects(const EffectSet& effects, const BaseModel& base, const Effect
 class LagFilter {
  public:
   static constexpr std::size_t kCapacity = 256;  ///< delay-line samples
+  /// The longest feeding period that still spans tau_s: a caller that steps faster feeds the
+  /// line at most this often and holds the output between (the firmware and the monitor).
+  static constexpr double feed_period_s(double tau_s) { return tau_s / static_cast<double>(kCapacity - 2); }
   void reset(double tau_s, double T_s, double initial_tph);
   /// Adds the undelayed flow at time t_s and returns the delayed and filtered flow.
   double step(double t_s, double Q_tph);

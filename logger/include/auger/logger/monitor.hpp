@@ -148,6 +148,12 @@ class Monitor {
   Status suggestion_status_ = Status::kBadArgument;
   double length_factor_ = 1.0;
   MonitorCounters counters_;
+  // The model's scale_lag (nullptr: none): the predicted flow runs through it in place of the
+  // plant's flow_delay_s, as the diagnosis fitted it and the firmware applies it.
+  const Effect* lag_effect_ = nullptr;
+  LagFilter lag_;
+  bool lag_started_ = false;
+  double lag_fed_s_ = 0.0, lag_out_tph_ = kNaN;
 };
 
 }  // namespace auger::logger
