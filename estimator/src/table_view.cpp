@@ -100,7 +100,7 @@ Status TableView::open(const std::uint8_t* blob, std::size_t size) {
   }
   Status status = Status::kOk;
   for (std::size_t a = 0; a < axes && status == Status::kOk; ++a) {
-    for (std::size_t i = 0; i < axis_size_[a]; ++i) {
+    for (std::size_t i = 0; i < axis_size_[a] && status == Status::kOk; ++i) {  // the first fault is named
       const double v = axis_value(a, i);
       if (!std::isfinite(v)) status = Status::kNonFinite;
       else if (i > 0 && !(v > axis_value(a, i - 1))) status = Status::kNotMonotonic;

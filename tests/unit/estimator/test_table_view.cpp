@@ -157,11 +157,9 @@ TEST_CASE("axes out of order, and axis or channel counts beyond the limits, are 
   CHECK_FALSE(v.is_open());
 }
 
-// A NaN axis point is kNonFinite wherever it stands. Known to fail for the first point of an axis:
-// TableView::open's point loop goes on after it and overwrites kNonFinite with kNotMonotonic
-// (v > NaN is false), so the loader names the wrong check. Reported; doctest reports this case as
-// failing once it passes.
-TEST_CASE("a NaN axis point is named non-finite, also the first one (known to fail)" * doctest::should_fail()) {
+// A NaN axis point is kNonFinite wherever it stands: for the first point of an axis the check of
+// the next one (v > NaN is false) once overwrote it with kNotMonotonic.
+TEST_CASE("a NaN axis point is named non-finite, also the first one") {
   const auto good = sample_blob();
   std::uint32_t header = 0;
   std::memcpy(&header, &good[12], 4);
@@ -170,11 +168,11 @@ TEST_CASE("a NaN axis point is named non-finite, also the first one (known to fa
   auto b = good;
   std::memcpy(&b[header + 8], &nan, 8);  // D's last point (of 2)
   refresh_crc(b);
-  CHECK(v.open(b.data(), b.size()) == Status::kNonFinite);  // passes
+  CHECK(v.open(b.data(), b.size()) == Status::kNonFinite);
   b = good;
   std::memcpy(&b[header], &nan, 8);  // D's first point
   refresh_crc(b);
-  CHECK(v.open(b.data(), b.size()) == Status::kNonFinite);  // fails: kNotMonotonic
+  CHECK(v.open(b.data(), b.size()) == Status::kNonFinite);
 }
 
 TEST_CASE("the .augtab file round trip through save_table and load_table keeps values exactly") {
