@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
                   "simulated seconds between checkpoints (overrides [output] checkpoint_every_s)")
       ->check(CLI::NonNegativeNumber);
   double stop_at = -1.0;
-  run->add_option("--stop-at-s", stop_at, "stop with the checkpoint at this simulated time, s (ref160, periodic_section)")
+  run->add_option("--stop-at-s", stop_at,
+                  "stop with the checkpoint at this simulated time, s (ref160, periodic_section)")
       ->check(CLI::NonNegativeNumber);
   std::string contacts_path;
   std::uint64_t contacts_every = 2000;

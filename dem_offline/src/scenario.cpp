@@ -15,11 +15,11 @@
 #include <toml++/toml.h>
 
 #include "auger/dem/checkpoint.hpp"
-#include "auger/dem/run_stop.hpp"
 #include "auger/dem/contact_census.hpp"
 #include "auger/dem/fill_profile.hpp"
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/run_limits.hpp"
+#include "auger/dem/run_stop.hpp"
 #include "auger/dem/vtk.hpp"
 #include "auger/units.hpp"
 #include "toml_keys.hpp"
@@ -102,7 +102,8 @@ std::string save_runner(const RunnerState& r) {
 RunnerState load_runner(const std::string& bytes, const std::string& file, std::size_t planes, std::size_t bins) {
   ByteReader rd(bytes, file);
   RunnerState r;
-  if (rd.get<std::uint32_t>("runner tag") != kRunnerTag) rd.fail("no REF-160 run state of this auger-dem in this checkpoint (another scenario kind, or an older version)");
+  if (rd.get<std::uint32_t>("runner tag") != kRunnerTag)
+    rd.fail("no REF-160 run state of this auger-dem in this checkpoint (another scenario kind, or an older version)");
   rd.get_vector(r.q, "flow samples");
   rd.get_vector(r.torque, "torque samples", r.q.size());
   rd.get_vector(r.power, "power samples", r.q.size());

@@ -310,7 +310,8 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
   if (!o.csv.empty()) sc.csv = o.csv;
   if (!o.checkpoint.empty()) sc.checkpoint = o.checkpoint;
   if (o.checkpoint_every_s >= 0) sc.checkpoint_every_s = o.checkpoint_every_s;
-  if (o.stop_at_s >= 0) throw std::invalid_argument(sc.source + ": --stop-at-s is not available for a general scenario");
+  if (o.stop_at_s >= 0)
+    throw std::invalid_argument(sc.source + ": --stop-at-s is not available for a general scenario");
   GeneralSystem g = build_general_system(sc);
   System& sys = *g.system;
   if (!o.restart.empty()) (void)sys.restore_checkpoint(o.restart);
