@@ -16,7 +16,8 @@ const EffectSpec kSpecs[] = {
     // bend: the wear curve's exponent less 1 (0: the catalogue's straight line).
     {"flight_wear", 3, {"w_per_kh", "h0", "bend"}, {0.0, 0.0, 0.0}, 1},
     {"aeration", 1, {"a_per_rpm"}, {0.0}, 1},
-    {"feed_head", 2, {"h_q", "h_p"}, {0.0, 0.0}, 2},
+    // bend: the level's exponent less 1 (0: the catalogue's straight line in the level).
+    {"feed_head", 3, {"h_q", "h_p", "bend"}, {0.0, 0.0, 0.0}, 2},
     {"hopper_shear", 1, {"c_kW"}, {0.0}, 1},
     {"material_change", 2, {"t0_s", "m"}, {0.0, 1.0}, 2},
     {"drive_losses", 3, {"eta", "P0_kW", "k_kW_per_rpm"}, {1.0, 0.0, 0.0}, 3},
@@ -99,7 +100,9 @@ bool apply_effects(const EffectSet& effects, const BaseModel& base, const Effect
       case EffectKind::kFeedHead: {
         // The head of material over the inlet: flow and power rise with the hopper level, the
         // power by more (DESIGN.md, feed_head). Without a level sensor the head is a constant.
-        const double L = in.has_hopper_level ? in.hopper_level : 1.0;
+        // A head that is not a line in the level (bend != 0): the level to the power 1 + bend.
+        const double level = in.has_hopper_level ? in.hopper_level : 1.0;
+        const double L = param(e, 2) == 0.0 ? level : (level > 0.0 ? std::pow(level, 1.0 + param(e, 2)) : 0.0);
         Q *= 1.0 + param(e, 0) * L;
         P *= 1.0 + param(e, 1) * L;
         break;
@@ -261,7 +264,8 @@ const char* effect_problem(const Effect& e) {
     case EffectKind::kFlightWear: return p[2] > -1.0 ? nullptr : "bend must be > -1 (the exponent 1 + bend > 0)";
     case EffectKind::kFeedHead:
       if (!(p[0] > -1.0)) return "h_q must be > -1 (a full hopper cannot stop the flow)";
-      return p[1] > -1.0 ? nullptr : "h_p must be > -1";
+      if (!(p[1] > -1.0)) return "h_p must be > -1";
+      return p[2] > -1.0 ? nullptr : "bend must be > -1 (the exponent 1 + bend > 0)";
     case EffectKind::kDriveLosses: return p[0] > 0.0 ? nullptr : "eta must be > 0";
     case EffectKind::kScaleGain: return p[0] > 0.0 ? nullptr : "g must be > 0";
     case EffectKind::kScaleLag:

@@ -71,11 +71,13 @@ std::string evidence_for(const Effect& e, const FitData& d) {
              ": the trough runs " + (p[0] >= 1.0 ? "fuller" : "emptier") + " than the model assumed.";
     case EffectKind::kFeedHead: {
       const double L_lo = d.has_level ? min_of(d.level) : 1.0, L_hi = d.has_level ? max_of(d.level) : 1.0;
+      // The fitted form's own factor at a level (the level to the power 1 + bend when curved).
+      auto head = [&](double L, double h) { return 1.0 + h * (p[2] == 0.0 ? L : std::pow(std::max(L, 0.0), 1.0 + p[2])); };
       std::string s = d.has_level
                           ? fmt("With the hopper level between %.2f and %.2f the fitted head raises the flow "
                                 "%.2f-%.2f times",
-                                L_lo, L_hi, 1.0 + p[0] * L_lo, 1.0 + p[0] * L_hi) +
-                                fmt(" and the power %.2f-%.2f times", 1.0 + p[1] * L_lo, 1.0 + p[1] * L_hi)
+                                L_lo, L_hi, head(L_lo, p[0]), head(L_hi, p[0])) +
+                                fmt(" and the power %.2f-%.2f times", head(L_lo, p[1]), head(L_hi, p[1]))
                           : fmt("Without a hopper level in the record the fitted head raises the flow %.2f times "
                                 "and the power %.2f times at every speed",
                                 1.0 + p[0], 1.0 + p[1]);

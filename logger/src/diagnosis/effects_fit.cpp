@@ -58,7 +58,10 @@ void bounds(const FitData& d, const Ranges& r, EffectKind kind, std::size_t i, d
       else if (i == 1) { *lo = d.h_first - 5.0 * r.h_max; *hi = d.h_first; *typical = std::max(r.h_max, 1.0); }
       else if (i == 2) { *lo = -0.7; *hi = 2.0; }
       break;
-    case EffectKind::kFeedHead: *lo = -0.5; *hi = 3.0; *typical = 0.1; break;
+    case EffectKind::kFeedHead:
+      if (i < 2) { *lo = -0.5; *hi = 3.0; *typical = 0.1; }
+      else { *lo = -0.7; *hi = 2.0; }
+      break;
     case EffectKind::kAeration: *lo = -0.5 / r.n_max; *hi = 0.95 / r.n_max; *typical = 1.0 / r.n_max; break;
     case EffectKind::kHopperShear: *lo = -10.0 * P; *hi = 10.0 * P; *typical = P; break;
     case EffectKind::kMaterialChange:
@@ -455,6 +458,8 @@ std::vector<Term> terms_of(EffectKind kind) {
     // h0 starts at the record's first hours and stays there in the catalogue's form.
     // The flexible variant (a curve from an earlier start) takes up a wear that is not a line.
     case EffectKind::kFlightWear: return {{kind, 0x1u}, {kind, 0x7u}};
+    // The level to a power: the flexible variant for a head that is not a line in the level.
+    case EffectKind::kFeedHead: return {{kind, 0x3u}, {kind, 0x7u}};
     case EffectKind::kCount: return {};
     default: {
       const unsigned all = (1u << effect_spec(kind).param_count) - 1u;
@@ -712,7 +717,7 @@ bool plausible_range(const FitData& d, EffectKind kind, std::size_t i, double* l
     case EffectKind::kAeration: *lo = 0.0; *hi = 0.3 / n_max; return true;
     // The head raises the flow by up to a half and the power by up to twice (more than the flow).
     case EffectKind::kFeedHead:
-      if (i == 0) { *lo = 0.0; *hi = 0.5; } else { *lo = 0.0; *hi = 1.0; }
+      if (i == 0) { *lo = 0.0; *hi = 0.5; } else if (i == 1) { *lo = 0.0; *hi = 1.0; } else { *lo = -0.7; *hi = 2.0; }
       return true;
     case EffectKind::kHopperShear: *lo = 0.0; *hi = 1.0 * P; return true;
     case EffectKind::kMaterialChange: if (i != 1) return false; *lo = 0.5; *hi = 2.0; return true;

@@ -120,6 +120,26 @@ EffectSet without_kind(const EffectSet& set, EffectKind kind) {
   return out;
 }
 
+// How much a candidate changes what was chosen: for a more flexible variant, the change of the
+// prediction; for added effects, the smallest of their own sizes in the joint fit (the change
+// when each is taken out again). An added effect can change the joint prediction little while
+// being large itself: the effects already chosen had taken up part of it (a weigher gain under a
+// feed head).
+double size_of(const FitData& d, const FitResult& fit, const FitResult& current,
+               const std::vector<std::uint8_t>& active) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const Term& t : fit.candidate.terms) {
+    if (current.effects.find(t.kind) != nullptr) continue;
+    smallest = std::min(smallest, effect_size(d, fit.effects, without_kind(fit.effects, t.kind), active));
+  }
+  return std::isfinite(smallest) ? smallest : effect_size(d, fit.effects, current.effects, active);
+}
+
+// The curved variant of an effect that is a line in the hours or the level.
+bool is_bend_variant(const Term& t) {
+  return (t.kind == EffectKind::kFlightWear || t.kind == EffectKind::kFeedHead) && (t.free_mask & 0x4u) != 0;
+}
+
 // A richer variant of an existing term: the same kind with more free parameters.
 bool is_upgrade(const Term& from, const Term& to) {
   return from.kind == to.kind && (to.free_mask & from.free_mask) == from.free_mask && to.free_mask != from.free_mask;
@@ -147,17 +167,19 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
       FitResult fit;
       double size = 0.0;
       std::size_t log = 0;
+      bool pair = false;  // two effects in place of what was chosen
     };
     std::vector<Trial> trials;
     // Every candidate screened with a quick fit; the ones cross-validated are refitted in full.
-    auto try_candidate = [&](const Candidate& c) {
+    auto try_candidate = [&](const Candidate& c, bool pair) {
       Trial t;
+      t.pair = pair;
       // A lag's delay is scanned on the grid: its quick fit is too rough to rank it.
       bool lag = false;
       for (const Term& term : c.terms) lag = lag || (term.kind == EffectKind::kScaleLag && current_fit.effects.find(term.kind) == nullptr);
       t.fit = fit_candidate(d, c, active, &current_fit.effects, !lag);
       if (!t.fit.ok) return;
-      t.size = effect_size(d, t.fit.effects, current_fit.effects, active);
+      t.size = size_of(d, t.fit, current_fit, active);
       CandidateScore cs;
       cs.step = step;
       cs.label = c.label();
@@ -174,20 +196,49 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
         const auto kind = static_cast<EffectKind>(k);
         if (d.fixed.find(kind) != nullptr || current_fit.effects.find(kind) != nullptr || !applicable(d, kind)) continue;
         for (const Term& term : terms_of(kind)) {
-          // The curved wear comes in only as the flexible variant of a straight one.
-          if (kind == EffectKind::kFlightWear && term.free_mask != 0x1u) continue;
+          // A curved wear or head comes in only as the flexible variant of a straight one.
+          if (is_bend_variant(term)) continue;
           Candidate c = current;
           c.terms.push_back(term);
-          try_candidate(c);
+          try_candidate(c, false);
         }
       }
+    }
+    // Two effects that cancel over the record, or together mimic a third, cannot be found one
+    // at a time: while at most one is chosen, pairs are tried in its place. A lag is left out of
+    // the pairs: it shows in the dynamics, which no static effect mimics, so it is found alone.
+    if (current.terms.size() <= 1 && o.max_effects >= 2) {
+      // The pairs are made of the kinds whose single addition fitted best: a member of a pair
+      // that explains the record shows alone too, if less clearly.
+      std::vector<std::pair<double, EffectKind>> ranked;
+      for (const Trial& t : trials) {
+        const EffectKind kind = t.fit.candidate.terms.back().kind;
+        if (kind == EffectKind::kScaleLag) continue;
+        const double score = t.fit.score() + o.penalty_per_param * static_cast<double>(t.fit.candidate.param_count());
+        auto it = std::find_if(ranked.begin(), ranked.end(), [&](const auto& r) { return r.second == kind; });
+        if (it == ranked.end()) ranked.emplace_back(score, kind);
+        else it->first = std::min(it->first, score);
+      }
+      std::sort(ranked.begin(), ranked.end());
+      ranked.resize(std::min(ranked.size(), o.pair_kinds));
+      std::vector<Term> base;
+      for (const auto& r : ranked)
+        for (const Term& term : terms_of(r.second))
+          if (!is_bend_variant(term)) base.push_back(term);
+      for (std::size_t a = 0; a < base.size(); ++a)
+        for (std::size_t b = a + 1; b < base.size(); ++b) {
+          if (base[a].kind == base[b].kind) continue;
+          Candidate c;
+          c.terms = {base[a], base[b]};
+          try_candidate(c, true);
+        }
     }
     for (std::size_t j = 0; j < current.terms.size(); ++j)
       for (const Term& term : terms_of(current.terms[j].kind)) {
         if (!is_upgrade(current.terms[j], term)) continue;
         Candidate c = current;
         c.terms[j] = term;
-        try_candidate(c);
+        try_candidate(c, false);
       }
     // Cross-validate only the most promising ones among those big enough to matter.
     std::vector<std::size_t> order(trials.size());
@@ -201,15 +252,18 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
     const double current_total = penalised_of(o, current_cv, current);
     double best_total = current_total;
     BlockSums best_blocks;
-    std::size_t checked = 0;
+    std::size_t checked = 0, checked_pairs = 0;
     for (std::size_t r : order) {
-      if (checked == o.prescreen) break;
       Trial& t = trials[r];
       if (t.size < o.min_effect && t.fit.candidate.terms.size() > current.terms.size()) continue;
-      ++checked;
+      // The pairs are many: they get their own few places, so that they do not crowd out the
+      // single additions (a pair always fits at least as well as its better half).
+      std::size_t& used = t.pair ? checked_pairs : checked;
+      if (used == (t.pair ? o.prescreen_pairs : o.prescreen)) continue;
+      ++used;
       FitResult full = fit_candidate(d, t.fit.candidate, active, &t.fit.effects, false);
       if (full.ok && full.score() <= t.fit.score()) t.fit = std::move(full);
-      t.size = effect_size(d, t.fit.effects, current_fit.effects, active);
+      t.size = size_of(d, t.fit, current_fit, active);
       sel.tried[t.log].fit_score = t.fit.score();
       sel.tried[t.log].effect_size = t.size;
       if (t.size < o.min_effect && t.fit.candidate.terms.size() > current.terms.size()) continue;
@@ -233,6 +287,51 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
     current_fit = trials[best].fit;
     current_cv = sel.tried[trials[best].log].cv_score;
     current_blocks = std::move(best_blocks);
+  }
+  // Backward: an effect chosen early can be made redundant by the ones added after it (a fill
+  // factor by a weigher gain and drive losses, a mis-shaped form by its flexible variant). Each
+  // one must still earn its place against the others as an added one would; the one that earns
+  // it least goes, until every one does.
+  while (!current.terms.empty()) {
+    const double current_total = penalised_of(o, current_cv, current);
+    double least_margin = std::numeric_limits<double>::infinity();
+    Candidate drop_c;
+    FitResult drop_fit;
+    double drop_cv = 0.0;
+    BlockSums drop_blocks;
+    for (std::size_t j = 0; j < current.terms.size(); ++j) {
+      Candidate c = current;
+      c.terms.erase(c.terms.begin() + static_cast<std::ptrdiff_t>(j));
+      const EffectSet rest = without_kind(current_fit.effects, current.terms[j].kind);
+      FitResult f = fit_candidate(d, c, active, &rest, false);
+      if (!f.ok) continue;
+      BlockSums blocks;
+      const double cv = cross_validate(d, c, active, f.effects, o.folds, &blocks);
+      const double gain = penalised_of(o, cv, c) - current_total;
+      const double size = effect_size(d, current_fit.effects, f.effects, active);
+      const double margin = size < o.min_effect ? -1.0 : gain - o.significance * score_difference_error(blocks, current_blocks);
+      if (margin < least_margin) {
+        least_margin = margin;
+        drop_c = c;
+        drop_fit = std::move(f);
+        drop_cv = cv;
+        drop_blocks = std::move(blocks);
+      }
+    }
+    if (!(least_margin <= 0.0)) break;
+    CandidateScore cs;
+    cs.step = sel.tried.empty() ? 0 : sel.tried.back().step + 1;
+    cs.label = drop_c.label() + " (one removed)";
+    cs.params = drop_c.param_count();
+    cs.fit_score = drop_fit.score();
+    cs.cv_score = drop_cv;
+    cs.effect_size = effect_size(d, current_fit.effects, drop_fit.effects, active);
+    cs.accepted = true;
+    sel.tried.push_back(cs);
+    current = drop_c;
+    current_fit = std::move(drop_fit);
+    current_cv = drop_cv;
+    current_blocks = std::move(drop_blocks);
   }
   sel.best = current_fit;
   sel.cv_best = current_cv;

@@ -25,6 +25,18 @@ TEST_CASE("suite: exact names, false alarms, ambiguity on records off the catalo
   // Calibration by hand: AUGER_DIAG_Z sets the significance of an added effect's gain.
   if (const char* z = std::getenv("AUGER_DIAG_Z")) options.selection.significance = std::atof(z);
   const SuiteSummary s = run_suite(table, cases, options, 2);
+  if (std::getenv("AUGER_DIAG_CASE") != nullptr) {
+    // One case by hand: every candidate the selection tried, to see why it chose as it did.
+    const Diagnosis d = diagnose(table, generate_measured(curve, cases.front().config), options);
+    for (const CandidateScore& c : d.selection.tried)
+      std::printf("  step %zu %-60s fit %8.4f cv %8.4f size %.4f%s\n", c.step, c.label.c_str(), c.fit_score,
+                  c.cv_score, c.effect_size, c.accepted ? " accepted" : "");
+    for (const NamedEffect& e : d.effects) {
+      std::printf("  named %s", e.name.c_str());
+      for (const NamedParam& p : e.params) std::printf(" %s=%.4g [%.4g, %.4g]", p.name.c_str(), p.value, p.lo, p.hi);
+      std::printf("\n");
+    }
+  }
   std::printf("%s", format_suite(s, cases).c_str());
   const double exact = static_cast<double>(s.exact) / static_cast<double>(s.records);
   const double alarms = s.clean ? static_cast<double>(s.false_alarms) / static_cast<double>(s.clean) : 0.0;
