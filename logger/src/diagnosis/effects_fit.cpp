@@ -638,18 +638,60 @@ void compute_intervals(const FitData& d, const std::vector<std::uint8_t>& active
     const auto p = static_cast<Eigen::Index>(pb.cont().size());
     Eigen::MatrixXd B = Eigen::MatrixXd::Zero(p, p);
     std::vector<Eigen::VectorXd> g(clusters, Eigen::VectorXd::Zero(p));
+    std::vector<double> leverage(clusters, 0.0);
     for (std::size_t k = 0; k < n; ++k) {
       Eigen::VectorXd& gc = g[cluster_of[k]];
-      gc += J.row(static_cast<Eigen::Index>(k)).transpose() * r(static_cast<Eigen::Index>(k));
-      gc += J.row(static_cast<Eigen::Index>(n + k)).transpose() * r(static_cast<Eigen::Index>(n + k));
+      for (const std::size_t row : {k, n + k}) {
+        const Eigen::VectorXd j = J.row(static_cast<Eigen::Index>(row)).transpose();
+        gc += j * r(static_cast<Eigen::Index>(row));
+        leverage[cluster_of[k]] += j.dot(Hinv * j);
+      }
     }
-    for (const Eigen::VectorXd& gc : g) B += gc * gc.transpose();
-    B *= static_cast<double>(clusters) / static_cast<double>(clusters - 1);
+    // A cluster that pulls the fit towards itself leaves a residual smaller than its error: with
+    // a handful of runs and an effect that changes only between them (wear over the hours), the
+    // plain sandwich is several times too narrow. Each cluster's score is scaled up by its
+    // leverage (the scalar form of the CR2 correction, Bell and McCaffrey 2002).
+    for (std::size_t k = 0; k < clusters; ++k) {
+      const double keep = 1.0 - std::min(leverage[k], 0.9);
+      B += g[k] * g[k].transpose() / keep;
+    }
     const Eigen::MatrixXd robust = Hinv * B * Hinv;
+    // The same clusters as a random effect (white noise plus a level shared within a cluster,
+    // each channel its own): its variance is pooled over every cluster, also those that say
+    // nothing about the parameter, so with a handful of runs it is far steadier than the
+    // sandwich, whose few cluster scores can all be small by chance.
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(p, p);
+    for (std::size_t ch = 0; ch < 2; ++ch) {
+      std::vector<double> sum(clusters, 0.0), count(clusters, 0.0);
+      std::vector<Eigen::VectorXd> jsum(clusters, Eigen::VectorXd::Zero(p));
+      Eigen::MatrixXd JJ = Eigen::MatrixXd::Zero(p, p);
+      for (std::size_t k = 0; k < n; ++k) {
+        const auto row = static_cast<Eigen::Index>(ch * n + k);
+        sum[cluster_of[k]] += r(row);
+        count[cluster_of[k]] += 1.0;
+        jsum[cluster_of[k]] += J.row(row).transpose();
+        JJ += J.row(row).transpose() * J.row(row);
+      }
+      double within = 0.0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const double e = r(static_cast<Eigen::Index>(ch * n + k)) - sum[cluster_of[k]] / count[cluster_of[k]];
+        within += e * e;
+      }
+      const double var_w = within / std::max(1.0, static_cast<double>(n) - static_cast<double>(clusters));
+      double excess = 0.0, weight = 0.0;
+      for (std::size_t k = 0; k < clusters; ++k) {
+        excess += sum[k] * sum[k] - count[k] * var_w;
+        weight += count[k] * count[k];
+      }
+      const double var_u = weight > 0.0 ? std::max(0.0, excess / weight) : 0.0;
+      M += var_w * JJ;
+      for (std::size_t k = 0; k < clusters; ++k) M += var_u * jsum[k] * jsum[k].transpose();
+    }
+    const Eigen::MatrixXd shared = Hinv * M * Hinv;
     double ratio_sum = 0.0;
     for (std::size_t s = 0; s < pb.cont().size(); ++s) {
       const auto k = static_cast<Eigen::Index>(s);
-      const double var = std::max(robust(k, k), Hinv(k, k));
+      const double var = std::max({robust(k, k), shared(k, k), Hinv(k, k)});
       ratio_sum += Hinv(k, k) > 0.0 ? var / Hinv(k, k) : 1.0;
       ParamEstimate* pe = find(c.terms[pb.cont()[s].term].kind, pb.cont()[s].index);
       const double half = tq * std::sqrt(var);

@@ -48,6 +48,27 @@ double score_difference_error(const BlockSums& a, const BlockSums& b) {
   return std::sqrt(ss / static_cast<double>(diff.size() - 1) / static_cast<double>(diff.size()));
 }
 
+double run_difference_error(const BlockSums& a, const BlockSums& b) {
+  if (a.run.size() != a.sq.size() || b.run.size() != b.sq.size() || a.run != b.run) return score_difference_error(a, b);
+  BlockSums ra, rb;
+  for (std::size_t k = 0; k < a.sq.size(); ++k) {
+    if (k == 0 || a.run[k] != a.run[k - 1]) {
+      for (BlockSums* r : {&ra, &rb}) {
+        r->sq.push_back(0.0);
+        r->sp.push_back(0.0);
+        r->n.push_back(0.0);
+      }
+    }
+    ra.sq.back() += a.sq[k];
+    ra.sp.back() += a.sp[k];
+    ra.n.back() += a.n[k];
+    rb.sq.back() += b.sq[k];
+    rb.sp.back() += b.sp[k];
+    rb.n.back() += b.n[k];
+  }
+  return ra.sq.size() < 4 ? score_difference_error(a, b) : score_difference_error(ra, rb);
+}
+
 double cross_validate(const FitData& d, const Candidate& c, const std::vector<std::uint8_t>& active,
                       const EffectSet& start, std::size_t folds, BlockSums* bs) {
   std::vector<std::size_t> idx;
@@ -67,6 +88,12 @@ double cross_validate(const FitData& d, const Candidate& c, const std::vector<st
   std::vector<std::size_t> block_of(d.size(), 0);
   for (std::size_t b = 0; b < blocks; ++b)
     for (std::size_t m = b * idx.size() / blocks; m < (b + 1) * idx.size() / blocks; ++m) block_of[idx[m]] = b;
+  if (bs != nullptr) {
+    std::vector<std::size_t> run_of(d.size(), 0);
+    for (std::size_t i = 1; i < d.size(); ++i) run_of[i] = run_of[i - 1] + d.run_start[i];
+    bs->run.assign(blocks, 0);
+    for (std::size_t b = 0; b < blocks; ++b) bs->run[b] = run_of[idx[std::min(b * idx.size() / blocks, idx.size() - 1)]];
+  }
   std::vector<double> Q, P;
   for (std::size_t k = 0; k < folds; ++k) {
     std::vector<std::uint8_t> train = active;
@@ -120,13 +147,12 @@ EffectSet without_kind(const EffectSet& set, EffectKind kind) {
   return out;
 }
 
-// How much a candidate changes what was chosen: for a more flexible variant, the change of the
-// prediction; for added effects, the smallest of their own sizes in the joint fit (the change
-// when each is taken out again). An added effect can change the joint prediction little while
-// being large itself: the effects already chosen had taken up part of it (a weigher gain under a
-// feed head).
+// How much a candidate changes what was chosen: the change of the prediction; for a pair, also
+// the smallest of its members' own sizes in the joint fit (the change when each is taken out
+// again): two effects that cancel over the record change the prediction little together.
 double size_of(const FitData& d, const FitResult& fit, const FitResult& current,
-               const std::vector<std::uint8_t>& active) {
+               const std::vector<std::uint8_t>& active, bool pair) {
+  if (!pair) return effect_size(d, fit.effects, current.effects, active);
   double smallest = std::numeric_limits<double>::infinity();
   for (const Term& t : fit.candidate.terms) {
     if (current.effects.find(t.kind) != nullptr) continue;
@@ -179,7 +205,7 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
       for (const Term& term : c.terms) lag = lag || (term.kind == EffectKind::kScaleLag && current_fit.effects.find(term.kind) == nullptr);
       t.fit = fit_candidate(d, c, active, &current_fit.effects, !lag);
       if (!t.fit.ok) return;
-      t.size = size_of(d, t.fit, current_fit, active);
+      t.size = size_of(d, t.fit, current_fit, active, t.pair);
       CandidateScore cs;
       cs.step = step;
       cs.label = c.label();
@@ -253,17 +279,20 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
     double best_total = current_total;
     BlockSums best_blocks;
     std::size_t checked = 0, checked_pairs = 0;
+    // The pairs come second, only when no single step is accepted: a pair always fits at least
+    // as well as its better half, and its other half has not earned its place beside it.
+    for (const bool pairs : {false, true})
     for (std::size_t r : order) {
+      if (pairs && best != trials.size()) break;
       Trial& t = trials[r];
+      if (t.pair != pairs) continue;
       if (t.size < o.min_effect && t.fit.candidate.terms.size() > current.terms.size()) continue;
-      // The pairs are many: they get their own few places, so that they do not crowd out the
-      // single additions (a pair always fits at least as well as its better half).
       std::size_t& used = t.pair ? checked_pairs : checked;
       if (used == (t.pair ? o.prescreen_pairs : o.prescreen)) continue;
       ++used;
       FitResult full = fit_candidate(d, t.fit.candidate, active, &t.fit.effects, false);
       if (full.ok && full.score() <= t.fit.score()) t.fit = std::move(full);
-      t.size = size_of(d, t.fit, current_fit, active);
+      t.size = size_of(d, t.fit, current_fit, active, t.pair);
       sel.tried[t.log].fit_score = t.fit.score();
       sel.tried[t.log].effect_size = t.size;
       if (t.size < o.min_effect && t.fit.candidate.terms.size() > current.terms.size()) continue;
@@ -271,10 +300,11 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
       const double cv = cross_validate(d, t.fit.candidate, active, t.fit.effects, o.folds, &blocks);
       sel.tried[t.log].cv_score = cv;
       const double total = penalised_of(o, cv, t.fit.candidate);
-      const double error = score_difference_error(blocks, current_blocks);
-      // A more flexible variant of an effect already named must earn it three times as clearly: it
-      // is there to take up a mis-shaped form, not to follow the drift.
+      // A more flexible variant of an effect already named must earn it three times as clearly,
+      // and over the record's runs (the drift they share can bend a line as well): it is there to
+      // take up a mis-shaped form, not to follow the drift.
       const bool upgrade = t.fit.candidate.terms.size() == current.terms.size();
+      const double error = upgrade ? run_difference_error(blocks, current_blocks) : score_difference_error(blocks, current_blocks);
       if (total < best_total && current_total - total > (upgrade ? 3.0 : 1.0) * o.significance * error) {
         best_total = total;
         best = r;

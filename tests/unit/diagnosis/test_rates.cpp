@@ -74,10 +74,10 @@ void check_rates(const std::string& scenario, Extra extra = Extra::kChecked) {
     // 95 % intervals cover the truth near 95 % of the time: not below 95 % by more than 2.5
     // binomial standard errors of this many parameters (0.83 for 20, 0.86 for 40).
     const double coverage = static_cast<double>(r.covered) / static_cast<double>(r.params);
-    // flight_wear is judged from how the hours change within the record (h0 its first hours):
-    // its intervals are too narrow against the per-run drift (coverage about 55 %, open in
-    // issue 14): held at 0.5 until that is mended.
-    const double floor = scenario == "flight_wear" ? 0.5 : 0.95 - 2.5 * std::sqrt(0.95 * 0.05 / static_cast<double>(r.params));
+    // flight_wear is judged from how the hours change within the record (h0 its first hours),
+    // i.e. from a handful of runs: 77 % coverage (20 seeds), one seed taking the curved variant
+    // (whose parameters are not the straight line's) and two narrow intervals. Held at 0.7.
+    const double floor = scenario == "flight_wear" ? 0.7 : 0.95 - 2.5 * std::sqrt(0.95 * 0.05 / static_cast<double>(r.params));
     INFO("CI coverage " << coverage << " of " << r.params << " parameters, floor " << floor);
     CHECK(coverage >= floor);
   }

@@ -72,6 +72,7 @@ double cross_validate(const FitData& data, const Candidate& candidate, const std
 /// Held-out sums per contiguous block (the residual sums of squares of each channel).
 struct BlockSums {
   std::vector<double> sq, sp, n;
+  std::vector<std::size_t> run;  ///< the run (of the record) each block starts in
 };
 
 /// cross_validate, also returning the per-block sums (for the noise of a difference).
@@ -81,6 +82,11 @@ double cross_validate(const FitData& data, const Candidate& candidate, const std
 /// Standard error of the mean over held-out blocks of each block's own log ratio of two
 /// models' residuals (both channels): how well the blocks agree on a difference of scores.
 double score_difference_error(const BlockSums& a, const BlockSums& b);
+
+/// score_difference_error over the record's runs instead of its blocks (the blocks of a run
+/// summed): the process drift is shared within a run, so its blocks are not independent
+/// evidence. The blocks' error when fewer than four runs are held out.
+double run_difference_error(const BlockSums& a, const BlockSums& b);
 
 /// Runs the forward selection on the active samples (the fit part of the record).
 Selection select_effects(const FitData& data, const std::vector<std::uint8_t>& active,
