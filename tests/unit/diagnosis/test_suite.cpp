@@ -42,8 +42,8 @@ TEST_CASE("suite: exact names, false alarms, ambiguity on records off the catalo
   const double alarms = s.clean ? static_cast<double>(s.false_alarms) / static_cast<double>(s.clean) : 0.0;
   CHECK(s.records == cases.size());
   // The issue's bars are exact >= 95 % and false alarms <= 2 %; reached (docs/diagnosis.md):
-  // 240 records 87.1 % exact, 0 % false alarms; this subset of 36: 86.1 %, 0 %. The floor holds
-  // what was reached, not the bar.
-  CHECK(exact >= 0.80);
+  // 240 records 91.2 % exact, 0 % false alarms; this subset of 36: 91.7 % (33), 0 %. The floor
+  // holds what was reached less one record, not the bar.
+  CHECK(exact >= 0.88);
   CHECK(alarms <= 0.02);
 }
