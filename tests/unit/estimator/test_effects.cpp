@@ -78,6 +78,10 @@ TEST_CASE("each catalogue form, at n = 50 rpm where Q_m = 5 t/h and P_m = 0.25 k
     const Out o = run(s, 50, 0.5);
     CHECK(o.Q == doctest::Approx(5.0 * 1.1));
     CHECK(o.P == doctest::Approx(0.25 * 1.25));
+    // bend: the level to the power 1 + bend (0.25^0.5 = 0.5).
+    const Out bent = run(one(EffectKind::kFeedHead, {0.2, 0.5, -0.5}), 50, 0.25);
+    CHECK(bent.Q == doctest::Approx(5.0 * 1.1));
+    CHECK(bent.P == doctest::Approx(0.25 * 1.25));
     EffectInputs in;
     in.n_rpm = 50;
     in.has_hopper_level = false;
@@ -142,7 +146,7 @@ TEST_CASE("effect lines read and write back") {
   REQUIRE(parse_effect(text, std::strlen(text), &back) == Status::kOk);
   CHECK(back.params[1] == doctest::Approx(0.3).epsilon(1e-15));
   // feed_head and flight_wear's optional h0 and bend: written only when not neutral.
-  const char* lines[] = {"feed_head h_q=0.15 h_p=0.4", "flight_wear w_per_kh=0.05", "flight_wear w_per_kh=0.05 h0=1300",
+  const char* lines[] = {"feed_head h_q=0.15 h_p=0.4", "feed_head h_q=0.15 h_p=0.4 bend=-0.3", "flight_wear w_per_kh=0.05", "flight_wear w_per_kh=0.05 h0=1300",
                          "flight_wear w_per_kh=0.05 h0=1300 bend=-0.5"};
   for (const char* l : lines) {
     CAPTURE(l);
@@ -155,6 +159,8 @@ TEST_CASE("effect lines read and write back") {
     CHECK(std::string(text).find("bend") == (std::string(l).find("bend") == std::string::npos ? std::string::npos : std::string(text).find("bend")));
   }
   CHECK(parse_effect("feed_head h_q=-1.5 h_p=0.2", 26, &e) == Status::kBadEffect);
+  const char* bad_bend = "feed_head h_q=0.1 h_p=0.2 bend=-1";
+  CHECK(parse_effect(bad_bend, std::strlen(bad_bend), &e) == Status::kBadEffect);
   const char* bad[] = {"inlet_limit n_c_rpm=52", "nosuch f=1", "fill_level f=x", "fill_level g=1",
                        "fill_level f=1e"};
   for (const char* b : bad) CHECK(parse_effect(b, std::strlen(b), &e) == Status::kBadEffect);
