@@ -58,7 +58,10 @@ void bounds(const FitData& d, const Ranges& r, EffectKind kind, std::size_t i, d
       else if (i == 1) { *lo = d.h_first - 5.0 * r.h_max; *hi = d.h_first; *typical = std::max(r.h_max, 1.0); }
       else if (i == 2) { *lo = -0.7; *hi = 2.0; }
       break;
-    case EffectKind::kFeedHead: *lo = -0.5; *hi = 3.0; *typical = 0.1; break;
+    case EffectKind::kFeedHead:
+      if (i < 2) { *lo = -0.5; *hi = 3.0; *typical = 0.1; }
+      else { *lo = -0.7; *hi = 2.0; }
+      break;
     case EffectKind::kAeration: *lo = -0.5 / r.n_max; *hi = 0.95 / r.n_max; *typical = 1.0 / r.n_max; break;
     case EffectKind::kHopperShear: *lo = -10.0 * P; *hi = 10.0 * P; *typical = P; break;
     case EffectKind::kMaterialChange:
@@ -455,6 +458,8 @@ std::vector<Term> terms_of(EffectKind kind) {
     // h0 starts at the record's first hours and stays there in the catalogue's form.
     // The flexible variant (a curve from an earlier start) takes up a wear that is not a line.
     case EffectKind::kFlightWear: return {{kind, 0x1u}, {kind, 0x7u}};
+    // The level to a power: the flexible variant for a head that is not a line in the level.
+    case EffectKind::kFeedHead: return {{kind, 0x3u}, {kind, 0x7u}};
     case EffectKind::kCount: return {};
     default: {
       const unsigned all = (1u << effect_spec(kind).param_count) - 1u;
@@ -633,18 +638,60 @@ void compute_intervals(const FitData& d, const std::vector<std::uint8_t>& active
     const auto p = static_cast<Eigen::Index>(pb.cont().size());
     Eigen::MatrixXd B = Eigen::MatrixXd::Zero(p, p);
     std::vector<Eigen::VectorXd> g(clusters, Eigen::VectorXd::Zero(p));
+    std::vector<double> leverage(clusters, 0.0);
     for (std::size_t k = 0; k < n; ++k) {
       Eigen::VectorXd& gc = g[cluster_of[k]];
-      gc += J.row(static_cast<Eigen::Index>(k)).transpose() * r(static_cast<Eigen::Index>(k));
-      gc += J.row(static_cast<Eigen::Index>(n + k)).transpose() * r(static_cast<Eigen::Index>(n + k));
+      for (const std::size_t row : {k, n + k}) {
+        const Eigen::VectorXd j = J.row(static_cast<Eigen::Index>(row)).transpose();
+        gc += j * r(static_cast<Eigen::Index>(row));
+        leverage[cluster_of[k]] += j.dot(Hinv * j);
+      }
     }
-    for (const Eigen::VectorXd& gc : g) B += gc * gc.transpose();
-    B *= static_cast<double>(clusters) / static_cast<double>(clusters - 1);
+    // A cluster that pulls the fit towards itself leaves a residual smaller than its error: with
+    // a handful of runs and an effect that changes only between them (wear over the hours), the
+    // plain sandwich is several times too narrow. Each cluster's score is scaled up by its
+    // leverage (the scalar form of the CR2 correction, Bell and McCaffrey 2002).
+    for (std::size_t k = 0; k < clusters; ++k) {
+      const double keep = 1.0 - std::min(leverage[k], 0.9);
+      B += g[k] * g[k].transpose() / keep;
+    }
     const Eigen::MatrixXd robust = Hinv * B * Hinv;
+    // The same clusters as a random effect (white noise plus a level shared within a cluster,
+    // each channel its own): its variance is pooled over every cluster, also those that say
+    // nothing about the parameter, so with a handful of runs it is far steadier than the
+    // sandwich, whose few cluster scores can all be small by chance.
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(p, p);
+    for (std::size_t ch = 0; ch < 2; ++ch) {
+      std::vector<double> sum(clusters, 0.0), count(clusters, 0.0);
+      std::vector<Eigen::VectorXd> jsum(clusters, Eigen::VectorXd::Zero(p));
+      Eigen::MatrixXd JJ = Eigen::MatrixXd::Zero(p, p);
+      for (std::size_t k = 0; k < n; ++k) {
+        const auto row = static_cast<Eigen::Index>(ch * n + k);
+        sum[cluster_of[k]] += r(row);
+        count[cluster_of[k]] += 1.0;
+        jsum[cluster_of[k]] += J.row(row).transpose();
+        JJ += J.row(row).transpose() * J.row(row);
+      }
+      double within = 0.0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const double e = r(static_cast<Eigen::Index>(ch * n + k)) - sum[cluster_of[k]] / count[cluster_of[k]];
+        within += e * e;
+      }
+      const double var_w = within / std::max(1.0, static_cast<double>(n) - static_cast<double>(clusters));
+      double excess = 0.0, weight = 0.0;
+      for (std::size_t k = 0; k < clusters; ++k) {
+        excess += sum[k] * sum[k] - count[k] * var_w;
+        weight += count[k] * count[k];
+      }
+      const double var_u = weight > 0.0 ? std::max(0.0, excess / weight) : 0.0;
+      M += var_w * JJ;
+      for (std::size_t k = 0; k < clusters; ++k) M += var_u * jsum[k] * jsum[k].transpose();
+    }
+    const Eigen::MatrixXd shared = Hinv * M * Hinv;
     double ratio_sum = 0.0;
     for (std::size_t s = 0; s < pb.cont().size(); ++s) {
       const auto k = static_cast<Eigen::Index>(s);
-      const double var = std::max(robust(k, k), Hinv(k, k));
+      const double var = std::max({robust(k, k), shared(k, k), Hinv(k, k)});
       ratio_sum += Hinv(k, k) > 0.0 ? var / Hinv(k, k) : 1.0;
       ParamEstimate* pe = find(c.terms[pb.cont()[s].term].kind, pb.cont()[s].index);
       const double half = tq * std::sqrt(var);
@@ -712,7 +759,7 @@ bool plausible_range(const FitData& d, EffectKind kind, std::size_t i, double* l
     case EffectKind::kAeration: *lo = 0.0; *hi = 0.3 / n_max; return true;
     // The head raises the flow by up to a half and the power by up to twice (more than the flow).
     case EffectKind::kFeedHead:
-      if (i == 0) { *lo = 0.0; *hi = 0.5; } else { *lo = 0.0; *hi = 1.0; }
+      if (i == 0) { *lo = 0.0; *hi = 0.5; } else if (i == 1) { *lo = 0.0; *hi = 1.0; } else { *lo = -0.7; *hi = 2.0; }
       return true;
     case EffectKind::kHopperShear: *lo = 0.0; *hi = 1.0 * P; return true;
     case EffectKind::kMaterialChange: if (i != 1) return false; *lo = 0.5; *hi = 2.0; return true;
