@@ -272,11 +272,12 @@ void Monitor::emit_sample(double t_s, std::vector<Sample>* samples, std::vector<
   s.Q_tph = kg_s_to_tph(flow);
   s.hopper_level = level;
   s.hours = hours;
-  double q_pred = kNaN, p_pred = kNaN, unused = 0.0;
+  // One query at the present speed gives the power, and the flow that a scale_lag delays.
+  double q_now = kNaN, q_pred = kNaN, p_pred = kNaN, unused = 0.0;
+  const bool now = std::isfinite(n) && predict(n, level, hours, t_s, &q_now, &p_pred);
   if (lag_effect_ != nullptr) {
     // The flow at the present speed, delayed by tau_s and smoothed over T_s (scale_lag).
-    double q_now = kNaN;
-    if (std::isfinite(n) && predict(n, level, hours, t_s, &q_now, &unused)) {
+    if (now) {
       const double tau = lag_effect_->params[0];
       if (!lag_started_) {
         lag_.reset(tau, lag_effect_->params[1], kg_s_to_tph(q_now));
@@ -292,7 +293,6 @@ void Monitor::emit_sample(double t_s, std::vector<Sample>* samples, std::vector<
   } else if (std::isfinite(n_delayed)) {
     predict(n_delayed, level, hours, t_s, &q_pred, &unused);
   }
-  if (std::isfinite(n)) predict(n, level, hours, t_s, &unused, &p_pred);
   s.Q_pred_tph = kg_s_to_tph(q_pred);
   s.P_pred_kW = W_to_kW(p_pred);
   s.Q_resid_tph = s.Q_tph - s.Q_pred_tph;
