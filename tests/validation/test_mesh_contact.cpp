@@ -247,9 +247,10 @@ TEST_CASE("REF-160 screw turning: no particle passes through the flight, and the
   MESSAGE("screw work " << work << " J, dissipated " << diss << " J, energy change " << change << " J, residual "
                         << residual * 100 << " % of the work");
   CHECK(work > 0.0);
-  // The residual is -0.73 % here and -0.61 % at half the timestep: not the integrator's error
-  // but the incremental tangential spring's (its stiffness follows the overlap, so its stored
-  // energy changes without work), as in any Mindlin-type law. 1.5 % holds that with room; with the
-  // rolling law's dissipation left out of the ledger the residual is 68 %.
-  CHECK(std::abs(residual) < 0.015);
+  // The residual is -0.44 % here, and -0.33, -0.18, -0.24 % at a half, a quarter and an eighth
+  // of the timestep (each a different chaotic path). With the tangential spring's stiffness
+  // change left out of the ledger (hertz_mindlin.hpp) it was -0.73 % and -0.61 % at half the
+  // step; with the rolling law's dissipation left out it is 68 %. 1 % holds it with room across
+  // builds; the box ledger of test_rolling_cohesion.cpp holds the stiffness term itself.
+  CHECK(std::abs(residual) < 0.01);
 }

@@ -8,13 +8,14 @@
 #include <random>
 
 #include "auger/dem/system.hpp"
+#include "auger/units.hpp"
 
 using namespace auger::dem;
 
 namespace {
 
 constexpr double kR = 0.003;
-constexpr double kPi = 3.14159265358979323846;
+using auger::kPi;
 constexpr double kG = 9.81;
 const double kMass = 1675.0 * 4.0 / 3.0 * kPi * kR * kR * kR;
 
@@ -209,7 +210,7 @@ TEST_CASE("EPSD and SJKR: the energy ledger closes as well as with the default l
     const Ledger l = box_ledger(pp, epsd(0.5, 0.05, 0.3));
     MESSAGE("box: ledger error " << l.error_J / l.dissipated_J << " of the dissipated energy with EPSD + SJKR (CDT "
                                  << cdt.error_J / cdt.dissipated_J << ")");
-    CHECK(l.error_J < 0.06 * l.dissipated_J);
+    CHECK(l.error_J < 0.03 * l.dissipated_J);  // seen 1.8 % (4.6 % without the stiffness term)
     CHECK(l.error_J < 1.5 * cdt.error_J);
   }
   {
@@ -229,15 +230,15 @@ TEST_CASE("EPSD and SJKR: the energy ledger closes as well as with the default l
   }
 }
 
-// With sliding friction the box's ledger does not close as the step falls: 4.1 % of the
-// dissipated energy at dt 1e-5 s, 3.0 % at 2.5e-6 s, 2.8 % at 1.25e-6 s (seen 2026-12-17), where
-// without friction it falls with dt (above): a term of the tangential law's energy is missing
-// from the ledger. Known to fail, reported; doctest fails this case once it passes.
-TEST_CASE("the energy ledger with sliding friction closes as the step falls (known to fail)" * doctest::should_fail()) {
+// With sliding friction too the box's ledger closes as the step falls (seen 1.4 % at 1e-5 s,
+// 0.34 % at 2.5e-6 s). It did not while the tangential spring's stiffness change was left out of
+// the ledger (hertz_mindlin.hpp): 4.1 %, 3.0 % and 2.8 % at 1e-5, 2.5e-6 and 1.25e-6 s.
+TEST_CASE("the energy ledger with sliding friction closes as the step falls") {
   const Ledger coarse = box_ledger({0.5, 0.4, 0.1}, {0.5, 0.5, 0.05}, 1e-5);
   const Ledger fine = box_ledger({0.5, 0.4, 0.1}, {0.5, 0.5, 0.05}, 2.5e-6);
   MESSAGE("box with sliding friction: ledger error " << coarse.error_J / coarse.dissipated_J << " at dt 1e-5 s, "
                                                      << fine.error_J / fine.dissipated_J << " at 2.5e-6 s");
+  CHECK(coarse.error_J < 0.02 * coarse.dissipated_J);
   CHECK(fine.error_J < 0.005 * fine.dissipated_J);
   CHECK(fine.error_J < 0.4 * coarse.error_J);
 }

@@ -50,7 +50,8 @@ struct SystemConfig {
 
 /// Energy bookkeeping (valid when SystemConfig::track_energy is on).
 struct EnergyLedger {
-  double dissipated_J = 0.0;  ///< cumulative: dashpots, friction slip, rolling resistance
+  double dissipated_J = 0.0;  ///< cumulative: dashpots, friction slip, rolling resistance, less the
+                              ///< tangential spring's stiffness change (hertz_mindlin.hpp)
   double elastic_J = 0.0;     ///< stored in the contact springs at the last step
   double wall_work_J = 0.0;   ///< cumulative work of moving walls on the particles
 };

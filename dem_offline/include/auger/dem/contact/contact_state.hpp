@@ -25,7 +25,8 @@ struct ContactResult {
   Vec3 rolling_torque;  ///< rolling-resistance torque on the particle, N m
   double fn = 0.0;      ///< normal force, N (> 0 repulsive; cohesion included)
   double kn = 0.0;      ///< normal secant stiffness F_n,elastic / d, N/m (read by EPSD rolling)
-  double dissipated_J = 0.0;  ///< energy dissipated during this step (dashpots, slip, rolling), J
+  double dissipated_J = 0.0;  ///< energy dissipated during this step (dashpots, slip, rolling; less the
+                              ///< tangential stiffness change), J
   double elastic_J = 0.0;     ///< energy stored now (springs, minus the cohesion well depth), J
 };
 

@@ -46,6 +46,15 @@ inline ContactResult hertz_mindlin_sliding(const ContactState& s, const PairCoef
   sh += vt * s.dt;
 
   double diss = eta_n * vn * vn * s.dt;
+  // The incremental spring is not a potential: S_t follows the overlap, so its stored energy
+  // 0.5 S_t s^2 changes by 0.5 (S_t - S_t,before) s^2 with no force doing work (positive while
+  // the overlap grows). Counted against the dissipation so that the ledger closes; the overlap a
+  // step before is d - v_n dt. Energy bookkeeping only: dropped by the compiler without it.
+  if (s2_old > 0.0) {
+    const double before = s.overlap - vn * s.dt;
+    const double St_before = before > 0.0 ? 8.0 * c.G_star * std::sqrt(s.R_star * before) : 0.0;
+    diss -= 0.5 * (St - St_before) * s2_old;
+  }
   Vec3 ft;
   if (c.friction > 0.0) {
     const double eta_t = k2sqrt56 * c.beta * std::sqrt(St * s.m_star);
