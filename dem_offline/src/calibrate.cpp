@@ -12,12 +12,11 @@
 #include "auger/dem/run_limits.hpp"
 #include "auger/dem/system.hpp"
 #include "auger/estimator/plot.hpp"
+#include "auger/units.hpp"
 
 namespace auger::dem {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Steps until the rms speed is below the threshold (checked every 5 ms), within [min, max] s.
 void settle(System& sys, double speed_m_s, double min_s, double max_s) {

@@ -5,6 +5,8 @@
 #include <string>
 #include <stdexcept>
 
+#include "auger/units.hpp"
+
 namespace auger::dem {
 
 FillProfile::FillProfile(const Vec3& origin, const Vec3& axis, double length_m, std::size_t bins, double period_m)
@@ -20,7 +22,7 @@ FillProfile::FillProfile(const Vec3& origin, const Vec3& axis, double length_m, 
 }
 
 void FillProfile::sample(const Particles& p) {
-  const double pi43 = 4.0 / 3.0 * 3.14159265358979323846;
+  const double pi43 = 4.0 / 3.0 * kPi;
   const std::size_t nb = mass_.size();
   for (std::size_t i = 0; i < p.size(); ++i) {
     double s = dot(p.x[i] - origin_, axis_);

@@ -8,12 +8,11 @@
 
 #include "auger/dem/run_limits.hpp"
 #include "auger/dem/system.hpp"
+#include "auger/units.hpp"
 
 namespace auger::dem {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Uniform in [0, 1) from the raw generator: the same numbers on every standard library.
 double uniform(std::mt19937& rng) { return static_cast<double>(rng()) * (1.0 / 4294967296.0); }

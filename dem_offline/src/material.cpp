@@ -4,12 +4,9 @@
 #include <stdexcept>
 
 #include "auger/dem/contact/registry.hpp"
+#include "auger/units.hpp"
 
 namespace auger::dem {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 double damping_ratio_from_restitution(double e) {
   if (!(e > 0.0 && e <= 1.0)) throw std::invalid_argument("restitution must be in (0, 1], got " + std::to_string(e));

@@ -6,10 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "auger/units.hpp"
+
 namespace auger::dem {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 
 // The two unit directions normal to a cylinder region's axis: e1 (angle 0) and e2 (angle pi/2).

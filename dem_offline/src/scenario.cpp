@@ -363,9 +363,8 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
   if (sc.fill_bins > 0) {
     // Free cross-section: tube minus shaft, minus the flight's share t / pitch of the annulus it
     // sweeps (the same at every x, the helix being uniform).
-    const double pi = 3.14159265358979323846;
     const double rt = Ref160::kTubeRadius_m, rs = Ref160::kShaftRadius_m, rf = Ref160::kFlightRadius_m;
-    const double area = pi * (rt * rt - rs * rs) - Ref160::kFlightThickness_m / Ref160::kPitch_m * pi * (rf * rf - rs * rs);
+    const double area = kPi * (rt * rt - rs * rs) - Ref160::kFlightThickness_m / Ref160::kPitch_m * kPi * (rf * rf - rs * rs);
     s.fill_fraction = fill.fill_fraction(area);
     if (!sc.csv.empty()) {
       s.fill_csv = sibling_csv(sc.csv, "fill");

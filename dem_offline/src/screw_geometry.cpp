@@ -6,11 +6,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "auger/units.hpp"
+
 namespace auger::dem {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kAngleTol = 1e-9;  // rad: angles closer than this are one column
 

@@ -10,12 +10,11 @@
 #include "system_regions.hpp"
 
 #include "auger/dem/run_limits.hpp"
+#include "auger/units.hpp"
 
 namespace auger::dem {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
 

@@ -8,11 +8,12 @@
 #include <string>
 
 #include "auger/dem/calibrate.hpp"
+#include "auger/units.hpp"
 
 using namespace auger::dem;
 
 TEST_CASE("container fill: bulk density in the physical range, and the mass adds up") {
-  constexpr double kPi = 3.14159265358979323846;
+  using auger::kPi;
   ContainerFillConfig c;
   c.particles = 400;
   c.clearance_diameters = 1.0;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "auger/dem/system.hpp"
+#include "auger/units.hpp"
 #include "dem_test_util.hpp"
 
 using namespace auger::dem;
@@ -14,7 +15,7 @@ using auger::dem::testing::cement_materials;
 namespace {
 
 constexpr double kR = 0.003;
-constexpr double kPi = 3.14159265358979323846;
+using auger::kPi;
 
 struct ImpactResult {
   double e = 0.0;

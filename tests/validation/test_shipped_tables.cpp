@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "auger/estimator/table.hpp"
+#include "auger/units.hpp"
 
 namespace {
 
@@ -90,7 +91,7 @@ int check_specific_energy_falls_along(const auger::Table& t, const char* axis_na
   });
 }
 
-constexpr double kPi = 3.14159265358979323846;
+using auger::kPi;
 
 // One table's provenance, as its scenario states it (dem_offline/sweeps/*.toml, the REF-160
 // README, scripts/make-default-table.sh); the test holds the table to figures computed from these.

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "auger/units.hpp"
 #include "core/engine_state.hpp"
 #include "system_regions.hpp"
 
@@ -18,7 +19,7 @@ std::uint32_t System::add_particle(const Vec3& x, const Vec3& v, double radius_m
                                 std::to_string(impl_->r_max) +
                                 " m the lists were built for (set SystemConfig::max_radius_m)");
   const Material& m = materials_.material(material);
-  const double mass = m.density_kg_m3 * (4.0 / 3.0) * 3.14159265358979323846 * radius_m * radius_m * radius_m;
+  const double mass = m.density_kg_m3 * (4.0 / 3.0) * kPi * radius_m * radius_m * radius_m;
   const std::uint32_t id = next_id_++;
   const std::size_t old_n = p_.size();
   p_.x.push_back(x);

@@ -5,11 +5,12 @@
 #include <vector>
 
 #include "auger/dem/heap_test.hpp"
+#include "auger/units.hpp"
 
 using namespace auger::dem;
 
 TEST_CASE("measure_heap: a cone of spheres gives its angle, height and base radius") {
-  constexpr double kPi = 3.14159265358979323846;
+  using auger::kPi;
   const double R = 0.003, d = 2 * R;
   for (double angle : {15.0, 30.0, 40.0}) {
     const double t = std::tan(angle * kPi / 180.0);

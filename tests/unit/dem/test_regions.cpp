@@ -11,12 +11,13 @@
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/regions.hpp"
 #include "auger/dem/system.hpp"
+#include "auger/units.hpp"
 
 using namespace auger::dem;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using auger::kPi;
 
 MaterialTable mats() {
   MaterialTable t;

@@ -16,12 +16,13 @@
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/screw_geometry.hpp"
 #include "auger/dem/system.hpp"
+#include "auger/units.hpp"
 
 using namespace auger::dem;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using auger::kPi;
 
 double radius(const Vec3& v) { return std::hypot(v.y, v.z); }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "auger/dem/contact/contact_state.hpp"
+#include "auger/units.hpp"
 
 namespace auger::dem::contact {
 
@@ -25,7 +26,6 @@ struct SjkrCohesion {
   double energy_density_J_m3 = 0.0;  ///< k, >= 0
 
   CohesionResult evaluate(const ContactState& s) const {
-    constexpr double kPi = 3.14159265358979323846;
     const double c = kPi * energy_density_J_m3 * s.R_star;
     return {2.0 * c * s.overlap, -c * s.overlap * s.overlap};
   }
