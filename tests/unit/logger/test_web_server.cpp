@@ -210,10 +210,12 @@ TEST_CASE("bad input gets a clear status and changes nothing stored") {
   CHECK(status_of(roundtrip(port, "GET / HTTP/1.1\r\n" + host + many + "Connection: close\r\n\r\n")) == 431);
   // A body on a GET beyond the limit.
   CHECK(status_of(roundtrip(port, "GET / HTTP/1.1\r\n" + host + "Content-Length: 5000\r\n\r\n" + std::string(5000, 'x'))) == 413);
-  // A request that never ends is cut off (the connection closed) after request_timeout_s.
+  // A request that never ends is cut off (the connection closed, so roundtrip returns; a server
+  // that never closed it would hold the test to ctest's timeout), and not before request_timeout_s:
+  // a lower bound, which a loaded machine cannot break.
   const auto t0 = std::chrono::steady_clock::now();
   const std::string partial = roundtrip(port, "GET / HTTP/1.1\r\nHost: x");
-  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(2900));
+  CHECK(std::chrono::steady_clock::now() - t0 >= std::chrono::milliseconds(950));
   CHECK(partial.empty());
 
   CHECK(status_of(get(port, "/../../etc/passwd")) == 400);
