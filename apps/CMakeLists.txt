@@ -36,8 +36,15 @@ install(TARGETS auger RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(AUGER_BUILD_DEM AND TARGET auger_dem)
   add_executable(auger-dem auger_dem_main.cpp dem_mesh_cmd.cpp dem_calibrate_cmd.cpp dem_contacts_cmd.cpp cli_util.cpp)
   target_link_libraries(auger-dem PRIVATE auger::dem CLI11::CLI11 nlohmann_json::nlohmann_json)
-  # The engine version goes into each table's provenance.
-  target_compile_definitions(auger-dem PRIVATE AUGER_VERSION="auger-dem ${PROJECT_VERSION}")
+  # The engine version and the source revision go into each table's provenance.
+  set(version_header ${CMAKE_CURRENT_BINARY_DIR}/generated/auger_dem_version.h)
+  add_custom_target(auger_dem_version
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${version_header}
+            -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/source_revision.cmake
+    BYPRODUCTS ${version_header}
+    COMMENT "source revision for the tables' provenance")
+  add_dependencies(auger-dem auger_dem_version)
+  target_include_directories(auger-dem PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
   if(TARGET MPI::MPI_CXX)
     target_compile_definitions(auger-dem PRIVATE AUGER_HAVE_MPI)
   endif()

@@ -26,6 +26,7 @@
 #include "auger/dem/series_file.hpp"
 #include "auger/dem/sweep.hpp"
 #include "auger/units.hpp"
+#include "auger_dem_version.h"
 #include "dem_calibrate_cmd.hpp"
 #include "dem_contacts_cmd.hpp"
 #include "dem_mesh_cmd.hpp"
@@ -46,7 +47,7 @@ int run_sweep_command(const std::string& spec_path, const std::string& output, c
   auger::dem::SweepOptions o;
   o.output = output;
   if (!shard.empty()) o.shard = auger::dem::parse_shard(shard);
-  o.engine_version = AUGER_VERSION;
+  o.engine_version = AUGER_DEM_VERSION;
   o.created = utc_now();
   auger::dem::SweepReport r;
   if (mpi) {
@@ -80,6 +81,7 @@ int run_sweep_command(const std::string& spec_path, const std::string& output, c
 
 int main(int argc, char** argv) {
   CLI::App app{"auger-dem: DEM simulation of screw conveyors"};
+  app.set_version_flag("--version", AUGER_DEM_VERSION);
   app.require_subcommand(1);
 
   auto* bench = app.add_subcommand("bench", "REF-160 speed: particle-steps per second on 1 and 2 threads");
@@ -227,7 +229,7 @@ int main(int argc, char** argv) {
                                 {"warmup_s", ex.warmup_s}, {"n_rpm", ex.speed_rpm},
                                 {"dt_s", ex.dt_s}, {"steps", ex.deck.steps},
                                 {"particles", ex.particles}, {"section_length_m", ex.section_length_m},
-                                {"differences", ex.deck.differences}, {"engine_version", AUGER_VERSION},
+                                {"differences", ex.deck.differences}, {"engine_version", AUGER_DEM_VERSION},
                                 {"census", {{"axis_point", {ex.census.axis_point.x, ex.census.axis_point.y, ex.census.axis_point.z}},
                                             {"axis_dir", {ex.census.axis_dir.x, ex.census.axis_dir.y, ex.census.axis_dir.z}},
                                             {"rim_radius_m", ex.census.rim_radius_m},

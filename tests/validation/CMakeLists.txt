@@ -4,10 +4,21 @@ if(TARGET auger_dem)
   auger_add_test(dem_validation_flow SOURCES test_flow_measures.cpp LIBS auger::dem LABELS "validation" TIMEOUT 300)
   auger_add_test(dem_validation_mesh SOURCES test_mesh_contact.cpp LIBS auger::dem LABELS "validation" TIMEOUT 600)
   auger_add_test(dem_validation_rolling_cohesion SOURCES test_rolling_cohesion.cpp LIBS auger::dem LABELS "validation" TIMEOUT 300)
-  # Short heap (800 spheres, about a minute); AUGER_DEM_LONG=1 runs 8000 (minutes).
+  # Heaps of 1000 spheres (about a minute). The long case, 6000 spheres (minutes), has its own
+  # entry labelled long, which CI leaves out (ctest -LE long) and `ctest -L long` runs.
   auger_add_test(dem_validation_heap SOURCES test_heap.cpp LIBS auger::dem LABELS "validation" TIMEOUT 900 MAY_SKIP)
+  add_test(NAME dem_validation_heap_long COMMAND dem_validation_heap --test-suite=may_skip)
+  set_tests_properties(dem_validation_heap_long PROPERTIES LABELS "validation;long" TIMEOUT 3600
+                       ENVIRONMENT AUGER_DEM_LONG=1 SKIP_RETURN_CODE 77)
   # Container fill and a 3-run heap search on 250 spheres (~15 s).
   auger_add_test(dem_validation_calibrate SOURCES test_calibrate.cpp LIBS auger::dem LABELS "validation" TIMEOUT 300)
+endif()
+# auger-dem names its version and the source revision it was built from: what a sweep writes
+# into a table's engine_version.
+if(TARGET auger-dem)
+  add_test(NAME dem_cli_version COMMAND auger-dem --version)
+  set_tests_properties(dem_cli_version PROPERTIES LABELS "unit"
+    PASS_REGULAR_EXPRESSION "^auger-dem [0-9]+[.][0-9]+[.][0-9]+ [(](git [0-9a-f]+(-dirty)?|source revision unknown)[)]")
 endif()
 # auger-dem calibrate refuses bad options before any run, naming the option.
 if(TARGET auger-dem)
