@@ -4,7 +4,7 @@ if(TARGET auger_dem)
   auger_add_test(dem_validation_flow SOURCES test_flow_measures.cpp LIBS auger::dem LABELS "validation" TIMEOUT 300)
   auger_add_test(dem_validation_mesh SOURCES test_mesh_contact.cpp LIBS auger::dem LABELS "validation" TIMEOUT 600)
   auger_add_test(dem_validation_rolling_cohesion SOURCES test_rolling_cohesion.cpp LIBS auger::dem LABELS "validation" TIMEOUT 300)
-  # Heaps of 1000 spheres (about a minute). The long case, 6000 spheres (minutes), has its own
+  # Heaps of 1000 spheres (about a minute). The long case, 6000 spheres (a minute more), has its own
   # entry labelled long, which CI leaves out (ctest -LE long) and `ctest -L long` runs.
   auger_add_test(dem_validation_heap SOURCES test_heap.cpp LIBS auger::dem LABELS "validation" TIMEOUT 900 MAY_SKIP)
   add_test(NAME dem_validation_heap_long COMMAND dem_validation_heap --test-suite=may_skip)

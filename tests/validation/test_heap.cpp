@@ -2,6 +2,7 @@
 // (paper Table 3) against a rough and a slick sphere model. AUGER_DEM_LONG=1: one larger heap.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -57,8 +58,9 @@ TEST_CASE("heap test: the angle of repose rises with friction and rolling resist
   CHECK(rough.angle_cone_deg > 15.0);
   CHECK(rough.angle_deg > 10.0);
   CHECK(rough.angle_cone_deg < 40.0);
-  // Table 3's cement makes a low heap (9 deg, far below the paper's measured 35.9: the reason the
-  // tables use the calibrated material); held near what it makes, so that a change shows.
+  // Table 3's cement makes a low heap (9 deg by the line fit here, 14.5 in a heap of 6000 spheres:
+  // far below the paper's measured 35.9, the reason the tables use the calibrated material); held
+  // near what it makes, so that a change shows.
   CHECK(cement.angle_deg > 6.0);
   CHECK(cement.angle_deg < 14.0);
   // The calibrated material makes the paper's angle within the coarse heap's few degrees.
@@ -72,12 +74,22 @@ TEST_CASE("heap test: the angle of repose rises with friction and rolling resist
   CHECK(cement.bulk_density_kg_m3 < 1100.0);
 }
 
-TEST_CASE("heap test, long (AUGER_DEM_LONG=1): the cement model in a larger heap" * doctest::test_suite("may_skip")) {
-  if (!long_run()) return auger::test::skip("the long heap runs with AUGER_DEM_LONG=1 only");
+// The angle of repose is the material's, not the heap's: six times the spheres must make the same
+// cone, and there the line fit of the flank must agree with the cone (in the 1000-sphere heap it
+// does not: seen 9.1 deg by the line fit against 16.3 deg for the cone; 6000 spheres: 14.5 and
+// 15.2 deg, 15 rings fitted).
+TEST_CASE("heap test, long (AUGER_DEM_LONG=1): the cement model's angle holds in a heap six times larger" *
+          doctest::test_suite("may_skip")) {
+  if (!long_run()) return auger::test::skip("the long heap runs with AUGER_DEM_LONG=1 only (ctest -L long)");
+  const HeapTestResult small = run("cement, Table 3: mu 0.25, mu_r 0.1 (CDT)", config(1000, 0.25, 0.1));
   HeapTestConfig c = config(6000, 0.25, 0.1);
   c.max_settle_s = 1.0;
-  const HeapTestResult cement = run("cement, Table 3: mu 0.25, mu_r 0.1 (CDT)", c);
-  for (const auto& [r, h] : cement.profile) MESSAGE("profile r = " << r * 1e3 << " mm, h = " << h * 1e3 << " mm");
-  CHECK(cement.angle_deg > 5.0);
-  CHECK(cement.angle_deg < 40.0);
+  const HeapTestResult big = run("cement, Table 3: mu 0.25, mu_r 0.1 (CDT)", c);
+  for (const auto& [r, h] : big.profile) MESSAGE("profile r = " << r * 1e3 << " mm, h = " << h * 1e3 << " mm");
+  CHECK(big.height_m > 1.5 * small.height_m);
+  CHECK(big.fit_points > small.fit_points);
+  CHECK(std::abs(big.angle_cone_deg - small.angle_cone_deg) < 3.0);
+  CHECK(std::abs(big.angle_deg - big.angle_cone_deg) < 3.0);
+  CHECK(big.angle_deg > 11.0);
+  CHECK(big.angle_deg < 18.0);
 }
