@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <thread>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -249,37 +248,49 @@ TEST_CASE("a second replay into the same database resumes after the stored frame
 }
 
 TEST_CASE("a realtime replay paces a leap of the time stamps briefly and stops cleanly on request") {
+  // On an injected clock that moves only when the replay sleeps: what is checked is how long the
+  // replay chose to wait, not how fast the machine was.
+  using Clock = std::chrono::steady_clock;
   ScratchDir dir("replay");
+  Clock::time_point t{};
+  auto injected = [&t](ReplayOptions* o) {
+    o->realtime = true;
+    o->now = [&t] { return t; };
+    o->sleep_until = [&t](Clock::time_point until) { t = until; };
+  };
   const std::string log = dir.file("leap.log");
   auger::logger::test::write_text(log, "(10.000000) can0 100#01\n(1210.000000) can0 100#02\n(10.100000) can0 100#03\n");
   {
     Store store(dir.file("leap.sqlite"));
     ReplayOptions o;
-    o.realtime = true;
+    injected(&o);
     const ReplaySummary s = replay_file(log, &store, nullptr, o);
     CHECK(s.frames == 3);
-    CHECK(s.wall_s < kMaxRealtimePause_s + 2.0);
+    // The leap of 1200 s costs kMaxRealtimePause_s, the step back nothing.
+    CHECK(s.wall_s == doctest::Approx(kMaxRealtimePause_s).epsilon(1e-9));
   }
-  // A stop while pacing: what was read is committed, the summary says so.
+  // A stop while pacing the 3.9 s step to the third frame: what was read is committed, the
+  // summary says so, and the replay stops within one sleep slice of the request.
   const std::string slow = dir.file("slow.log");
   auger::logger::test::write_text(slow, "(10.000000) can0 100#01\n(10.100000) can0 100#02\n(14.000000) can0 100#03\n");
   std::atomic<bool> stop{false};
-  std::thread stopper([&stop] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(800));
-    stop = true;
-  });
   ReplaySummary s;
   {
     Store store(dir.file("slow.sqlite"));
     ReplayOptions o;
-    o.realtime = true;
+    injected(&o);
+    t = Clock::time_point{};
+    o.sleep_until = [&](Clock::time_point until) {
+      t = until;
+      if (t - Clock::time_point{} >= std::chrono::milliseconds(800)) stop = true;
+    };
     o.stop = &stop;
     s = replay_file(slow, &store, nullptr, o);
     store.close();
   }
-  stopper.join();
   CHECK(s.interrupted);
   CHECK(s.frames == 2);
-  CHECK(s.wall_s < 2.5);
+  CHECK(s.wall_s >= 0.8);
+  CHECK(s.wall_s <= 0.8 + 0.1 + 1e-9);  // the stop is seen at the next slice of at most 100 ms
   CHECK(summarize_store(dir.file("slow.sqlite"), 0, 0).frames == 2);
 }
