@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -339,10 +340,11 @@ std::string store_open_error(const std::string& path) {
   return "";
 }
 
-// store_open_error(path) as the user nobody (uid and gid 65534) in a forked child when this
-// process is root, who may write any file: root's write permission would hide the read-only path.
-std::string store_open_error_unprivileged(const std::string& path) {
-  if (geteuid() != 0) return store_open_error(path);
+// What `run` returns, run as the user nobody (uid and gid 65534) in a forked child when this
+// process is root, who may write any file and folder: root's write permission would hide the
+// read-only path. As this user otherwise.
+std::string as_unprivileged(const std::function<std::string()>& run) {
+  if (geteuid() != 0) return run();
   int fd[2];
   REQUIRE(pipe(fd) == 0);
   const pid_t child = fork();
@@ -353,7 +355,7 @@ std::string store_open_error_unprivileged(const std::string& path) {
     if (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0 || geteuid() == 0)
       what = "could not drop root: " + std::string(std::strerror(errno));
     else
-      what = store_open_error(path);
+      what = run();
     const ssize_t n = write(fd[1], what.data(), what.size());
     _exit(n == static_cast<ssize_t>(what.size()) ? 0 : 1);
   }
@@ -366,6 +368,10 @@ std::string store_open_error_unprivileged(const std::string& path) {
   REQUIRE(waitpid(child, &status, 0) == child);
   CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
   return what;
+}
+
+std::string store_open_error_unprivileged(const std::string& path) {
+  return as_unprivileged([&path] { return store_open_error(path); });
 }
 
 }  // namespace
@@ -431,11 +437,12 @@ TEST_CASE("stored_end says where the data of a database ends") {
   CHECK(e.last_sample_s == 1.5);
 }
 
-TEST_CASE("a WAL database in a folder that cannot be written is read read-only") {
-  ScratchDir dir("rowal");
-  const std::string sub = dir.file("media");
-  REQUIRE(mkdir(sub.c_str(), 0755) == 0);
-  const std::string path = sub + "/log.sqlite";
+// Run as root too: the reading is done as nobody in a child, in a folder under /tmp that nobody
+// may enter but not write.
+TEST_CASE("a WAL database in a folder that cannot be written is read read-only, as any user") {
+  char templ[] = "/tmp/auger-store-rowal-XXXXXX";
+  REQUIRE(mkdtemp(templ) != nullptr);
+  const std::string sub = templ, path = sub + "/log.sqlite";
   {
     Store s(path);
     CanFrame f;
@@ -444,16 +451,24 @@ TEST_CASE("a WAL database in a folder that cannot be written is read read-only")
     s.add_frame(f);
     s.close();
   }
-  if (geteuid() == 0) {
-    MESSAGE("skipped the read-only folder check: running as root, which may write any folder");
-    return;
-  }
-  chmod(sub.c_str(), 0555);
-  CHECK(summarize_store(path, 1, 1).frames == 1);
-  MessagesReader reader(path);
-  CanFrame f;
-  CHECK(reader.next(&f));
-  chmod(sub.c_str(), 0755);
+  REQUIRE(chmod(path.c_str(), 0644) == 0);
+  REQUIRE(chmod(sub.c_str(), 0555) == 0);
+  const std::string what = as_unprivileged([&path]() -> std::string {
+    try {
+      if (summarize_store(path, 1, 1).frames != 1) return "summarize_store did not count the frame";
+      MessagesReader reader(path);
+      CanFrame f;
+      if (!reader.next(&f)) return "MessagesReader read no frame";
+      return f.id == 1 && f.ts_s == 1.0 ? "" : "MessagesReader read another frame";
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  });
+  INFO("reading " << path << " as " << std::string(geteuid() == 0 ? "nobody" : "this user") << ": " << what);
+  CHECK(what.empty());
+  REQUIRE(chmod(sub.c_str(), 0755) == 0);
+  std::error_code ec;
+  std::filesystem::remove_all(sub, ec);
 }
 
 TEST_CASE("a damaged database is an error for status, not a short summary") {
