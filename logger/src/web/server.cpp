@@ -117,11 +117,13 @@ class Session : public std::enable_shared_from_this<Session> {
       : stream_(std::move(socket)), core_(std::move(core)) {
     std::lock_guard<std::mutex> lock(core_->sessions_mutex);
     core_->sessions.insert(this);
+    ++core_->counters.connections_open;
   }
   ~Session() {
     if (streaming_) --core_->counters.stream_clients;
     std::lock_guard<std::mutex> lock(core_->sessions_mutex);
     core_->sessions.erase(this);
+    --core_->counters.connections_open;
   }
 
   void start() { read_request(); }

@@ -2,6 +2,7 @@
 // extended ids; errors with line numbers; warnings for what a decoder can live with.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -170,12 +171,16 @@ TEST_CASE("a DBC of 200000 signals parses in linear time") {
       text += "CM_ SG_ " + std::to_string(0x80000000u + static_cast<unsigned>(m)) + " S \"c\";\n";
     return text;
   };
+  // The fastest of three parses: a moment of load on a shared machine slows one parse, not all three.
   auto seconds = [](const std::string& text, std::size_t expect) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const DbcDatabase db = parse_dbc(text, "big.dbc");
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    CHECK(db.messages.size() == expect);
-    return s;
+    double best = 1e300;
+    for (int k = 0; k < 3; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const DbcDatabase db = parse_dbc(text, "big.dbc");
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      CHECK(db.messages.size() == expect);
+    }
+    return best;
   };
   const std::string small = make(50000), big = make(200000);
   const double t_small = seconds(small, 50000), t_big = seconds(big, 200000);

@@ -119,6 +119,14 @@ std::string body_of(const std::string& response) {
   return p == std::string::npos ? std::string() : response.substr(p + 4);
 }
 
+// Waits for a state the server reaches on its own thread (a connection accepted, a stream
+// open): the loop's bound is a watchdog, not a speed limit.
+template <class Pred>
+bool reached(Pred pred) {
+  for (int k = 0; k < 3000 && !pred(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return pred();
+}
+
 }  // namespace
 
 TEST_CASE("the page and the API over a small database") {
@@ -263,12 +271,12 @@ TEST_CASE("connections over the limit get 503 at once") {
   TestServer ts(db, o);
   const int a = connect_to(ts.port());
   const int b = connect_to(ts.port());
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  REQUIRE(reached([&] { return ts.server->counters().connections_open.load() == 2; }));
   const std::string r = get(ts.port(), "/api/status");
   CHECK(status_of(r) == 503);
   close(a);
   close(b);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  REQUIRE(reached([&] { return ts.server->counters().connections_open.load() == 0; }));
   CHECK(status_of(get(ts.port(), "/api/status")) == 200);
   CHECK(ts.server->counters().connections_refused.load() == 1);
 }
@@ -284,7 +292,7 @@ TEST_CASE("the stream sends rows committed after it opened; a client that does n
   const int fd = connect_to(port);
   const std::string req = "GET /api/stream HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) + "\r\n\r\n";
   send(fd, req.data(), req.size(), MSG_NOSIGNAL);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  REQUIRE(reached([&] { return ts.server->counters().stream_clients.load() == 1; }));
   {
     Store store(db);
     Sample s;
@@ -298,7 +306,7 @@ TEST_CASE("the stream sends rows committed after it opened; a client that does n
   char buf[65536];
   const auto t0 = std::chrono::steady_clock::now();
   while ((got.find("event: samples") == std::string::npos || got.find("event: events") == std::string::npos) &&
-         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5)) {
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30)) {  // a watchdog
     const ssize_t n = recv(fd, buf, sizeof buf, 0);
     if (n <= 0) break;
     got.append(buf, static_cast<std::size_t>(n));
@@ -335,11 +343,7 @@ TEST_CASE("the stream sends rows committed after it opened; a client that does n
     }
     store.close();
   }
-  const auto t1 = std::chrono::steady_clock::now();
-  while (ts.server->counters().stream_dropped_slow.load() == 0 && std::chrono::steady_clock::now() - t1 < std::chrono::seconds(5)) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  CHECK(ts.server->counters().stream_dropped_slow.load() >= 1);
+  CHECK(reached([&] { return ts.server->counters().stream_dropped_slow.load() >= 1; }));
   close(slow);
 }
 

@@ -55,6 +55,7 @@ struct ServerOptions {
 /// Counters of the server, readable from any thread.
 struct ServerCounters {
   std::atomic<std::uint64_t> connections{0};          ///< accepted in all
+  std::atomic<std::uint64_t> connections_open{0};     ///< open now
   std::atomic<std::uint64_t> connections_refused{0};  ///< over max_connections (503)
   std::atomic<std::uint64_t> requests{0};
   std::atomic<std::uint64_t> refused{0};              ///< answered with 4xx
