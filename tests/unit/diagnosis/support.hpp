@@ -126,8 +126,65 @@ struct Outcome {
   std::size_t extra = 0;     // names beyond the hidden ones
   std::string named;         // "a,b"
   std::size_t params = 0, covered = 0;  // catalogue-form parameters and how many in their interval
+  // A shape (smooth knee, curved wear, ramp) has no catalogue parameter, but its named effect
+  // must sit where the shape does: the knee, the wear at the last hours fitted, the change's time and size.
+  std::size_t shape_checks = 0, shape_located = 0;
+  std::string shape_detail;
   Diagnosis diagnosis;
 };
+
+inline const NamedParam* named_param(const Diagnosis& d, const std::string& effect, const std::string& param) {
+  for (const NamedEffect& e : d.effects)
+    if (e.name == effect)
+      for (const NamedParam& p : e.params)
+        if (p.name == param) return &p;
+  return nullptr;
+}
+
+// Whether the named effect sits where a shape does (Outcome::shape_checks), one check per
+// quantity: inlet_limit's knee within the smooth knee's width (plus 5 rpm) of its centre; the flow
+// lost to flight_wear at the last hours fitted within a third of the curved wear's loss there;
+// material_change's time within the ramp (or the gap before its first run) and its factor within
+// the ramp's range. The wear is judged at the fit part's last hours: beyond them a curve the fit
+// took as a line is an extrapolation (the held-out score judges that).
+inline void check_shape(const ShapedEffect& shape, const GeneratorConfig& g, const MeasuredRecord& rec, Outcome* o) {
+  const Diagnosis& d = o->diagnosis;
+  char buf[160];
+  auto check = [&](bool ok, const char* what, double got, double lo, double hi) {
+    ++o->shape_checks;
+    o->shape_located += ok;
+    std::snprintf(buf, sizeof buf, "%s%s %.4g in [%.4g, %.4g]", o->shape_detail.empty() ? "" : "; ", what, got, lo, hi);
+    o->shape_detail += buf;
+  };
+  if (shape.kind == ShapeKind::kSmoothKnee) {
+    const NamedParam* nc = named_param(d, "inlet_limit", "n_c_rpm");
+    const double lo = shape.p[0] - shape.p[2] - 5.0, hi = shape.p[0] + shape.p[2] + 5.0;
+    check(nc != nullptr && nc->value >= lo && nc->value <= hi, "knee rpm", nc ? nc->value : NAN, lo, hi);
+  } else if (shape.kind == ShapeKind::kCurvedWear) {
+    const double h = rec.hours[std::min(d.fit_samples, rec.size()) - 1];  // no sample is left out here
+    const double truth = shape.p[0] * std::pow(std::max(h - shape.p[2], 0.0) / 1000.0, shape.p[1]);
+    double loss = NAN;
+    if (const Effect* e = d.fitted.find(EffectKind::kFlightWear)) {
+      EffectSet one;
+      one.add(*e);
+      EffectInputs in;
+      in.hours = h;
+      double Q = 0.0, P = 0.0;
+      if (apply_effects(one, BaseModel{nullptr, nullptr}, in, 1.0, 1.0, &Q, &P)) loss = 1.0 - Q;
+    }
+    check(std::fabs(loss - truth) <= truth / 3.0, "wear loss at the fit part's last hours", loss, truth * 2.0 / 3.0, truth * 4.0 / 3.0);
+  } else if (shape.kind == ShapeKind::kRampChange) {
+    const NamedParam* t0 = named_param(d, "material_change", "t0_s");
+    const NamedParam* m = named_param(d, "material_change", "m");
+    // A step time anywhere in the gap before the first run of the ramp is the same model.
+    const double period = g.session_s + g.gap_s;
+    const double lo = std::floor(shape.p[0] / period) * period + g.session_s, hi = shape.p[0] + shape.p[2];
+    check(t0 != nullptr && t0->value >= std::min(lo, shape.p[0]) && t0->value <= hi, "change time s",
+          t0 ? t0->value : NAN, std::min(lo, shape.p[0]), hi);
+    const double m_lo = 1.0 + 0.5 * (shape.p[1] - 1.0), m_hi = shape.p[1] + 0.05;
+    check(m != nullptr && m->value >= m_lo && m->value <= m_hi, "change factor", m ? m->value : NAN, m_lo, m_hi);
+  }
+}
 
 inline bool is_named(const Diagnosis& d, const std::string& name) {
   for (const NamedEffect& e : d.effects)
@@ -158,6 +215,7 @@ inline Outcome run_scenario(const std::string& scenario, std::uint64_t seed) {
     if (!hidden) ++o.extra;
   }
   o.false_alarm = expected.empty() && !d.effects.empty();
+  for (const ShapedEffect& shape : g.shapes) check_shape(shape, g, rec, &o);
   // Parameter recovery for effects in the catalogue's form (not the shapes, whose "true" value
   // is not a catalogue parameter).
   for (std::size_t i = 0; i < g.effects.count; ++i) {

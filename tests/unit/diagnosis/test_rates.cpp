@@ -23,6 +23,7 @@ std::size_t seeds() {
 
 struct Rates {
   std::size_t seeds = 0, correct = 0, alarms = 0, extra = 0, params = 0, covered = 0;
+  std::size_t shape_checks = 0, shape_located = 0;
 };
 
 // The scenario over the seeds, printed; run once per process and scenario.
@@ -38,6 +39,9 @@ const Rates& rates(const std::string& scenario) {
     r.extra += o.extra > 0;
     r.params += o.params;
     r.covered += o.covered;
+    r.shape_checks += o.shape_checks;
+    r.shape_located += o.shape_located;
+    if (o.shape_checks > 0) std::printf("  %s seed %zu: %s\n", scenario.c_str(), 1000 + s, o.shape_detail.c_str());
     if (!o.correct) std::printf("  %s seed %zu: named '%s' (cause %s)\n", scenario.c_str(), 1000 + s, o.named.c_str(), o.diagnosis.cause.c_str());
     if (o.extra > 0) std::printf("  %s seed %zu: an extra name: '%s'\n", scenario.c_str(), 1000 + s, o.named.c_str());
   }
@@ -66,10 +70,16 @@ void check_rates(const std::string& scenario, Extra extra = Extra::kChecked) {
   }
   CHECK(static_cast<double>(r.correct) / n >= 0.95);
   if (extra == Extra::kChecked) check_extra_names(scenario);
-  // The shape cases (a smooth knee, a curved wear, a ramp) have no catalogue parameter to cover;
-  // every other hidden effect has.
+  // The shape cases (a smooth knee, a curved wear, a ramp) have no catalogue parameter to cover:
+  // their named effect must sit where the shape does instead (support.hpp, check_shape), in nine
+  // checks of ten; every other hidden effect has parameters to cover.
   const bool shape = scenario == "smooth_knee" || scenario == "curved_wear" || scenario == "ramp_change";
   if (scenario != "clean" && !shape) CHECK(r.params > 0);
+  if (shape) {
+    REQUIRE(r.shape_checks >= r.seeds);
+    INFO("shape located in " << r.shape_located << " of " << r.shape_checks << " checks");
+    CHECK(static_cast<double>(r.shape_located) >= 0.9 * static_cast<double>(r.shape_checks));
+  }
   if (r.params > 0) {
     // 95 % intervals cover the truth near 95 % of the time: not below 95 % by more than 2.5
     // binomial standard errors of this many parameters (0.83 for 20, 0.86 for 40).
