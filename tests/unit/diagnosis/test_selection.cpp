@@ -245,23 +245,21 @@ TEST_CASE("resolve_geometry: the options', else the record's, else refused by th
   MeasuredRecord r;
   r.source = "lab.csv";
   DiagnoseOptions o;
-  double D = 0.0, d = 0.0, s = 0.0;
-  CHECK_THROWS_WITH_AS(resolve_geometry(r, o, &D, &d, &s), doctest::Contains("lab.csv: no geometry"), MeasuredError);
+  auto resolved = [&] {
+    std::vector<double> g(3, 0.0);
+    resolve_geometry(r, o, &g[0], &g[1], &g[2]);
+    return g;
+  };
+  CHECK_THROWS_WITH_AS(resolved(), doctest::Contains("lab.csv: no geometry"), MeasuredError);
   r.has_geometry = true;
   r.D_mm = 160.0;
   r.d_mm = 70.0;
   r.s_mm = 75.0;
-  resolve_geometry(r, o, &D, &d, &s);
-  CHECK(D == 160.0);
-  CHECK(d == 70.0);
-  CHECK(s == 75.0);
+  CHECK(resolved() == std::vector<double>{160.0, 70.0, 75.0});
   o.D_mm = 250.0;
   o.d_mm = 80.0;
   o.s_mm = 200.0;
-  resolve_geometry(r, o, &D, &d, &s);
-  CHECK(D == 250.0);
-  CHECK(d == 80.0);
-  CHECK(s == 200.0);
+  CHECK(resolved() == std::vector<double>{250.0, 80.0, 200.0});
 }
 
 TEST_CASE("make_theory_model: the basic method at one screw, exact between its speed nodes") {
