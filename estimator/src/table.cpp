@@ -668,4 +668,18 @@ std::string format_c_header(const std::vector<std::uint8_t>& blob, const std::st
   return out.str();
 }
 
+bool table_length_m(const TableView& table, double* length_m) {
+  const char* value = nullptr;
+  std::size_t len = 0;
+  if (!table.metadata_value("L_m", &value, &len) || len == 0 || len > 60) return false;
+  char buf[64];
+  std::memcpy(buf, value, len);
+  buf[len] = '\0';
+  char* end = nullptr;
+  const double v = std::strtod(buf, &end);
+  if (end == buf || !(v > 0.0) || !std::isfinite(v)) return false;
+  *length_m = v;
+  return true;
+}
+
 }  // namespace auger

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <string>
 
+#include "auger/estimator/table.hpp"
 #include "auger/units.hpp"
 
 namespace auger::logger {
@@ -80,20 +81,6 @@ RoleBinding bind(const PlantConfig& plant, const DbcDatabase& dbc, const SignalR
   b.message = m;
   b.signal = i;
   return b;
-}
-
-bool table_length_m(const TableView& table, double* length_m) {
-  const char* value = nullptr;
-  std::size_t len = 0;
-  if (!table.metadata_value("L_m", &value, &len) || len == 0 || len > 60) return false;
-  char buf[64];
-  std::memcpy(buf, value, len);
-  buf[len] = '\0';
-  char* end = nullptr;
-  const double v = std::strtod(buf, &end);
-  if (end == buf || !(v > 0.0) || !std::isfinite(v)) return false;
-  *length_m = v;
-  return true;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "auger/estimator/table.hpp"
 #include "auger/logger/candump.hpp"
 #include "auger/logger/dbc.hpp"
 #include "auger/logger/decoder.hpp"
@@ -91,17 +92,6 @@ std::string sample_dbc() {
          "VAL_ " + std::to_string(kDriveId) + " DriveState 0 \"off\" 1 \"running\" 2 \"fault\" ;\n";
 }
 
-bool table_length(const TableView& view, double* length_m) {
-  const char* v = nullptr;
-  std::size_t n = 0;
-  if (!view.metadata_value("L_m", &v, &n) || n == 0 || n > 60) return false;
-  char buf[64];
-  std::memcpy(buf, v, n);
-  buf[n] = '\0';
-  *length_m = std::strtod(buf, nullptr);
-  return *length_m > 0.0;
-}
-
 void put(const DbcMessage& m, const char* signal, double value, CanFrame* f) {
   const int i = m.find_signal(signal);
   if (i < 0) throw std::logic_error(std::string("sample DBC has no signal ") + signal);
@@ -155,7 +145,7 @@ SampleFiles make_sample(const Estimator& estimator, const SampleSpec& spec_in,
   const DbcMessage& hopper = *dbc.find(kHopperId, false);
 
   double length_factor = 1.0, table_L = 0.0;
-  if (table_length(estimator.table(), &table_L)) length_factor = spec.L_m / table_L;
+  if (table_length_m(estimator.table(), &table_L)) length_factor = spec.L_m / table_L;
   auto model = [&](double rpm, double* q_tph, double* p_kW) {
     Query q;
     q.outer_diameter_m = mm_to_m(spec.D_mm);

@@ -76,6 +76,32 @@ TEST_CASE("CSV -> .augtab -> CSV keeps every value and the metadata exactly") {
   CHECK(format_table_csv(back) == csv);
 }
 
+TEST_CASE("table_length_m reads the L_m the power is for, and nothing that is not a length") {
+  Table t = test::make_table({150}, {60}, {100}, {20, 50}, [](double, double, double, double n, double* Q, double* P) {
+    *Q = n / 10.0;
+    *P = n / 100.0;
+  });
+  auto length = [&t](const char* text, double* L) {
+    t.metadata.clear();
+    if (text != nullptr) t.set_meta("L_m", text);
+    const auto blob = encode_augtab(t);
+    TableView v;
+    REQUIRE(v.open(blob.data(), blob.size()) == Status::kOk);
+    return table_length_m(v, L);
+  };
+  double L = -1.0;
+  CHECK(length("4.5", &L));
+  CHECK(L == 4.5);
+  CHECK(length("1e-300", &L));  // a positive number: check_table_values refuses it on load
+  for (const char* bad : {"abc", "0", "-4", "inf", "nan", ""}) {
+    CAPTURE(bad);
+    L = -1.0;
+    CHECK_FALSE(length(bad, &L));
+    CHECK(L == -1.0);
+  }
+  CHECK_FALSE(length(nullptr, &L));
+}
+
 TEST_CASE("an extra axis such as fill: before Q_tph, or named by '# axes:'") {
   const Table a = parse_table_csv(
       "D_mm,d_mm,s_mm,n_rpm,fill,Q_tph,P_kW\n"

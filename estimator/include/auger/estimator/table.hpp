@@ -126,4 +126,8 @@ void validate_table(const Table& table, const std::string& source);
 /// must refuse.
 void check_table_values(const Table& table, const std::string& source);
 
+/// The conveyor length the table's power is for (its "L_m" metadata, m): false when the table
+/// has none or it is not a positive finite number (check_table_values refuses those on load).
+bool table_length_m(const TableView& table, double* length_m);
+
 }  // namespace auger
