@@ -3,7 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <string>
 
 #include "auger/logger/dbc.hpp"
@@ -171,13 +171,14 @@ TEST_CASE("a DBC of 200000 signals parses in linear time") {
       text += "CM_ SG_ " + std::to_string(0x80000000u + static_cast<unsigned>(m)) + " S \"c\";\n";
     return text;
   };
-  // The fastest of three parses: a moment of load on a shared machine slows one parse, not all three.
+  // The process's CPU time, not the wall clock (other processes on a shared machine do not count),
+  // and the least of three parses (a cache disturbed once slows one parse, not all three).
   auto seconds = [](const std::string& text, std::size_t expect) {
     double best = 1e300;
     for (int k = 0; k < 3; ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       const DbcDatabase db = parse_dbc(text, "big.dbc");
-      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      best = std::min(best, static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
       CHECK(db.messages.size() == expect);
     }
     return best;
