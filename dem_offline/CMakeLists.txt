@@ -57,6 +57,9 @@ target_include_directories(auger_dem PUBLIC
 target_link_libraries(auger_dem PUBLIC auger::estimator OpenMP::OpenMP_CXX
   PRIVATE tomlplusplus::tomlplusplus ZLIB::ZLIB)
 auger_set_warnings(auger_dem)
+# The engine never reads errno after sqrt: without it every sqrt of the contact laws carries a
+# test and a branch to the libm call that would set errno. Results are unchanged (bit for bit).
+target_compile_options(auger_dem PRIVATE -fno-math-errno)
 # Lets the library find the shared REF-160 case next to the checkout by default.
 target_compile_definitions(auger_dem PRIVATE AUGER_DEM_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
 
