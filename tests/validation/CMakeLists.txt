@@ -49,7 +49,7 @@ if(TARGET auger-dem)
   add_test(NAME dem_crosscheck_small
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck_small.sh $<TARGET_FILE:auger-dem> ${CMAKE_CURRENT_BINARY_DIR}/crosscheck_small)
   set_tests_properties(dem_crosscheck_small PROPERTIES LABELS "validation;crosscheck" SKIP_RETURN_CODE 77 TIMEOUT 600)
-  # REF-160 against LIGGGHTS 3.8's figure for it (about 20 CPU minutes: ctest -L long).
+  # REF-160 against LIGGGHTS 3.8's figure for it (about 10 CPU minutes: ctest -L long).
   add_test(NAME dem_reference_figure_ref160
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference_figure.sh $<TARGET_FILE:auger-dem> ${CMAKE_CURRENT_BINARY_DIR}/reference_figure)
   set_tests_properties(dem_reference_figure_ref160 PROPERTIES LABELS "validation;long" TIMEOUT 3600)

@@ -3,7 +3,7 @@
 # (docs/study/crosscheck/results.json: 2.4 s measured after 1.0 s). auger-dem runs the case as
 # LIGGGHTS's deck does (its mesh rule, ref160_per_facet.toml; docs/study/crosscheck.md) for one
 # revolution after the same warm-up. Each of Q and torque must agree within 5 % (the controlled
-# runs agreed within 3 %) plus two combined standard errors. About 20 CPU minutes: labelled long,
+# runs agreed within 3 %) plus two combined standard errors. About 10 CPU minutes: labelled long,
 # left out of CI (ctest -L long runs it).
 # Usage: reference_figure.sh AUGER_DEM WORK_DIR
 set -euo pipefail

@@ -178,9 +178,9 @@ inline void check_shape(const ShapedEffect& shape, const GeneratorConfig& g, con
     const NamedParam* m = named_param(d, "material_change", "m");
     // A step time anywhere in the gap before the first run of the ramp is the same model.
     const double period = g.session_s + g.gap_s;
-    const double lo = std::floor(shape.p[0] / period) * period + g.session_s, hi = shape.p[0] + shape.p[2];
-    check(t0 != nullptr && t0->value >= std::min(lo, shape.p[0]) && t0->value <= hi, "change time s",
-          t0 ? t0->value : NAN, std::min(lo, shape.p[0]), hi);
+    const double lo = std::min(std::floor(shape.p[0] / period) * period + g.session_s, shape.p[0]);
+    const double hi = shape.p[0] + shape.p[2];
+    check(t0 != nullptr && t0->value >= lo && t0->value <= hi, "change time s", t0 ? t0->value : NAN, lo, hi);
     const double m_lo = 1.0 + 0.5 * (shape.p[1] - 1.0), m_hi = shape.p[1] + 0.05;
     check(m != nullptr && m->value >= m_lo && m->value <= m_hi, "change factor", m ? m->value : NAN, m_lo, m_hi);
   }
