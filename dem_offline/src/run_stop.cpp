@@ -2,6 +2,7 @@
 #include "auger/dem/run_stop.hpp"
 
 #include <csignal>
+#include <ctime>
 #include <sstream>
 
 namespace auger::dem {
@@ -9,10 +10,29 @@ namespace auger::dem {
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
+// When the first signal came (CLOCK_MONOTONIC, whole seconds and nanoseconds).
+volatile std::sig_atomic_t g_first_s = 0;
+volatile std::sig_atomic_t g_first_ns = 0;
+
+// One request often arrives twice: `timeout` signals its child and then the child's process
+// group, and a terminal's Ctrl-C reaches every process of the group. So a repeat within a
+// second is the same request; a later one ends the process at once.
+constexpr long kRepeatWindowNs = 1'000'000'000;
 
 extern "C" void on_stop_signal(int sig) {
-  g_stop = 1;
-  std::signal(sig, SIG_DFL);  // a second signal ends the process
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe (POSIX)
+  if (g_stop == 0) {
+    g_first_s = static_cast<std::sig_atomic_t>(now.tv_sec);
+    g_first_ns = static_cast<std::sig_atomic_t>(now.tv_nsec);
+    g_stop = 1;
+    return;
+  }
+  const long since_ns = (static_cast<long>(now.tv_sec) - g_first_s) * 1'000'000'000L +
+                        (static_cast<long>(now.tv_nsec) - g_first_ns);
+  if (since_ns < kRepeatWindowNs) return;
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 /// A stop request for long runs: SIGINT or SIGTERM (a session that ends, a Ctrl-C) makes a run
 /// write its checkpoint at the next step it can and stop, instead of losing what it ran. The
 /// section runs (`periodic_section`, its sweep cases) and the REF-160 runner check it; a run
-/// without a checkpoint file just stops. A second signal ends the process at once.
+/// without a checkpoint file just stops. A second signal more than a second after the first ends
+/// the process at once (one within a second is the same request, sent to the process and its group).
 #include <stdexcept>
 #include <string>
 
