@@ -43,8 +43,10 @@ std::string utc_now() {
 int run_sweep_command(const std::string& spec_path, const std::string& output, const std::string& shard, bool mpi,
                       int argc, char** argv) {
   const auger::dem::SweepSpec spec = auger::dem::load_sweep(spec_path);
-  auger::dem::read_conveyor_case(spec);  // bad [case] keys fail before any case runs
+  // Bad [case] keys fail here, before any case runs.
+  const auger::dem::ConveyorCase kase = auger::dem::read_conveyor_case(spec);
   auger::dem::SweepOptions o;
+  o.bulk_density_kg_m3 = kase.bulk_density_kg_m3;
   o.output = output;
   if (!shard.empty()) o.shard = auger::dem::parse_shard(shard);
   o.engine_version = AUGER_DEM_VERSION;

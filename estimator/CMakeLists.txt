@@ -6,6 +6,7 @@ add_library(auger_estimator_core
   src/table_view.cpp
   src/interpolate.cpp
   src/effects.cpp
+  src/efficiency.cpp
   src/estimator.cpp
   src/theory.cpp
   src/cema_tables.cpp

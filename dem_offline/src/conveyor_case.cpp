@@ -12,6 +12,7 @@
 #include "auger/dem/conveyor_scenario.hpp"
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/section_run.hpp"
+#include "auger/estimator/efficiency.hpp"
 #include "auger/units.hpp"
 #include "conveyor_toml.hpp"
 
@@ -50,12 +51,14 @@ ConveyorCase read_conveyor_case(const SweepSpec& spec) {
   }
   ConveyorCase c;
   c.kind = spec.case_kind;
+  c.bulk_density_kg_m3 = ConveyorMaterial{}.bulk_density_kg_m3;  // the REF-160 start state's
   if (c.kind == "periodic_section" || c.kind == "hopper_conveyor") {
     // Every key is checked here, before any case runs; the runner reads them again per case.
     const tomlkeys::Keys k(t, spec.source, "[case]");
     if (c.kind == "periodic_section") {
       const PeriodicSectionSpec s = periodic_section_from_case(k, !spec.fill_set.empty());
       c.threads = s.threads;
+      c.bulk_density_kg_m3 = s.material.bulk_density_kg_m3;
       c.steady = s.steady;
     } else {
       if (!spec.fill_set.empty())
@@ -63,6 +66,7 @@ ConveyorCase read_conveyor_case(const SweepSpec& spec) {
                                                "from the loop mass)");
       const HopperConveyorSpec s = hopper_conveyor_from_case(k);
       c.threads = s.threads;
+      c.bulk_density_kg_m3 = s.material.bulk_density_kg_m3;
       c.steady = s.steady;
     }
     return c;
@@ -110,7 +114,7 @@ namespace {
 
 // A steady run as a table row: power scaled from the simulated screw length to L_m.
 CaseResult row_of(const SweepSpec& spec, const SweepCase& sc, const SteadyStateResult& steady, double section_m,
-                  double fill, std::uint64_t steps, double max_s) {
+                  double fill, std::uint64_t steps, double max_s, double bulk_density_kg_m3) {
   if (!steady.settled)
     throw std::runtime_error("case D " + std::to_string(sc.D_mm) + " s " + std::to_string(sc.s_mm) + " n " +
                              std::to_string(sc.n_rpm) + " rpm did not reach steady state in " + std::to_string(max_s) +
@@ -126,12 +130,27 @@ CaseResult row_of(const SweepSpec& spec, const SweepCase& sc, const SteadyStateR
   out.fill_std = 0.0;
   out.run_s = steady.total_s;
   out.steps = static_cast<double>(steps);
+  const double full_kg_s =
+      plug_flow_kg_s(bulk_density_kg_m3, mm_to_m(sc.D_mm), mm_to_m(sc.d_mm), mm_to_m(sc.s_mm), sc.n_rpm / 60.0);
+  // A table holds finite numbers only: at rest (no advance) eta_v is 0, and where no flow comes
+  // out the energy per tonne is undefined and written as 0 (tables/schema.md).
+  if (full_kg_s > 0.0) {
+    out.eta_v = ch[kFlow].mean / full_kg_s;
+    out.eta_v_std = ch[kFlow].stderr_ / full_kg_s;
+  }
+  if (ch[kFlow].mean > 0.0) {
+    // The section's power over its flow (J/kg), for L_m: kWh/t.
+    const SeriesStats e = steady.ratio(kPower, kFlow);
+    out.E_kWh_per_t = J_per_kg_to_kWh_per_t(e.mean * scale);
+    out.E_std_kWh_per_t = J_per_kg_to_kWh_per_t(e.stderr_ * scale);
+  }
   return out;
 }
 
-CaseResult row_of(const SweepSpec& spec, const SweepCase& sc, const ConveyorResult& r, double max_s) {
+CaseResult row_of(const SweepSpec& spec, const SweepCase& sc, const ConveyorResult& r, double max_s,
+                  double bulk_density_kg_m3) {
   // Fill measured: mass present / (bulk density x free volume).
-  return row_of(spec, sc, r.steady, r.section_length_m, r.fill_measured, r.steps, max_s);
+  return row_of(spec, sc, r.steady, r.section_length_m, r.fill_measured, r.steps, max_s, bulk_density_kg_m3);
 }
 
 toml::table case_table(const SweepSpec& spec) {
@@ -160,13 +179,13 @@ CaseResult run_conveyor_case(const SweepSpec& spec, const SweepCase& sc, std::os
     PeriodicSectionSpec s = periodic_section_from_case(tomlkeys::Keys(t, spec.source, "[case]"), !spec.fill_set.empty());
     set_grid_point(s, sc);
     if (!spec.fill_set.empty()) s.fill = sc.fill_set;
-    return row_of(spec, sc, run_periodic_section(s, progress), s.steady.max_s);
+    return row_of(spec, sc, run_periodic_section(s, progress), s.steady.max_s, cc.bulk_density_kg_m3);
   }
   if (cc.kind == "hopper_conveyor") {
     const toml::table t = case_table(spec);
     HopperConveyorSpec s = hopper_conveyor_from_case(tomlkeys::Keys(t, spec.source, "[case]"));
     set_grid_point(s, sc);
-    return row_of(spec, sc, run_hopper_conveyor(s, progress), s.steady.max_s);
+    return row_of(spec, sc, run_hopper_conveyor(s, progress), s.steady.max_s, cc.bulk_density_kg_m3);
   }
   check_ref160_grid(spec, sc);
   Ref160Options o;
@@ -187,7 +206,7 @@ CaseResult run_conveyor_case(const SweepSpec& spec, const SweepCase& sc, std::os
   const SectionRunResult r = run_section_to_steady_state(*sys.system, ro, progress);
   progress << ro.label << r.steady.describe({"Q", "torque", "power"}) << "\n";
   // The closed tube stays as full as its settled start state: fill 1 by definition.
-  return row_of(spec, sc, r.steady, Ref160::kPeriod_m, 1.0, r.steps, cc.steady.max_s);
+  return row_of(spec, sc, r.steady, Ref160::kPeriod_m, 1.0, r.steps, cc.steady.max_s, cc.bulk_density_kg_m3);
 }
 
 }  // namespace auger::dem

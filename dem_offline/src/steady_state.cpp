@@ -109,8 +109,18 @@ SteadyStateResult SteadyStateDetector::result() const {
   r.onset_s = onset_block_ == 0 ? t_end_[0] - o_.block_s : t_end_[onset_block_ - 1];
   r.measure_s = r.total_s - r.onset_s;
   r.precise = precise();
-  for (std::size_t c = 0; c < channels_; ++c) r.channels.push_back(stats(c));
+  for (std::size_t c = 0; c < channels_; ++c) {
+    r.channels.push_back(stats(c));
+    r.measured.emplace_back(blocks_[c].begin() + static_cast<std::ptrdiff_t>(onset_block_), blocks_[c].end());
+  }
+  r.batches = o_.batches;
   return r;
+}
+
+SeriesStats SteadyStateResult::ratio(std::size_t num, std::size_t den) const {
+  if (num >= measured.size() || den >= measured.size())
+    throw std::invalid_argument("steady state: no measured channel " + std::to_string(std::max(num, den)));
+  return ratio_of_means(measured[num], measured[den], batches);
 }
 
 std::string SteadyStateResult::describe(const std::vector<std::string>& names) const {

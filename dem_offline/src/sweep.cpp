@@ -86,7 +86,9 @@ std::vector<std::string> axis_columns(const SweepSpec& spec) {
   return c;
 }
 
-const std::vector<std::string> kChannels = {"Q_tph", "P_kW", "fill", "Q_std_tph", "P_std_kW", "fill_std", "run_s", "steps"};
+const std::vector<std::string> kChannels = {"Q_tph",    "P_kW",    "fill",  "Q_std_tph",   "P_std_kW",
+                                            "fill_std", "run_s",   "steps", "eta_v",       "eta_v_std",
+                                            "E_kWh_per_t", "E_std_kWh_per_t"};
 
 std::vector<double> coordinates(const SweepSpec& spec, const SweepCase& c) {
   std::vector<double> v = {c.D_mm, c.d_mm, c.s_mm, c.n_rpm};
@@ -94,8 +96,18 @@ std::vector<double> coordinates(const SweepSpec& spec, const SweepCase& c) {
   return v;
 }
 
+// A result as the values of kChannels, and back: the journal, the table and MPI's messages.
 std::vector<double> channels_of(const CaseResult& r) {
-  return {r.Q_tph, r.P_kW, r.fill, r.Q_std_tph, r.P_std_kW, r.fill_std, r.run_s, r.steps};
+  return {r.Q_tph, r.P_kW,  r.fill,  r.Q_std_tph, r.P_std_kW,     r.fill_std,
+          r.run_s, r.steps, r.eta_v, r.eta_v_std, r.E_kWh_per_t, r.E_std_kWh_per_t};
+}
+
+CaseResult result_of(const double* v) {
+  CaseResult r;
+  r.Q_tph = v[0], r.P_kW = v[1], r.fill = v[2], r.Q_std_tph = v[3], r.P_std_kW = v[4], r.fill_std = v[5];
+  r.run_s = v[6], r.steps = v[7], r.eta_v = v[8], r.eta_v_std = v[9], r.E_kWh_per_t = v[10];
+  r.E_std_kWh_per_t = v[11];
+  return r;
 }
 
 std::string crc_text(std::uint32_t crc) {
@@ -231,8 +243,13 @@ std::map<std::size_t, CaseResult> read_journal(const SweepSpec& spec, const std:
     throw std::runtime_error(path + ": this journal was made from another sweep file (sweep_crc " + crc + ", " +
                              spec.source + " has " + crc_text(spec.crc) +
                              "); move it away to start the sweep over");
-  if (rows.axis_names != axis_columns(spec) || rows.channel_names != kChannels)
-    throw std::runtime_error(path + ": its columns are not those of this sweep");
+  if (rows.axis_names != axis_columns(spec) || rows.channel_names != kChannels) {
+    std::string have;
+    for (const std::string& c : rows.channel_names) have += (have.empty() ? "" : ",") + c;
+    throw std::runtime_error(path + ": its columns are not those of this sweep (channels " + have +
+                             "; an older auger-dem wrote it: finish it with that version, or move it away to "
+                             "start the sweep over)");
+  }
   const std::vector<SweepCase> cases = sweep_cases(spec);
   std::map<std::vector<double>, std::size_t> index_of;
   for (const SweepCase& c : cases) index_of[coordinates(spec, c)] = c.index;
@@ -241,7 +258,7 @@ std::map<std::size_t, CaseResult> read_journal(const SweepSpec& spec, const std:
     if (it == index_of.end())
       throw std::runtime_error(path + ":" + std::to_string(r.line) + ": a case that is not on the sweep's grid");
     const auto& v = r.channels;
-    done[it->second] = CaseResult{v[0], v[3], v[1], v[4], v[2], v[5], v[6], v[7]};
+    done[it->second] = result_of(v.data());
   }
   return done;
 }
@@ -284,6 +301,9 @@ class JournalWriter {
          ", case kind " + spec.case_kind + ")\n";
     if (!options.engine_version.empty()) p += "# engine_version: " + options.engine_version + "\n";
     if (!options.created.empty()) p += "# created: " + options.created + "\n";
+    if (options.bulk_density_kg_m3 > 0)
+      p += "# bulk_density_kg_m3: " + format_number(options.bulk_density_kg_m3) +
+           "\n# eta_v: Q / (bulk_density_kg_m3 pi/4 (D^2 - d^2) s n)\n";
     p += "# run_length: per case in the channels run_s (simulated s) and steps\n";
     return p;
   }
@@ -405,7 +425,7 @@ bool sweep_has_mpi() { return true; }
 SweepReport run_sweep_mpi(const SweepSpec& spec, const CaseRunner& runner, const SweepOptions& options,
                           std::ostream& progress) {
   constexpr int kResultTag = 7;
-  constexpr int kValues = 9;  // case index, then the channels of CaseResult
+  constexpr int kValues = 13;  // case index, then the channels of CaseResult
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
@@ -433,7 +453,7 @@ SweepReport run_sweep_mpi(const SweepSpec& spec, const CaseRunner& runner, const
   const auto start = std::chrono::steady_clock::now();
   auto take = [&](const double* v) {
     const SweepCase& c = cases[static_cast<std::size_t>(v[0])];
-    const CaseResult r{v[1], v[4], v[2], v[5], v[3], v[6], v[7], v[8]};
+    const CaseResult r = result_of(v + 1);
     journal->record(c, r);
     st.done[c.index] = r;
     ++finished;
@@ -462,8 +482,9 @@ SweepReport run_sweep_mpi(const SweepSpec& spec, const CaseRunner& runner, const
     const SweepCase& c = cases[pending[k]];
     const CaseResult r = runner(spec, c, progress);
     ++report.run;
-    const double v[kValues] = {static_cast<double>(c.index), r.Q_tph, r.P_kW, r.fill, r.Q_std_tph,
-                               r.P_std_kW, r.fill_std, r.run_s, r.steps};
+    double v[kValues] = {static_cast<double>(c.index)};
+    const std::vector<double> values = channels_of(r);
+    std::copy(values.begin(), values.end(), v + 1);
     if (rank == 0) {
       take(v);
       drain(false);

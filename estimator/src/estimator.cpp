@@ -1,7 +1,9 @@
 #include "auger/estimator/estimator.hpp"
 
 #include <cstring>
+#include <limits>
 
+#include "auger/estimator/efficiency.hpp"
 #include "auger/units.hpp"
 
 namespace auger {
@@ -83,6 +85,20 @@ Status Estimator::open(const TableView* table) {
     }
   }
   if (flow_channel_ < 0 || power_channel_ < 0) return Status::kMissingChannel;
+  static const char* const kEfficiency[4] = {"eta_v", "eta_v_std", "E_kWh_per_t", "E_std_kWh_per_t"};
+  for (int e = 0; e < 4; ++e) efficiency_channel_[e] = table->find_channel(kEfficiency[e]);
+
+  // The bulk density of eta_v: a number in range, or the table is refused.
+  const char* value = nullptr;
+  std::size_t length = 0;
+  if (table->metadata_value("bulk_density_kg_m3", &value, &length)) {
+    double rho = 0.0;
+    if (!read_decimal(value, length, &rho) || !(rho >= kMinBulkDensity_kg_m3 && rho <= kMaxBulkDensity_kg_m3)) {
+      *this = Estimator();
+      return Status::kBadMetadata;
+    }
+    bulk_density_kg_m3_ = rho;
+  }
 
   // Effects of an extended model: "effect: name p=v ..." lines of the metadata.
   const char* meta = table->metadata();
@@ -125,7 +141,27 @@ Status Estimator::predict_base(const Query& query, OutOfRange mode, Prediction* 
   p.base_power_W = p.channels[power_channel_] * power_to_si_;
   p.flow_kg_s = p.base_flow_kg_s;
   p.power_W = p.base_power_W;
+  add_efficiency(query, p);
   return Status::kOk;
+}
+
+void Estimator::add_efficiency(const Query& query, Prediction& p) const {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const double rev_s = query.speed_rad_s / (2.0 * kPi);
+  const double plug = plug_flow_kg_s(bulk_density_kg_m3_, query.outer_diameter_m, query.shaft_diameter_m,
+                                     query.pitch_m, rev_s);
+  p.eta_v = bulk_density_kg_m3_ > 0.0 && plug != 0.0 ? p.flow_kg_s / plug : kNaN;
+  p.specific_energy_J_per_kg = p.flow_kg_s > 0.0 ? p.power_W / p.flow_kg_s : kNaN;
+  // The table's relative error at this point, carried over to the value with the effects.
+  auto relative = [&](int value, int error) {
+    if (value < 0 || error < 0) return kNaN;
+    const double v = p.channels[value], e = p.channels[error];
+    return v != 0.0 ? e / (v < 0.0 ? -v : v) : kNaN;
+  };
+  const double ae = p.eta_v < 0.0 ? -p.eta_v : p.eta_v;
+  const double ee = p.specific_energy_J_per_kg;
+  p.eta_v_std = relative(efficiency_channel_[0], efficiency_channel_[1]) * ae;
+  p.specific_energy_std_J_per_kg = relative(efficiency_channel_[2], efficiency_channel_[3]) * (ee < 0.0 ? -ee : ee);
 }
 
 Status Estimator::predict(const Query& query, OutOfRange mode, Prediction* out) const {
@@ -147,6 +183,7 @@ Status Estimator::predict(const Query& query, OutOfRange mode, Prediction* out) 
       return Status::kOutOfRange;
     p.flow_kg_s = tph_to_kg_s(Q_tph);
     p.power_W = kW_to_W(P_kW);
+    add_efficiency(query, p);
   }
   return Status::kOk;
 }

@@ -21,6 +21,7 @@ const char* status_message(Status status) {
     case Status::kOutOfRange: return "outside the table's grid";
     case Status::kBadArgument: return "invalid argument";
     case Status::kUnreachable: return "required flow not reachable within the speed limits";
+    case Status::kBadMetadata: return "bulk_density_kg_m3 in the metadata is not a number within 10 .. 20000 kg/m3";
   }
   return "unknown status";
 }

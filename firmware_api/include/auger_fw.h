@@ -55,7 +55,7 @@ extern "C" {
 /** Bytes of the scale_lag delay line (256 samples of time and flow, see auger::LagFilter). */
 #define AUGER_FW_LAG_STORAGE_BYTES 4160u
 
-/** Status codes. Values 0..16 are those of auger::Status in the estimator core. */
+/** Status codes. Values 0..17 are those of auger::Status in the estimator core. */
 typedef enum auger_fw_status {
   AUGER_FW_OK = 0,
   AUGER_FW_E_TRUNCATED = 1,         /**< blob shorter than its header says */
@@ -74,6 +74,7 @@ typedef enum auger_fw_status {
   AUGER_FW_E_OUT_OF_RANGE = 14,     /**< query outside the grid and clamping not asked for */
   AUGER_FW_E_BAD_ARGUMENT = 15,     /**< NULL pointer, NaN or inconsistent argument */
   AUGER_FW_E_UNREACHABLE = 16,      /**< required flow not reachable within the speed limits */
+  AUGER_FW_E_BAD_METADATA = 17,     /**< bulk_density_kg_m3 in the metadata is not a number in range */
   AUGER_FW_E_NOT_INITIALISED = 32,  /**< self was not initialised by a successful auger_fw_init */
   AUGER_FW_E_NEED_LAG_STORAGE = 33, /**< the model has scale_lag but no (or too small) lag storage */
   AUGER_FW_E_BAD_CONFIG = 34,       /**< a configuration value is out of its documented range */
@@ -152,6 +153,21 @@ typedef struct auger_fw_prediction {
   double base_power_W;   /**< the table alone, W */
   uint32_t clamped_axes; /**< bit i set: table axis i was clamped to the grid */
 } auger_fw_prediction_t;
+
+/**
+ * How well the conveyor uses its size and its power at one speed (auger_fw_predict_efficiency).
+ * A quantity the table cannot give is NaN.
+ */
+typedef struct auger_fw_efficiency {
+  /** Volumetric efficiency: the flow over rho_b pi/4 (D^2 - d^2) s n, rho_b the table's
+      bulk_density_kg_m3 (NaN when it names none, or at speed 0). */
+  double volumetric_efficiency;
+  double volumetric_efficiency_std; /**< its standard error (the table's eta_v_std; NaN without it) */
+  /** Power over flow, J/kg (divide by 3.6e3 for kWh/t); NaN where the flow is not positive. */
+  double specific_energy_J_per_kg;
+  double specific_energy_std_J_per_kg; /**< its standard error (the table's E_std_kWh_per_t) */
+  double bulk_density_kg_m3;           /**< the table's bulk density (0: it names none) */
+} auger_fw_efficiency_t;
 
 /** Result of auger_fw_suggest. */
 typedef struct auger_fw_suggestion {
@@ -264,6 +280,16 @@ auger_fw_status_t auger_fw_get_info(const auger_fw_t *self, auger_fw_info_t *out
 auger_fw_status_t auger_fw_predict(const auger_fw_t *self, double speed_rad_s,
                                    const auger_fw_conditions_t *conditions,
                                    auger_fw_prediction_t *out);
+
+/**
+ * The volumetric efficiency and the specific energy of auger_fw_predict's flow and power at
+ * the same speed and conditions (the model's static effects included), with the standard
+ * errors that a DEM table carries (its relative error at that point). Same cost, same errors
+ * as auger_fw_predict.
+ */
+auger_fw_status_t auger_fw_predict_efficiency(const auger_fw_t *self, double speed_rad_s,
+                                              const auger_fw_conditions_t *conditions,
+                                              auger_fw_efficiency_t *out);
 
 /**
  * The speed in [min_speed_rad_s, max_speed_rad_s] (clipped to the table's speed range) that

@@ -89,6 +89,7 @@ static_assert(AUGER_FW_E_BAD_EFFECT == static_cast<int>(Status::kBadEffect), "st
 static_assert(AUGER_FW_E_OUT_OF_RANGE == static_cast<int>(Status::kOutOfRange), "status map");
 static_assert(AUGER_FW_E_BAD_ARGUMENT == static_cast<int>(Status::kBadArgument), "status map");
 static_assert(AUGER_FW_E_UNREACHABLE == static_cast<int>(Status::kUnreachable), "status map");
+static_assert(AUGER_FW_E_BAD_METADATA == static_cast<int>(Status::kBadMetadata), "status map");
 
 auger_fw_status_t to_c(Status status) { return static_cast<auger_fw_status_t>(static_cast<int>(status)); }
 
@@ -157,6 +158,20 @@ auger::OutOfRange mode_of(const State& s) {
 }
 
 void zero_monitor_out(auger_fw_monitor_out_t* out) { std::memset(out, 0, sizeof *out); }
+
+// The checks and the prediction of auger_fw_predict and auger_fw_predict_efficiency.
+auger_fw_status_t predict_point(const auger_fw_t* self, double speed_rad_s, const auger_fw_conditions_t* conditions,
+                                auger::Prediction* p) {
+  const State* s = live_state(self);
+  if (s == nullptr) return AUGER_FW_E_NOT_INITIALISED;
+  if (!is_finite(speed_rad_s)) return AUGER_FW_E_BAD_ARGUMENT;
+  auger_fw_conditions_t c = {0.0, 0.0, 0.0};
+  if (conditions != nullptr) c = *conditions;
+  if (!is_finite(c.hopper_level) || !is_finite(c.hours) || !is_finite(c.time_s)) return AUGER_FW_E_BAD_ARGUMENT;
+  const Status status =
+      s->estimator.predict(make_query(*s, speed_rad_s, c.hopper_level, c.hours, c.time_s), mode_of(*s), p);
+  return status == Status::kOk ? AUGER_FW_OK : to_c(status);
+}
 
 }  // namespace
 
@@ -254,21 +269,29 @@ auger_fw_status_t auger_fw_predict(const auger_fw_t* self, double speed_rad_s,
                                    const auger_fw_conditions_t* conditions,
                                    auger_fw_prediction_t* out) {
   if (out == nullptr) return AUGER_FW_E_BAD_ARGUMENT;
-  const State* s = live_state(self);
-  if (s == nullptr) return AUGER_FW_E_NOT_INITIALISED;
-  if (!is_finite(speed_rad_s)) return AUGER_FW_E_BAD_ARGUMENT;
-  auger_fw_conditions_t c = {0.0, 0.0, 0.0};
-  if (conditions != nullptr) c = *conditions;
-  if (!is_finite(c.hopper_level) || !is_finite(c.hours) || !is_finite(c.time_s)) return AUGER_FW_E_BAD_ARGUMENT;
   auger::Prediction p;
-  const Status status = s->estimator.predict(make_query(*s, speed_rad_s, c.hopper_level, c.hours, c.time_s),
-                                             mode_of(*s), &p);
-  if (status != Status::kOk) return to_c(status);
+  const auger_fw_status_t status = predict_point(self, speed_rad_s, conditions, &p);
+  if (status != AUGER_FW_OK) return status;
   out->flow_kg_s = p.flow_kg_s;
   out->power_W = p.power_W;
   out->base_flow_kg_s = p.base_flow_kg_s;
   out->base_power_W = p.base_power_W;
   out->clamped_axes = p.clamped_axes;
+  return AUGER_FW_OK;
+}
+
+auger_fw_status_t auger_fw_predict_efficiency(const auger_fw_t* self, double speed_rad_s,
+                                              const auger_fw_conditions_t* conditions,
+                                              auger_fw_efficiency_t* out) {
+  if (out == nullptr) return AUGER_FW_E_BAD_ARGUMENT;
+  auger::Prediction p;
+  const auger_fw_status_t status = predict_point(self, speed_rad_s, conditions, &p);
+  if (status != AUGER_FW_OK) return status;
+  out->volumetric_efficiency = p.eta_v;
+  out->volumetric_efficiency_std = p.eta_v_std;
+  out->specific_energy_J_per_kg = p.specific_energy_J_per_kg;
+  out->specific_energy_std_J_per_kg = p.specific_energy_std_J_per_kg;
+  out->bulk_density_kg_m3 = live_state(self)->estimator.bulk_density_kg_m3();
   return AUGER_FW_OK;
 }
 
@@ -460,7 +483,7 @@ void auger_fw_get_counters(const auger_fw_t* self, auger_fw_counters_t* out) {
 
 const char* auger_fw_status_text(auger_fw_status_t status) {
   const int code = static_cast<int>(status);
-  if (code >= 0 && code <= static_cast<int>(Status::kUnreachable))
+  if (code >= 0 && code <= static_cast<int>(Status::kBadMetadata))
     return auger::status_message(static_cast<Status>(code));
   switch (status) {
     case AUGER_FW_E_NOT_INITIALISED: return "not initialised by a successful auger_fw_init";

@@ -21,6 +21,7 @@ enum class Status : int {
   kOutOfRange,       ///< query outside the grid and clamping not asked for
   kBadArgument,      ///< a caller passed an invalid argument
   kUnreachable,      ///< the required flow cannot be delivered within the limits
+  kBadMetadata,      ///< a metadata value the core reads (bulk_density_kg_m3) is not a number in range
 };
 
 /// Short English description of a status, for messages at the edges.

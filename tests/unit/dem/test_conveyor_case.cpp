@@ -50,6 +50,18 @@ TEST_CASE("sweep: a periodic_section case gives Q, P scaled to L_m and the measu
   // Conveyor screws run at 0.8-0.9 of plug flow (velocity coefficient, reference
   // screw-conveyor-methods.md §2.2); this one at least at half of it.
   CHECK(r.Q_tph >= 0.5 * plug_tph);
+  // The volumetric efficiency against the plug flow of the whole annulus at the material's bulk
+  // density (904 kg/m3 by default), by hand; and the energy per tonne: power over flow of the
+  // same measured window, twice as much for twice the length, its error bounded by the two
+  // relative errors added (Cauchy-Schwarz on the delta method).
+  CHECK(read_conveyor_case(spec).bulk_density_kg_m3 == 904.0);
+  const double full_tph = 904.0 * A * s * n_rev_s * 3.6;
+  CHECK(r.eta_v == doctest::Approx(r.Q_tph / full_tph).epsilon(1e-9));
+  CHECK(r.eta_v_std == doctest::Approx(r.Q_std_tph / full_tph).epsilon(1e-9));
+  CHECK(r.E_kWh_per_t == doctest::Approx(r.P_kW / r.Q_tph).epsilon(1e-9));
+  CHECK(r4.E_kWh_per_t == doctest::Approx(2.0 * r.E_kWh_per_t).epsilon(1e-9));
+  CHECK(r.E_std_kWh_per_t > 0.0);
+  CHECK(r.E_std_kWh_per_t <= r.E_kWh_per_t * (r.P_std_kW / r.P_kW + r.Q_std_tph / r.Q_tph) * (1.0 + 1e-9));
   // The grid's keys may not appear in [case].
   std::ofstream(path) << "[sweep]\nname = \"t\"\n[grid]\nD_mm = [100]\nd_mm = [40]\ns_mm = [60]\nn_rpm = [60]\n"
                          "[case]\nkind = \"periodic_section\"\nD_mm = 100\n";

@@ -154,3 +154,23 @@ TEST_CASE("sweep case runner: the [case] table is checked before anything runs")
   std::ostringstream progress;
   CHECK_THROWS_WITH(run_conveyor_case(spec, other, progress), doctest::Contains("has one geometry"));
 }
+
+TEST_CASE("steady state: the ratio of two channels over the measured window") {
+  // Power following the flow's surges exactly: energy per mass 0.3 with no error; the ratio is
+  // taken over the measured window only (the transient before it has another ratio).
+  SteadyStateDetector det(options(), 2);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 0.01);
+  for (int k = 1; !det.done(); ++k) {
+    const double t = 0.1 * k, q = 2.0 * (1.0 - std::exp(-t / 0.3)) + n(rng);
+    det.add_block(t, {q, (t < 0.5 ? 0.9 : 0.3) * q});
+  }
+  const SteadyStateResult r = det.result();
+  REQUIRE(r.settled);
+  REQUIRE(r.onset_s > 0.5);
+  const SeriesStats e = r.ratio(1, 0);
+  CHECK(e.mean == doctest::Approx(0.3));
+  CHECK(e.stderr_ < 1e-12);
+  CHECK(e.mean == doctest::Approx(r.channels[1].mean / r.channels[0].mean));
+  CHECK_THROWS_AS(r.ratio(2, 0), std::invalid_argument);
+}

@@ -25,13 +25,17 @@ struct ConveyorCase {
   std::uint64_t sample_every_steps = 10;
   double dt_s = 0.0;  ///< 0: the case's own
   SteadyStateOptions steady;
+  /// The bulk density that eta_v divides by: the material's `bulk_density_kg_m3` (what a fill of
+  /// 1.0 means), for ref160 its settled start state's 904 kg/m3.
+  double bulk_density_kg_m3 = 0.0;
 };
 
 /// Parses spec.case_toml. Throws std::runtime_error naming the sweep file, [case] and the key.
 ConveyorCase read_conveyor_case(const SweepSpec& spec);
 
 /// The CaseRunner of `auger-dem sweep`: builds, runs to steady state, reports Q, P (scaled to
-/// spec.length_m), fill and their standard errors. Throws on a case it cannot build.
+/// spec.length_m), fill, eta_v, the energy per tonne and their standard errors. Throws on a case
+/// it cannot build.
 CaseResult run_conveyor_case(const SweepSpec& spec, const SweepCase& c, std::ostream& progress);
 
 }  // namespace auger::dem

@@ -17,4 +17,13 @@ struct SeriesStats {
 /// dropped at the end). batches < 2 gives stderr_ = 0. Throws std::invalid_argument on empty input.
 SeriesStats batch_means(const std::vector<double>& samples, std::size_t batches);
 
+/// The ratio of two series' means (mean = mean(num) / mean(den), as power over flow gives the
+/// energy per mass) and its standard error by the delta method over the same batches, with the
+/// covariance of the two batch means: se^2 = (var_n - 2 R cov + R^2 var_d) / (k mean_d^2). Power
+/// and flow rise and fall together in a conveyor's surges, so leaving the covariance out would
+/// overstate the error. stddev is 0 (a ratio of samples means nothing here); stderr_ is 0 with
+/// < 2 batches. Throws std::invalid_argument on empty or unequal input; a zero mean of den
+/// gives NaN.
+SeriesStats ratio_of_means(const std::vector<double>& num, const std::vector<double>& den, std::size_t batches);
+
 }  // namespace auger::dem

@@ -47,6 +47,11 @@ struct SteadyStateResult {
   double measure_s = 0.0;    ///< length of the measured window, s
   double total_s = 0.0;      ///< simulated time seen, s
   std::vector<SeriesStats> channels;  ///< statistics of the block means over the measured window
+  std::vector<std::vector<double>> measured;  ///< [channel][block]: the block means of that window
+  std::size_t batches = 0;                    ///< batches of the standard errors
+  /// Mean of channel num over the mean of channel den, with its standard error over the same
+  /// batches (ratio_of_means): power over flow, the energy per mass.
+  SeriesStats ratio(std::size_t num, std::size_t den) const;
   /// One line for a log: settled or not, onset, measured time, relative standard errors.
   std::string describe(const std::vector<std::string>& names) const;
 };

@@ -47,6 +47,11 @@ struct CaseResult {
   double fill = 0, fill_std = 0;    ///< fill of the free volume
   double run_s = 0;                 ///< simulated seconds the case took to reach and measure steady state
   double steps = 0;                 ///< timesteps run
+  /// Volumetric efficiency: Q over the full-section flow rho_b pi/4 (D^2 - d^2) s n, with the
+  /// case's bulk density (the table's `bulk_density_kg_m3`), and its standard error.
+  double eta_v = 0, eta_v_std = 0;
+  /// Specific energy P / Q (P for L_m) over the same batches as Q and P, kWh/t, and its error.
+  double E_kWh_per_t = 0, E_std_kWh_per_t = 0;
 };
 
 using CaseRunner = std::function<CaseResult(const SweepSpec&, const SweepCase&, std::ostream& progress)>;
@@ -65,6 +70,7 @@ struct SweepOptions {
   std::string output;
   Shard shard;
   std::string engine_version;  ///< provenance
+  double bulk_density_kg_m3 = 0;  ///< provenance: the bulk density of eta_v (0: not written)
   std::string created;         ///< provenance: the date, given by the caller (UTC, ISO 8601)
 };
 
