@@ -28,6 +28,7 @@
 #include "auger/units.hpp"
 #include "auger_dem_version.h"
 #include "dem_calibrate_cmd.hpp"
+#include "dem_calibrate_conveyor_cmd.hpp"
 #include "dem_contacts_cmd.hpp"
 #include "dem_mesh_cmd.hpp"
 
@@ -170,6 +171,7 @@ int main(int argc, char** argv) {
   check->add_option("scenario", check_paths, "scenario .toml files")->required();
   auger::dem_cli::MeshCommand mesh(app);
   auger::dem_cli::CalibrateCommand calibrate(app);
+  auger::dem_cli::CalibrateConveyorCommand calibrate_conveyor(app);
   auger::dem_cli::ContactsCommand contacts(app);
 
   try {
@@ -186,6 +188,8 @@ int main(int argc, char** argv) {
       contacts.run(std::cout);
     } else if (calibrate.selected()) {
       calibrate.run(std::cout, std::cerr);
+    } else if (calibrate_conveyor.selected()) {
+      calibrate_conveyor.run(std::cout, std::cerr);
     } else if (*bench) {
       auger::dem::BenchOptions o;
       o.case_dir = bench_case;

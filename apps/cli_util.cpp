@@ -1,9 +1,11 @@
 #include "cli_util.hpp"
 
+#include "auger/estimator/efficiency.hpp"
 #include "auger/estimator/table.hpp"
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -107,6 +109,29 @@ void refuse_overwriting_inputs(const std::string& output, const std::string& out
     if (same || output == path)
       throw std::invalid_argument(out_flag + " '" + output + "' is the " + flag + " file: an input is not overwritten");
   }
+}
+
+Efficiency efficiency_of(const Prediction& p) {
+  return {p.eta_v, p.eta_v_std, J_per_kg_to_kWh_per_t(p.specific_energy_J_per_kg),
+          J_per_kg_to_kWh_per_t(p.specific_energy_std_J_per_kg)};
+}
+
+bool is_efficiency_channel(const std::string& name) {
+  return name == "eta_v" || name == "eta_v_std" || name == "E_kWh_per_t" || name == "E_std_kWh_per_t";
+}
+
+std::string with_error(double value, double error, int decimals) {
+  if (!std::isfinite(value)) return "-";
+  char buf[64];
+  if (std::isfinite(error))
+    std::snprintf(buf, sizeof buf, "%.*f +- %.*f", decimals, value, decimals, error);
+  else
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  return buf;
+}
+
+nlohmann::ordered_json json_number(double value) {
+  return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
 }
 
 }  // namespace auger::cli

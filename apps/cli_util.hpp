@@ -1,8 +1,12 @@
 #pragma once
 // Small helpers shared by the `auger` commands.
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "auger/estimator/estimator.hpp"
 
 namespace auger::cli {
 
@@ -30,5 +34,21 @@ void refuse_overwriting_inputs(const std::string& output, const std::string& out
 
 /// The shortest text that reads back as exactly `value` ("160", "0.359", "1e-05").
 std::string format_value(double value);
+
+/// A prediction's volumetric efficiency and energy per tonne with their standard errors, in the
+/// units of the tables (eta_v, E_kWh_per_t); NaN where the model cannot give one.
+struct Efficiency {
+  double eta_v, eta_v_std, E_kWh_per_t, E_std_kWh_per_t;
+};
+Efficiency efficiency_of(const Prediction& p);
+
+/// True for the table channels that Efficiency stands for (eta_v, E_kWh_per_t and their _std).
+bool is_efficiency_channel(const std::string& name);
+
+/// "0.612 +- 0.008" with `decimals` places, "0.612" without an error, "-" for NaN.
+std::string with_error(double value, double error, int decimals);
+
+/// The number, or JSON null for NaN or infinity.
+nlohmann::ordered_json json_number(double value);
 
 }  // namespace auger::cli

@@ -51,7 +51,7 @@ void run_compare(const CompareOptions& o) {
   for (const std::string& a : o.models) models.push_back(open_model(a));
 
   std::vector<SpeedCurve> curves;
-  std::string csv = "model,n_rpm,Q_tph,P_kW\n";
+  std::string csv = "model,n_rpm,Q_tph,P_kW,eta_v,eta_v_std,E_kWh_per_t,E_std_kWh_per_t\n";
   std::vector<int> width;
   for (const Model& m : models) width.push_back(static_cast<int>(std::max<std::size_t>(m.label.size(), 30)));
   std::printf("D %s d %s s %s mm; each model: Q t/h, P kW\n%8s", format_value(g[0]).c_str(),
@@ -59,6 +59,9 @@ void run_compare(const CompareOptions& o) {
   for (std::size_t i = 0; i < models.size(); ++i) std::printf("  %*s", width[i], models[i].label.c_str());
   std::printf("\n");
   std::vector<std::vector<double>> Q(models.size()), P(models.size());
+  std::vector<std::vector<Efficiency>> eff(models.size());
+  // A CSV cell: empty where the model cannot say (no bulk density, no standard error).
+  auto csv_cell = [](double v) { return std::isfinite(v) ? format_value(v) : std::string(); };
   for (std::size_t i = 0; i < models.size(); ++i) {
     SpeedCurve c;
     c.label = models[i].label;
@@ -72,11 +75,15 @@ void run_compare(const CompareOptions& o) {
       const bool ok = models[i].model->estimator().predict(q, OutOfRange::kRefuse, &p) == Status::kOk;
       Q[i].push_back(ok ? kg_s_to_tph(p.flow_kg_s) : NAN);
       P[i].push_back(ok ? W_to_kW(p.power_W) : NAN);
+      eff[i].push_back(ok ? efficiency_of(p) : Efficiency{NAN, NAN, NAN, NAN});
       if (!ok) continue;
       c.n_rpm.push_back(n);
       c.Q_tph.push_back(Q[i].back());
       c.P_kW.push_back(P[i].back());
-      csv += c.label + "," + format_value(n) + "," + format_value(Q[i].back()) + "," + format_value(P[i].back()) + "\n";
+      const Efficiency& e = eff[i].back();
+      csv += c.label + "," + format_value(n) + "," + format_value(Q[i].back()) + "," + format_value(P[i].back()) + "," +
+             csv_cell(e.eta_v) + "," + csv_cell(e.eta_v_std) + "," + csv_cell(e.E_kWh_per_t) + "," +
+             csv_cell(e.E_std_kWh_per_t) + "\n";
     }
     if (c.n_rpm.empty())
       throw std::invalid_argument(models[i].label + ": the construction or the speeds lie outside its table");
@@ -96,6 +103,22 @@ void run_compare(const CompareOptions& o) {
     std::printf("\n");
   }
   if (models.size() > 1) std::printf("(xR: ratio to %s)\n", models[0].label.c_str());
+  // The same speeds again: how well each model uses the screw's size and its power.
+  std::printf("\neach model: volumetric efficiency eta_v, energy E kWh/t (- : the table cannot say)\n%8s",
+              "n rpm");
+  for (std::size_t i = 0; i < models.size(); ++i) std::printf("  %*s", width[i], models[i].label.c_str());
+  std::printf("\n");
+  for (std::size_t k = 0; k < ns.size(); ++k) {
+    std::printf("%8s", format_value(ns[k]).c_str());
+    for (std::size_t i = 0; i < models.size(); ++i) {
+      const Efficiency& e = eff[i][k];
+      const std::string text = std::isnan(Q[i][k]) ? "outside the table"
+                                                    : with_error(e.eta_v, e.eta_v_std, 3) + "  " +
+                                                          with_error(e.E_kWh_per_t, e.E_std_kWh_per_t, 4);
+      std::printf("  %*s", width[i], text.c_str());
+    }
+    std::printf("\n");
+  }
   if (!o.csv.empty()) {
     std::ofstream f(o.csv);
     if (!(f << csv)) throw std::runtime_error(o.csv + ": cannot write");

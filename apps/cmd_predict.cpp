@@ -74,13 +74,19 @@ void run_predict(const PredictOptions& o) {
     }
   }
 
+  // The table's further channels as interpolated; eta_v and E are shown as the estimator
+  // derives them from Q and P (with the model's effects), so they are not repeated.
+  std::vector<std::size_t> others;
+  for (std::size_t c = 0; c < view.channel_count(); ++c)
+    if (static_cast<int>(c) != est.flow_channel() && static_cast<int>(c) != est.power_channel() &&
+        !is_efficiency_channel(view.channel_name(c)))
+      others.push_back(c);
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   if (!o.json) {
     std::cout << std::setw(8) << "D_mm" << std::setw(8) << "d_mm" << std::setw(8) << "s_mm" << std::setw(9)
-              << "n_rpm" << std::setw(11) << "Q_tph" << std::setw(11) << "P_kW";
-    for (std::size_t c = 0; c < view.channel_count(); ++c)
-      if (static_cast<int>(c) != est.flow_channel() && static_cast<int>(c) != est.power_channel())
-        std::cout << std::setw(12) << view.channel_name(c);
+              << "n_rpm" << std::setw(11) << "Q_tph" << std::setw(11) << "P_kW" << std::setw(17) << "eta_v"
+              << std::setw(21) << "E_kWh_per_t";
+    for (std::size_t c : others) std::cout << std::setw(12) << view.channel_name(c);
     std::cout << "\n";
   }
   for (double n : parse_range(o.n_rpm, "--n")) {
@@ -94,9 +100,12 @@ void run_predict(const PredictOptions& o) {
     if (ps != Status::kOk) throw std::runtime_error(status_message(ps));
     nlohmann::ordered_json row = {{"D_mm", o.D_mm}, {"d_mm", o.d_mm}, {"s_mm", o.s_mm}, {"n_rpm", n},
                           {"Q_tph", kg_s_to_tph(p.flow_kg_s)}, {"P_kW", W_to_kW(p.power_W)}};
-    for (std::size_t c = 0; c < view.channel_count(); ++c)
-      if (static_cast<int>(c) != est.flow_channel() && static_cast<int>(c) != est.power_channel())
-        row[view.channel_name(c)] = p.channels[c];
+    const Efficiency e = efficiency_of(p);
+    row["eta_v"] = json_number(e.eta_v);
+    row["eta_v_std"] = json_number(e.eta_v_std);
+    row["E_kWh_per_t"] = json_number(e.E_kWh_per_t);
+    row["E_std_kWh_per_t"] = json_number(e.E_std_kWh_per_t);
+    for (std::size_t c : others) row[view.channel_name(c)] = p.channels[c];
     if (p.clamped_axes != 0) row["clamped"] = true;
     if (o.json) {
       rows.push_back(row);
@@ -104,10 +113,9 @@ void run_predict(const PredictOptions& o) {
     }
     std::cout << std::fixed << std::setprecision(1) << std::setw(8) << o.D_mm << std::setw(8) << o.d_mm << std::setw(8)
               << o.s_mm << std::setw(9) << n << std::setprecision(4) << std::setw(11) << kg_s_to_tph(p.flow_kg_s)
-              << std::setw(11) << W_to_kW(p.power_W);
-    for (std::size_t c = 0; c < view.channel_count(); ++c)
-      if (static_cast<int>(c) != est.flow_channel() && static_cast<int>(c) != est.power_channel())
-        std::cout << std::setw(12) << p.channels[c];
+              << std::setw(11) << W_to_kW(p.power_W) << std::setw(17) << with_error(e.eta_v, e.eta_v_std, 3)
+              << std::setw(21) << with_error(e.E_kWh_per_t, e.E_std_kWh_per_t, 4);
+    for (std::size_t c : others) std::cout << std::setw(12) << p.channels[c];
     std::cout << (p.clamped_axes ? "  (clamped)" : "") << "\n";
   }
   if (o.json) std::cout << rows.dump(2) << "\n";

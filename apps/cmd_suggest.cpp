@@ -131,6 +131,9 @@ nlohmann::ordered_json point_json(const ParetoResult& r, const DesignPoint& p) {
   j["Q_tph"] = kg_s_to_tph(p.flow_kg_s);
   j["P_kW"] = W_to_kW(p.power_W);
   j["specific_energy_kWh_per_t"] = J_per_kg_to_kWh_per_t(p.specific_energy_J_per_kg);
+  j["E_std_kWh_per_t"] = json_number(J_per_kg_to_kWh_per_t(p.specific_energy_std_J_per_kg));
+  j["eta_v"] = json_number(p.eta_v);
+  j["eta_v_std"] = json_number(p.eta_v_std);
   return j;
 }
 
@@ -170,15 +173,19 @@ void run_pareto(const ParetoCliOptions& o) {
               << r.candidates.size() << " points\n";
     std::printf("%7s %6s %6s", "D_mm", "d_mm", "s_mm");
     for (const std::string& name : r.extra_names) std::printf(" %8s", name.c_str());
-    std::printf(" %7s %9s %9s %10s\n", "n_rpm", "Q_tph", "P_kW", "kWh_per_t");
+    std::printf(" %7s %9s %9s %20s %16s\n", "n_rpm", "Q_tph", "P_kW", "kWh_per_t", "eta_v");
     for (std::size_t i : r.front) {
       const DesignPoint& p = r.candidates[i];
       std::printf("%7.1f %6.1f %6.1f", m_to_mm(p.outer_diameter_m), m_to_mm(p.shaft_diameter_m),
                   m_to_mm(p.pitch_m));
       for (double x : p.extra) std::printf(" %8.3f", x);
-      std::printf(" %7.2f %9.4f %9.4f %10.5f%s%s\n", rad_s_to_rpm(p.speed_rad_s), kg_s_to_tph(p.flow_kg_s),
-                  W_to_kW(p.power_W), J_per_kg_to_kWh_per_t(p.specific_energy_J_per_kg),
-                  i == r.knee ? "  <- knee" : "", i == r.least_specific_energy ? "  <- least kWh/t" : "");
+      std::printf(" %7.2f %9.4f %9.4f %20s %16s%s%s\n", rad_s_to_rpm(p.speed_rad_s), kg_s_to_tph(p.flow_kg_s),
+                  W_to_kW(p.power_W),
+                  with_error(J_per_kg_to_kWh_per_t(p.specific_energy_J_per_kg),
+                             J_per_kg_to_kWh_per_t(p.specific_energy_std_J_per_kg), 5)
+                      .c_str(),
+                  with_error(p.eta_v, p.eta_v_std, 3).c_str(), i == r.knee ? "  <- knee" : "",
+                  i == r.least_specific_energy ? "  <- least kWh/t" : "");
     }
     std::fflush(stdout);
   }

@@ -9,6 +9,7 @@ add_library(auger_dem
   src/contact/registry.cpp
   src/heap_test.cpp
   src/calibrate.cpp
+  src/calibrate_conveyor.cpp
   src/mesh.cpp
   src/gzip_io.cpp
   src/system.cpp

@@ -1,6 +1,7 @@
 #include "auger/estimator/table.hpp"
 
 #include "auger/estimator/effects.hpp"
+#include "auger/estimator/efficiency.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -212,6 +213,15 @@ void check_table_values(const Table& t, const std::string& source) {
     if (kv.second.empty() || end != kv.second.c_str() + kv.second.size() || !(L >= kMinTableLength_m && L <= kMaxTableLength_m))
       fail(source, 0, "L_m: '" + kv.second + "' must be a length in m within " + format_number(kMinTableLength_m) + " .. " +
                           format_number(kMaxTableLength_m));
+  }
+  // The bulk density of eta_v: read as the controller reads it (read_decimal), in range.
+  for (const auto& kv : t.metadata) {
+    if (kv.first != "bulk_density_kg_m3") continue;
+    double rho = 0.0;
+    if (!read_decimal(kv.second.data(), kv.second.size(), &rho) ||
+        !(rho >= kMinBulkDensity_kg_m3 && rho <= kMaxBulkDensity_kg_m3))
+      fail(source, 0, "bulk_density_kg_m3: '" + kv.second + "' must be a density in kg/m3 within " +
+                          format_number(kMinBulkDensity_kg_m3) + " .. " + format_number(kMaxBulkDensity_kg_m3));
   }
   const int q_channel = t.find_channel("Q_tph"), p_channel = t.find_channel("P_kW");
   for (std::size_t i = 0; i < t.values.size(); ++i) {

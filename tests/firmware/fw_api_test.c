@@ -241,6 +241,35 @@ static void test_predict(void) {
   CHECK_NEAR(p.flow_kg_s, q_kg_s(160.0, 70.0, 75.0, 70.0), 1e-12);
 }
 
+/* Volumetric efficiency against rho_b pi/4 (D^2 - d^2) s n, energy as P / Q, by hand. */
+static void test_efficiency(void) {
+  const double pi = 3.14159265358979323846;
+  auger_fw_config_t c = paper_config();
+  auger_fw_efficiency_t e;
+  double n;
+  CHECK_STATUS(auger_fw_init(&fw, &c, fw_blob_density, fw_blob_density_len), AUGER_FW_OK);
+  for (n = 20.0; n <= 70.0; n += 12.5) {
+    const double q = q_kg_s(160.0, 70.0, 75.0, n);
+    const double plug = 1000.0 * pi / 4.0 * (0.160 * 0.160 - 0.070 * 0.070) * 0.075 * n / 60.0;
+    CHECK_STATUS(auger_fw_predict_efficiency(&fw, n * RPM, NULL, &e), AUGER_FW_OK);
+    CHECK_NEAR(e.volumetric_efficiency, q / plug, 1e-12);
+    CHECK_NEAR(e.specific_energy_J_per_kg, p_W(160.0, n) / q, 1e-9 * p_W(160.0, n) / q);
+    CHECK(e.bulk_density_kg_m3 == 1000.0);
+    /* This table has no standard-error channels. */
+    CHECK(e.volumetric_efficiency_std != e.volumetric_efficiency_std);
+    CHECK(e.specific_energy_std_J_per_kg != e.specific_energy_std_J_per_kg);
+  }
+  CHECK_STATUS(auger_fw_predict_efficiency(&fw, 40.0 * RPM, NULL, NULL), AUGER_FW_E_BAD_ARGUMENT);
+  CHECK_STATUS(auger_fw_predict_efficiency(&fw, 90.0 * RPM, NULL, &e), AUGER_FW_E_OUT_OF_RANGE);
+  /* No bulk density: no volumetric efficiency, the energy still. */
+  CHECK_STATUS(auger_fw_init(&fw, &c, fw_blob_base, fw_blob_base_len), AUGER_FW_OK);
+  CHECK_STATUS(auger_fw_predict_efficiency(&fw, 50.0 * RPM, NULL, &e), AUGER_FW_OK);
+  CHECK(e.volumetric_efficiency != e.volumetric_efficiency && e.bulk_density_kg_m3 == 0.0);
+  CHECK_NEAR(e.specific_energy_J_per_kg, p_W(160.0, 50.0) / q_kg_s(160.0, 70.0, 75.0, 50.0), 1e-6);
+  CHECK_STATUS(auger_fw_init(&fw, &c, fw_blob_bad_density, fw_blob_bad_density_len), AUGER_FW_E_BAD_METADATA);
+  CHECK_STATUS(auger_fw_predict_efficiency(&fw, 50.0 * RPM, NULL, &e), AUGER_FW_E_NOT_INITIALISED);
+}
+
 static void test_effects(void) {
   auger_fw_config_t c = paper_config();
   auger_fw_conditions_t cond = {0.5, 100.0, 10.0};
@@ -829,6 +858,7 @@ int main(int argc, char **argv) {
   test_init_errors();
   test_init_table_statuses();
   test_predict();
+  test_efficiency();
   test_effects();
   test_conditions();
   test_missing_level();

@@ -35,6 +35,8 @@ inline std::vector<TableSpec> table_specs() {
         {"effect", "material_change t0_s=100 m=1.2"}}},
       {"feed", false, {{"effect", "feed_head h_q=0.2 h_p=0.5"}}},
       {"bad_effect", false, {{"effect", "warp_drive x=1"}}},
+      {"density", false, {{"bulk_density_kg_m3", "1000"}}},
+      {"bad_density", false, {{"bulk_density_kg_m3", "heavy"}}},
       {"fill", true, {}},
   };
 }

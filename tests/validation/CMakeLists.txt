@@ -29,6 +29,13 @@ if(TARGET auger-dem)
     set_tests_properties(dem_cli_calibrate_bad_${id} PROPERTIES LABELS "unit" PASS_REGULAR_EXPRESSION "auger-dem: ${opt}")
   endforeach()
 endif()
+# auger-dem calibrate-conveyor: three real runs of a small section, journaled, then resumed
+# without running again (about 10 s).
+if(TARGET auger-dem)
+  add_test(NAME dem_calibrate_conveyor
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_conveyor.sh $<TARGET_FILE:auger-dem> ${CMAKE_CURRENT_BINARY_DIR}/calibrate_conveyor)
+  set_tests_properties(dem_calibrate_conveyor PROPERTIES LABELS "validation" TIMEOUT 600)
+endif()
 # auger-dem run refuses a half-given speed schedule, naming the file, the line and the key.
 if(TARGET auger-dem)
   set(sched_dir ${CMAKE_CURRENT_BINARY_DIR}/schedule_bad)

@@ -173,3 +173,54 @@ TEST_CASE("a table without a speed axis, a power channel or a known unit is refu
           std::memcpy(&b[axis_at(0) + 24], "zz", 3);  // D in a unit nobody converts
         }) == Status::kBadUnit);
 }
+
+TEST_CASE("volumetric efficiency and energy per tonne: from the prediction, with the table's relative errors") {
+  // Q 0.1 n t/h, P 0.005 n kW: E = 0.05 kWh/t at every speed. Plug flow of the paper's screw at
+  // 1000 kg/m3 and 50 rpm: 1000 pi/4 (0.16^2 - 0.07^2) 0.075 (50/60) kg/s = 3.6582 t/h by hand.
+  Table t = speed_table();
+  t.metadata.push_back({"bulk_density_kg_m3", "1000"});
+  t.channels.push_back({"eta_v", ""});
+  t.channels.push_back({"eta_v_std", ""});
+  t.channels.push_back({"E_kWh_per_t", "kWh_per_t"});
+  t.channels.push_back({"E_std_kWh_per_t", "kWh_per_t"});
+  // Per speed point: Q, P, eta_v 1.0 (se 2 %), E 0.05 (se 0.002 at 20 rpm, 0.004 at 70 rpm).
+  t.values = {2.0, 0.1, 1.0, 0.02, 0.05, 0.002, 7.0, 0.35, 1.0, 0.02, 0.05, 0.004};
+  Model m(t);
+  REQUIRE(m.status == Status::kOk);
+  CHECK(m.est.bulk_density_kg_m3() == 1000.0);
+  Prediction p;
+  REQUIRE(m.est.predict(paper_query(50), OutOfRange::kRefuse, &p) == Status::kOk);
+  const double plug_tph = 1000.0 * 3.14159265358979323846 / 4.0 * (0.16 * 0.16 - 0.07 * 0.07) * 0.075 * (50.0 / 60.0) * 3.6;
+  CHECK(plug_tph == doctest::Approx(3.6582).epsilon(1e-4));
+  CHECK(p.eta_v == doctest::Approx(5.0 / plug_tph));
+  CHECK(p.eta_v_std == doctest::Approx(0.02 * 5.0 / plug_tph));
+  CHECK(p.specific_energy_J_per_kg == doctest::Approx(0.05 * 3600.0));
+  // Relative error interpolated: 0.002/0.05 at 20 rpm, 0.004/0.05 at 70: 0.064 at 50 rpm.
+  CHECK(p.specific_energy_std_J_per_kg == doctest::Approx(0.05 * 3600.0 * (0.002 + 0.6 * 0.002) / 0.05));
+
+  // A fill_level effect halves flow and power: eta_v halves, E stays.
+  t.metadata.push_back({"effect", "fill_level f=0.5"});
+  Model half(t);
+  REQUIRE(half.status == Status::kOk);
+  Prediction h;
+  REQUIRE(half.est.predict(paper_query(50), OutOfRange::kRefuse, &h) == Status::kOk);
+  CHECK(h.eta_v == doctest::Approx(0.5 * p.eta_v));
+  CHECK(h.specific_energy_J_per_kg == doctest::Approx(p.specific_energy_J_per_kg));
+
+  // A table without a bulk density or the channels cannot say: NaN.
+  Model plain(speed_table());
+  REQUIRE(plain.est.predict(paper_query(50), OutOfRange::kRefuse, &p) == Status::kOk);
+  CHECK(p.eta_v != p.eta_v);
+  CHECK(p.eta_v_std != p.eta_v_std);
+  CHECK(p.specific_energy_std_J_per_kg != p.specific_energy_std_J_per_kg);
+  CHECK(p.specific_energy_J_per_kg == doctest::Approx(0.05 * 3600.0));
+}
+
+TEST_CASE("a bulk density that is not a number in range is refused at open") {
+  for (const char* bad : {"abc", "0", "-5", "1e9", "1050 kg/m3"}) {
+    Table t = speed_table();
+    t.metadata.push_back({"bulk_density_kg_m3", bad});
+    Model m(t);
+    CHECK_MESSAGE(m.status == Status::kBadMetadata, bad);
+  }
+}

@@ -268,13 +268,19 @@ TEST_CASE("validate_table refuses a table the loaders would, naming the source a
   }
 }
 
-TEST_CASE("metadata and values that cannot be are refused: L_m, negative power, impossible effects") {
+TEST_CASE("metadata and values that cannot be are refused: L_m, bulk density, negative power, impossible effects") {
   const std::string rows = "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n160,70,75,20,1.71,0.102\n160,70,75,50,4.28,0.256\n";
   for (const char* L : {"abc", "0", "-4", "1e-300", "1e9", "4 m"}) {
     CAPTURE(L);
     CHECK(error_of(std::string("# L_m: ") + L + "\n" + rows).find("L_m: '") != std::string::npos);
   }
   CHECK(error_of("# L_m: 0.32\n" + rows) == "");
+  for (const char* rho : {"abc", "0", "-1050", "1e6", "1050 kg/m3"}) {
+    CAPTURE(rho);
+    CHECK(error_of(std::string("# bulk_density_kg_m3: ") + rho + "\n" + rows).find("bulk_density_kg_m3: '") !=
+          std::string::npos);
+  }
+  CHECK(error_of("# bulk_density_kg_m3: 1050\n" + rows) == "");
   CHECK(error_of("D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n160,70,75,20,1.71,-0.102\n")
             .find("negative P_kW (-0.102) at D_mm=160, d_mm=70, s_mm=75, n_rpm=20") != std::string::npos);
   CHECK(error_of("D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n160,70,75,20,-1,0.1\n").find("negative Q_tph") != std::string::npos);

@@ -26,6 +26,9 @@ struct DesignPoint {
   double flow_kg_s = 0.0;
   double power_W = 0.0;
   double specific_energy_J_per_kg = 0.0;  ///< P / Q
+  double specific_energy_std_J_per_kg = 0.0;  ///< its standard error (NaN: the table has none)
+  double eta_v = 0.0;      ///< volumetric efficiency (NaN: the table names no bulk density)
+  double eta_v_std = 0.0;  ///< its standard error (NaN: the table has none)
 };
 
 /// Relative tolerance below which two powers or two flows count as equal (so that rounding,

@@ -3,16 +3,13 @@
 /// No heap, no exceptions: the controller runs it too.
 #include <cstddef>
 
+#include "auger/estimator/efficiency.hpp"
 #include "auger/estimator/estimator.hpp"
 
 namespace auger {
 
 /// Uniform speed samples of the search (plus the end points); see suggest_speed().
 constexpr std::size_t kSuggestSamples = 128;
-
-/// Specific energy: 1 kWh/t = 3.6e6 J per 1000 kg = 3600 J/kg.
-constexpr double J_per_kg_to_kWh_per_t(double J_per_kg) { return J_per_kg / 3600.0; }
-constexpr double kWh_per_t_to_J_per_kg(double kWh_per_t) { return kWh_per_t * 3600.0; }
 
 struct SpeedSuggestion {
   double speed_rad_s = 0.0;

@@ -120,7 +120,7 @@ std::string format_c_header(const std::vector<std::uint8_t>& blob, const std::st
 void validate_table(const Table& table, const std::string& source);
 /// Checks what a table says against what can be, for the loaders (load_table,
 /// parse_table_csv): Q_tph and P_kW not negative; an "L_m" within kMinTableLength_m ..
-/// kMaxTableLength_m; every "effect" line a catalogue effect whose parameters can be
+/// kMaxTableLength_m; a "bulk_density_kg_m3" within efficiency.hpp's range; every "effect" line a catalogue effect whose parameters can be
 /// (effect_problem). Throws TableError naming `source` and the problem (for an effect, the line
 /// and why). The writers do not call it, so that tests can still make tables that controllers
 /// must refuse.

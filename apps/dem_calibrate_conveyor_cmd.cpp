@@ -1,0 +1,123 @@
+#include "dem_calibrate_conveyor_cmd.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "auger/dem/calibrate_conveyor.hpp"
+#include "cli_util.hpp"
+
+namespace auger::dem_cli {
+
+namespace {
+
+using auger::dem::CalibrationPoint;
+using auger::dem::ConveyorCalibrationSpec;
+using auger::dem::ConveyorTarget;
+using auger::dem::SectionResult;
+
+std::string values_text(const ConveyorCalibrationSpec& spec, const std::vector<double>& v) {
+  std::string s;
+  for (std::size_t j = 0; j < v.size(); ++j) s += (j ? ", " : "") + spec.parameters[j].key + " " + cli::format_value(v[j]);
+  return s;
+}
+
+// One line per target: measured, model, ratio.
+void print_targets(std::ostream& out, const std::vector<ConveyorTarget>& targets, const std::vector<SectionResult>& r) {
+  char buf[200];
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "  %5.1f rpm   Q %.3f +- %.3f t/h (target %.3f, x%.2f)   P %.4f +- %.4f kW (target %.4f, x%.2f)\n",
+                  targets[i].speed_rpm, r[i].Q_tph, r[i].Q_se_tph, targets[i].Q_tph, r[i].Q_tph / targets[i].Q_tph,
+                  r[i].P_kW, r[i].P_se_kW, targets[i].P_kW, r[i].P_kW / targets[i].P_kW);
+    out << buf;
+  }
+}
+
+nlohmann::ordered_json results_json(const std::vector<ConveyorTarget>& targets, const std::vector<SectionResult>& r) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < targets.size(); ++i)
+    a.push_back({{"speed_rpm", targets[i].speed_rpm}, {"Q_tph", r[i].Q_tph}, {"Q_se_tph", r[i].Q_se_tph},
+                 {"Q_target_tph", targets[i].Q_tph}, {"P_kW", r[i].P_kW}, {"P_se_kW", r[i].P_se_kW},
+                 {"P_target_kW", targets[i].P_kW}});
+  return a;
+}
+
+}  // namespace
+
+CalibrateConveyorCommand::CalibrateConveyorCommand(CLI::App& app) {
+  sub_ = app.add_subcommand("calibrate-conveyor",
+                            "fit material keys of a periodic-section scenario to measured flow and power at several "
+                            "speeds, then check the fit at held-out speeds (resumable through its journal)");
+  sub_->add_option("file", file_, "calibration .toml ([calibration], [[parameter]], [[target]], [[check]])")->required();
+  sub_->add_option("--journal", journal_, "journal of every run (default: FILE's name .journal.csv in the current folder)");
+  sub_->add_option("--json", json_, "write the result as JSON to this file");
+}
+
+void CalibrateConveyorCommand::run(std::ostream& out, std::ostream& progress) const {
+  const ConveyorCalibrationSpec spec = auger::dem::load_conveyor_calibration(file_);
+  const std::string journal =
+      journal_.empty() ? std::filesystem::path(file_).stem().string() + ".journal.csv" : journal_;
+  const auto eval = auger::dem::section_evaluator(spec, journal, progress);
+  std::size_t n = 0;
+  const auto r = auger::dem::calibrate_conveyor(spec, eval, [&](const CalibrationPoint& p) {
+    progress << "point " << ++n << ": " << values_text(spec, p.values) << "  misfit " << cli::format_value(p.misfit)
+             << "\n" << std::flush;
+  });
+
+  out << "calibration " << file_ << " (scenario " << spec.scenario << ", journal " << journal << ")\n";
+  out << "points evaluated: " << r.points.size() << "; stopped: " << r.stop_reason << "\n";
+  for (std::size_t i = 0; i < r.points.size(); ++i)
+    out << (i == r.best ? "* " : "  ") << values_text(spec, r.points[i].values) << "   misfit "
+        << cli::format_value(r.points[i].misfit) << "\n";
+  const CalibrationPoint& best = r.points[r.best];
+  out << "best: " << values_text(spec, best.values) << (r.matched ? " (every target within " : " (not every target within ")
+      << cli::format_value(100.0 * spec.tolerance) << " %)\n";
+  for (std::size_t j = 0; j < spec.parameters.size(); ++j)
+    out << "  " << spec.parameters[j].key << " in [" << cli::format_value(spec.parameters[j].min) << ", "
+        << cli::format_value(spec.parameters[j].max) << "]: " << cli::format_value(best.values[j])
+        << (std::isfinite(r.uncertainty[j]) ? " +- " + cli::format_value(r.uncertainty[j]) + " (misfit + 1)"
+                                            : std::string(" (uncertainty not bracketed by the search)"))
+        << "\n";
+  out << "fitted targets:\n";
+  print_targets(out, spec.targets, best.results);
+  if (!spec.checks.empty()) {
+    out << "held-out checks (not fitted), misfit " << cli::format_value(r.check_misfit) << ":\n";
+    print_targets(out, spec.checks, r.checks);
+  }
+  for (const std::string& c : r.conflicts) out << "targets pull against each other: " << c << "\n";
+
+  if (!json_.empty()) {
+    nlohmann::ordered_json j;
+    j["file"] = file_;
+    j["scenario"] = spec.scenario;
+    j["tolerance"] = spec.tolerance;
+    j["stop_reason"] = r.stop_reason;
+    j["matched"] = r.matched;
+    j["points"] = nlohmann::ordered_json::array();
+    for (const CalibrationPoint& p : r.points) {
+      nlohmann::ordered_json pj;
+      for (std::size_t k = 0; k < p.values.size(); ++k) pj["parameters"][spec.parameters[k].key] = p.values[k];
+      pj["misfit"] = p.misfit;
+      pj["targets"] = results_json(spec.targets, p.results);
+      j["points"].push_back(pj);
+    }
+    j["best"] = r.best;
+    for (std::size_t k = 0; k < spec.parameters.size(); ++k)
+      j["parameters"][spec.parameters[k].key] = {{"value", best.values[k]},
+                                                 {"min", spec.parameters[k].min},
+                                                 {"max", spec.parameters[k].max},
+                                                 {"uncertainty", cli::json_number(r.uncertainty[k])}};
+    j["checks"] = results_json(spec.checks, r.checks);
+    j["check_misfit"] = r.check_misfit;
+    j["conflicts"] = r.conflicts;
+    std::ofstream f(json_);
+    if (!(f << j.dump(2) << "\n")) throw std::runtime_error(json_ + ": cannot write");
+    progress << "wrote " << json_ << "\n";
+  }
+}
+
+}  // namespace auger::dem_cli
