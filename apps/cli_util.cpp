@@ -111,9 +111,10 @@ void refuse_overwriting_inputs(const std::string& output, const std::string& out
   }
 }
 
-Efficiency efficiency_of(const Prediction& p) {
-  return {p.eta_v, p.eta_v_std, J_per_kg_to_kWh_per_t(p.specific_energy_J_per_kg),
-          J_per_kg_to_kWh_per_t(p.specific_energy_std_J_per_kg)};
+TableEfficiency efficiency_of(const Estimator& estimator, const Query& query, const Prediction& p) {
+  const Efficiency e = estimator.efficiency(query, p);
+  return {e.eta_v, e.eta_v_std, J_per_kg_to_kWh_per_t(e.specific_energy_J_per_kg),
+          J_per_kg_to_kWh_per_t(e.specific_energy_std_J_per_kg)};
 }
 
 bool is_efficiency_channel(const std::string& name) {

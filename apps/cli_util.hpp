@@ -37,10 +37,10 @@ std::string format_value(double value);
 
 /// A prediction's volumetric efficiency and energy per tonne with their standard errors, in the
 /// units of the tables (eta_v, E_kWh_per_t); NaN where the model cannot give one.
-struct Efficiency {
+struct TableEfficiency {
   double eta_v, eta_v_std, E_kWh_per_t, E_std_kWh_per_t;
 };
-Efficiency efficiency_of(const Prediction& p);
+TableEfficiency efficiency_of(const Estimator& estimator, const Query& query, const Prediction& p);
 
 /// True for the table channels that Efficiency stands for (eta_v, E_kWh_per_t and their _std).
 bool is_efficiency_channel(const std::string& name);

@@ -59,7 +59,7 @@ void run_compare(const CompareOptions& o) {
   for (std::size_t i = 0; i < models.size(); ++i) std::printf("  %*s", width[i], models[i].label.c_str());
   std::printf("\n");
   std::vector<std::vector<double>> Q(models.size()), P(models.size());
-  std::vector<std::vector<Efficiency>> eff(models.size());
+  std::vector<std::vector<TableEfficiency>> eff(models.size());
   // A CSV cell: empty where the model cannot say (no bulk density, no standard error).
   auto csv_cell = [](double v) { return std::isfinite(v) ? format_value(v) : std::string(); };
   for (std::size_t i = 0; i < models.size(); ++i) {
@@ -75,12 +75,12 @@ void run_compare(const CompareOptions& o) {
       const bool ok = models[i].model->estimator().predict(q, OutOfRange::kRefuse, &p) == Status::kOk;
       Q[i].push_back(ok ? kg_s_to_tph(p.flow_kg_s) : NAN);
       P[i].push_back(ok ? W_to_kW(p.power_W) : NAN);
-      eff[i].push_back(ok ? efficiency_of(p) : Efficiency{NAN, NAN, NAN, NAN});
+      eff[i].push_back(ok ? efficiency_of(models[i].model->estimator(), q, p) : TableEfficiency{NAN, NAN, NAN, NAN});
       if (!ok) continue;
       c.n_rpm.push_back(n);
       c.Q_tph.push_back(Q[i].back());
       c.P_kW.push_back(P[i].back());
-      const Efficiency& e = eff[i].back();
+      const TableEfficiency& e = eff[i].back();
       csv += c.label + "," + format_value(n) + "," + format_value(Q[i].back()) + "," + format_value(P[i].back()) + "," +
              csv_cell(e.eta_v) + "," + csv_cell(e.eta_v_std) + "," + csv_cell(e.E_kWh_per_t) + "," +
              csv_cell(e.E_std_kWh_per_t) + "\n";
@@ -111,7 +111,7 @@ void run_compare(const CompareOptions& o) {
   for (std::size_t k = 0; k < ns.size(); ++k) {
     std::printf("%8s", format_value(ns[k]).c_str());
     for (std::size_t i = 0; i < models.size(); ++i) {
-      const Efficiency& e = eff[i][k];
+      const TableEfficiency& e = eff[i][k];
       const std::string text = std::isnan(Q[i][k]) ? "outside the table"
                                                     : with_error(e.eta_v, e.eta_v_std, 3) + "  " +
                                                           with_error(e.E_kWh_per_t, e.E_std_kWh_per_t, 4);

@@ -100,7 +100,7 @@ void run_predict(const PredictOptions& o) {
     if (ps != Status::kOk) throw std::runtime_error(status_message(ps));
     nlohmann::ordered_json row = {{"D_mm", o.D_mm}, {"d_mm", o.d_mm}, {"s_mm", o.s_mm}, {"n_rpm", n},
                           {"Q_tph", kg_s_to_tph(p.flow_kg_s)}, {"P_kW", W_to_kW(p.power_W)}};
-    const Efficiency e = efficiency_of(p);
+    const TableEfficiency e = efficiency_of(est, q, p);
     row["eta_v"] = json_number(e.eta_v);
     row["eta_v_std"] = json_number(e.eta_v_std);
     row["E_kWh_per_t"] = json_number(e.E_kWh_per_t);

@@ -55,10 +55,16 @@ CalibrateConveyorCommand::CalibrateConveyorCommand(CLI::App& app) {
   sub_->add_option("file", file_, "calibration .toml ([calibration], [[parameter]], [[target]], [[check]])")->required();
   sub_->add_option("--journal", journal_, "journal of every run (default: FILE's name .journal.csv in the current folder)");
   sub_->add_option("--json", json_, "write the result as JSON to this file");
+  sub_->add_flag("--check", check_, "read the calibration file and its scenario, report faults, run nothing");
 }
 
 void CalibrateConveyorCommand::run(std::ostream& out, std::ostream& progress) const {
   const ConveyorCalibrationSpec spec = auger::dem::load_conveyor_calibration(file_);
+  if (check_) {
+    out << file_ << ": ok (" << spec.parameters.size() << " parameters, " << spec.targets.size() << " targets, "
+        << spec.checks.size() << " checks; scenario " << spec.scenario << ")\n";
+    return;
+  }
   const std::string journal =
       journal_.empty() ? std::filesystem::path(file_).stem().string() + ".journal.csv" : journal_;
   const auto eval = auger::dem::section_evaluator(spec, journal, progress);

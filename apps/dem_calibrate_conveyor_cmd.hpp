@@ -24,6 +24,7 @@ class CalibrateConveyorCommand {
  private:
   CLI::App* sub_ = nullptr;
   std::string file_, journal_, json_;
+  bool check_ = false;
 };
 
 }  // namespace auger::dem_cli

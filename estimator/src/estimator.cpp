@@ -31,6 +31,18 @@ bool is_column(const char* name, const char* unit, const char* prefix) {
 
 bool base_predict(const void* context, double n_rpm, double* Q_tph, double* P_kW);
 
+// The `bulk_density_kg_m3` metadata: *rho 0 when absent; false when it is not a number in range.
+bool read_bulk_density(const TableView& table, double* rho) {
+  const char* value = nullptr;
+  std::size_t length = 0;
+  double v = 0.0;
+  if (table.metadata_value("bulk_density_kg_m3", &value, &length) &&
+      (!read_decimal(value, length, &v) || !(v >= kMinBulkDensity_kg_m3 && v <= kMaxBulkDensity_kg_m3)))
+    return false;
+  if (rho != nullptr) *rho = v;
+  return true;
+}
+
 struct BaseContext {
   const Estimator* estimator;
   const Query* query;
@@ -85,19 +97,10 @@ Status Estimator::open(const TableView* table) {
     }
   }
   if (flow_channel_ < 0 || power_channel_ < 0) return Status::kMissingChannel;
-  static const char* const kEfficiency[4] = {"eta_v", "eta_v_std", "E_kWh_per_t", "E_std_kWh_per_t"};
-  for (int e = 0; e < 4; ++e) efficiency_channel_[e] = table->find_channel(kEfficiency[e]);
-
   // The bulk density of eta_v: a number in range, or the table is refused.
-  const char* value = nullptr;
-  std::size_t length = 0;
-  if (table->metadata_value("bulk_density_kg_m3", &value, &length)) {
-    double rho = 0.0;
-    if (!read_decimal(value, length, &rho) || !(rho >= kMinBulkDensity_kg_m3 && rho <= kMaxBulkDensity_kg_m3)) {
-      *this = Estimator();
-      return Status::kBadMetadata;
-    }
-    bulk_density_kg_m3_ = rho;
+  if (!read_bulk_density(*table, nullptr)) {
+    *this = Estimator();
+    return Status::kBadMetadata;
   }
 
   // Effects of an extended model: "effect: name p=v ..." lines of the metadata.
@@ -141,27 +144,35 @@ Status Estimator::predict_base(const Query& query, OutOfRange mode, Prediction* 
   p.base_power_W = p.channels[power_channel_] * power_to_si_;
   p.flow_kg_s = p.base_flow_kg_s;
   p.power_W = p.base_power_W;
-  add_efficiency(query, p);
   return Status::kOk;
 }
 
-void Estimator::add_efficiency(const Query& query, Prediction& p) const {
+double Estimator::bulk_density_kg_m3() const {
+  double rho = 0.0;
+  return table_ != nullptr && read_bulk_density(*table_, &rho) ? rho : 0.0;
+}
+
+Efficiency Estimator::efficiency(const Query& query, const Prediction& p) const {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  const double rev_s = query.speed_rad_s / (2.0 * kPi);
-  const double plug = plug_flow_kg_s(bulk_density_kg_m3_, query.outer_diameter_m, query.shaft_diameter_m,
-                                     query.pitch_m, rev_s);
-  p.eta_v = bulk_density_kg_m3_ > 0.0 && plug != 0.0 ? p.flow_kg_s / plug : kNaN;
-  p.specific_energy_J_per_kg = p.flow_kg_s > 0.0 ? p.power_W / p.flow_kg_s : kNaN;
+  Efficiency e;
+  const double rho = bulk_density_kg_m3();
+  const double plug = plug_flow_kg_s(rho, query.outer_diameter_m, query.shaft_diameter_m, query.pitch_m,
+                                     query.speed_rad_s / (2.0 * kPi));
+  e.eta_v = rho > 0.0 && plug != 0.0 ? p.flow_kg_s / plug : kNaN;
+  e.specific_energy_J_per_kg = p.flow_kg_s > 0.0 ? p.power_W / p.flow_kg_s : kNaN;
   // The table's relative error at this point, carried over to the value with the effects.
-  auto relative = [&](int value, int error) {
+  auto relative = [&](const char* value_name, const char* error_name) {
+    const int value = table_ != nullptr ? table_->find_channel(value_name) : -1;
+    const int error = table_ != nullptr ? table_->find_channel(error_name) : -1;
     if (value < 0 || error < 0) return kNaN;
-    const double v = p.channels[value], e = p.channels[error];
-    return v != 0.0 ? e / (v < 0.0 ? -v : v) : kNaN;
+    const double v = p.channels[value], err = p.channels[error];
+    return v != 0.0 ? err / (v < 0.0 ? -v : v) : kNaN;
   };
-  const double ae = p.eta_v < 0.0 ? -p.eta_v : p.eta_v;
-  const double ee = p.specific_energy_J_per_kg;
-  p.eta_v_std = relative(efficiency_channel_[0], efficiency_channel_[1]) * ae;
-  p.specific_energy_std_J_per_kg = relative(efficiency_channel_[2], efficiency_channel_[3]) * (ee < 0.0 ? -ee : ee);
+  const double eta = e.eta_v < 0.0 ? -e.eta_v : e.eta_v;
+  const double energy = e.specific_energy_J_per_kg < 0.0 ? -e.specific_energy_J_per_kg : e.specific_energy_J_per_kg;
+  e.eta_v_std = relative("eta_v", "eta_v_std") * eta;
+  e.specific_energy_std_J_per_kg = relative("E_kWh_per_t", "E_std_kWh_per_t") * energy;
+  return e;
 }
 
 Status Estimator::predict(const Query& query, OutOfRange mode, Prediction* out) const {
@@ -183,7 +194,6 @@ Status Estimator::predict(const Query& query, OutOfRange mode, Prediction* out) 
       return Status::kOutOfRange;
     p.flow_kg_s = tph_to_kg_s(Q_tph);
     p.power_W = kW_to_W(P_kW);
-    add_efficiency(query, p);
   }
   return Status::kOk;
 }

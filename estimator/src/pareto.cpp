@@ -151,9 +151,10 @@ ParetoResult pareto_from_table(const Table& table, const ParetoOptions& options)
         p.flow_kg_s = pr.flow_kg_s;
         p.power_W = pr.power_W;
         p.specific_energy_J_per_kg = pr.flow_kg_s > 0.0 ? pr.power_W / pr.flow_kg_s : 0.0;
-        p.specific_energy_std_J_per_kg = pr.specific_energy_std_J_per_kg;
-        p.eta_v = pr.eta_v;
-        p.eta_v_std = pr.eta_v_std;
+        const Efficiency e = estimator.efficiency(q, pr);
+        p.specific_energy_std_J_per_kg = e.specific_energy_std_J_per_kg;
+        p.eta_v = e.eta_v;
+        p.eta_v_std = e.eta_v_std;
         result.candidates.push_back(std::move(p));
       }
     }

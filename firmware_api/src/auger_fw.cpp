@@ -161,15 +161,15 @@ void zero_monitor_out(auger_fw_monitor_out_t* out) { std::memset(out, 0, sizeof 
 
 // The checks and the prediction of auger_fw_predict and auger_fw_predict_efficiency.
 auger_fw_status_t predict_point(const auger_fw_t* self, double speed_rad_s, const auger_fw_conditions_t* conditions,
-                                auger::Prediction* p) {
+                                auger::Query* q, auger::Prediction* p) {
   const State* s = live_state(self);
   if (s == nullptr) return AUGER_FW_E_NOT_INITIALISED;
   if (!is_finite(speed_rad_s)) return AUGER_FW_E_BAD_ARGUMENT;
   auger_fw_conditions_t c = {0.0, 0.0, 0.0};
   if (conditions != nullptr) c = *conditions;
   if (!is_finite(c.hopper_level) || !is_finite(c.hours) || !is_finite(c.time_s)) return AUGER_FW_E_BAD_ARGUMENT;
-  const Status status =
-      s->estimator.predict(make_query(*s, speed_rad_s, c.hopper_level, c.hours, c.time_s), mode_of(*s), p);
+  *q = make_query(*s, speed_rad_s, c.hopper_level, c.hours, c.time_s);
+  const Status status = s->estimator.predict(*q, mode_of(*s), p);
   return status == Status::kOk ? AUGER_FW_OK : to_c(status);
 }
 
@@ -269,8 +269,9 @@ auger_fw_status_t auger_fw_predict(const auger_fw_t* self, double speed_rad_s,
                                    const auger_fw_conditions_t* conditions,
                                    auger_fw_prediction_t* out) {
   if (out == nullptr) return AUGER_FW_E_BAD_ARGUMENT;
+  auger::Query q;
   auger::Prediction p;
-  const auger_fw_status_t status = predict_point(self, speed_rad_s, conditions, &p);
+  const auger_fw_status_t status = predict_point(self, speed_rad_s, conditions, &q, &p);
   if (status != AUGER_FW_OK) return status;
   out->flow_kg_s = p.flow_kg_s;
   out->power_W = p.power_W;
@@ -284,14 +285,17 @@ auger_fw_status_t auger_fw_predict_efficiency(const auger_fw_t* self, double spe
                                               const auger_fw_conditions_t* conditions,
                                               auger_fw_efficiency_t* out) {
   if (out == nullptr) return AUGER_FW_E_BAD_ARGUMENT;
+  auger::Query q;
   auger::Prediction p;
-  const auger_fw_status_t status = predict_point(self, speed_rad_s, conditions, &p);
+  const auger_fw_status_t status = predict_point(self, speed_rad_s, conditions, &q, &p);
   if (status != AUGER_FW_OK) return status;
-  out->volumetric_efficiency = p.eta_v;
-  out->volumetric_efficiency_std = p.eta_v_std;
-  out->specific_energy_J_per_kg = p.specific_energy_J_per_kg;
-  out->specific_energy_std_J_per_kg = p.specific_energy_std_J_per_kg;
-  out->bulk_density_kg_m3 = live_state(self)->estimator.bulk_density_kg_m3();
+  const auger::Estimator& estimator = live_state(self)->estimator;
+  const auger::Efficiency e = estimator.efficiency(q, p);
+  out->volumetric_efficiency = e.eta_v;
+  out->volumetric_efficiency_std = e.eta_v_std;
+  out->specific_energy_J_per_kg = e.specific_energy_J_per_kg;
+  out->specific_energy_std_J_per_kg = e.specific_energy_std_J_per_kg;
+  out->bulk_density_kg_m3 = estimator.bulk_density_kg_m3();
   return AUGER_FW_OK;
 }
 

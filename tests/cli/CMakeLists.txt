@@ -10,6 +10,12 @@ file(WRITE ${cli_dir}/speed.csv
   "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n"
   "160,70,75,20,2,0.1\n"
   "160,70,75,70,7,0.35\n")
+# The same with a bulk density and the DEM efficiency channels (standard errors 2 % and 4 %).
+file(WRITE ${cli_dir}/dense.csv
+  "# L_m: 4\n# bulk_density_kg_m3: 1000\n"
+  "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW,eta_v,eta_v_std,E_kWh_per_t,E_std_kWh_per_t\n"
+  "160,70,75,20,2,0.1,1.4,0.028,0.05,0.002\n"
+  "160,70,75,70,7,0.35,1.4,0.028,0.05,0.002\n")
 file(WRITE ${cli_dir}/gap.csv
   "D_mm,d_mm,s_mm,n_rpm,Q_tph,P_kW\n"
   "150,60,100,20,1,0.1\n150,60,100,50,2,0.2\n200,60,100,20,3,0.3\n")
@@ -48,7 +54,15 @@ auger_cli_test(predict_outside ARGS predict --table speed.csv --D 160 --d 70 --s
 auger_cli_test(predict_outside_says_why ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 80
                PASS "outside the grid.*--clamp")
 auger_cli_test(predict_clamp ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 80 --clamp
-               PASS "7.0000 +0.3500 +\\(clamped\\)")
+               PASS "7.0000 +0.3500 .*\\(clamped\\)")
+# 45 rpm at 1000 kg/m3: plug flow 1000 pi/4 (0.16^2 - 0.07^2) 0.075 (45/60) = 3.2922 t/h, so eta_v
+# = 4.5 / 3.2922 = 1.3669 +- 2 %; E = 0.225 / 4.5 = 0.05 kWh/t +- 4 %. Without a bulk density: null.
+auger_cli_test(predict_efficiency ARGS predict --table dense.csv --D 160 --d 70 --s 75 --n 45 --json
+               PASS "\"eta_v\": 1\\.3668[0-9]*,[^}]*\"eta_v_std\": 0\\.02733[0-9]*,[^}]*\"E_kWh_per_t\": 0\\.0(5|49999)[0-9]*,[^}]*\"E_std_kWh_per_t\": 0\\.00(2|19999)")
+auger_cli_test(predict_efficiency_text ARGS predict --table dense.csv --D 160 --d 70 --s 75 --n 45
+               PASS "1\\.367 \\+- 0\\.027 +0\\.0500 \\+- 0\\.0020")
+auger_cli_test(predict_no_density ARGS predict --table speed.csv --D 160 --d 70 --s 75 --n 45 --json
+               PASS "\"eta_v\": null")
 auger_cli_test(table_gap ARGS table info gap.csv PASS "missing D_mm=200, d_mm=60, s_mm=100, n_rpm=50")
 # table plot: one line per construction of the grid; a table without speeds is refused.
 file(WRITE ${cli_dir}/two.csv
@@ -109,6 +123,13 @@ endif()
 if(TARGET auger-dem)
   file(GLOB_RECURSE shipped_scenarios ${PROJECT_SOURCE_DIR}/dem_offline/scenarios/*.toml)
   add_test(NAME cli_dem_check_shipped COMMAND auger-dem check ${shipped_scenarios})
+  # The shipped calibrations read, with their scenarios and every parameter a key of them.
+  file(GLOB shipped_calibrations ${PROJECT_SOURCE_DIR}/dem_offline/calibrations/*.toml)
+  foreach(calib ${shipped_calibrations})
+    get_filename_component(stem ${calib} NAME_WE)
+    add_test(NAME cli_dem_calibration_reads_${stem} COMMAND auger-dem calibrate-conveyor --check ${calib})
+    set_tests_properties(cli_dem_calibration_reads_${stem} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION ": ok [(]")
+  endforeach()
   file(WRITE ${cli_dir}/window19.toml
     "[case]\nkind = \"periodic_section\"\nD_mm = 160\nd_mm = 70\ns_mm = 75\nfill = 0.3\n"
     "[run]\nmin_warmup_s = 1.0\nmin_measure_s = 2.4\nmax_s = 3.4\n")

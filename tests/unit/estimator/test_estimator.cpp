@@ -188,8 +188,9 @@ TEST_CASE("volumetric efficiency and energy per tonne: from the prediction, with
   Model m(t);
   REQUIRE(m.status == Status::kOk);
   CHECK(m.est.bulk_density_kg_m3() == 1000.0);
-  Prediction p;
-  REQUIRE(m.est.predict(paper_query(50), OutOfRange::kRefuse, &p) == Status::kOk);
+  Prediction pr;
+  REQUIRE(m.est.predict(paper_query(50), OutOfRange::kRefuse, &pr) == Status::kOk);
+  const Efficiency p = m.est.efficiency(paper_query(50), pr);
   const double plug_tph = 1000.0 * 3.14159265358979323846 / 4.0 * (0.16 * 0.16 - 0.07 * 0.07) * 0.075 * (50.0 / 60.0) * 3.6;
   CHECK(plug_tph == doctest::Approx(3.6582).epsilon(1e-4));
   CHECK(p.eta_v == doctest::Approx(5.0 / plug_tph));
@@ -202,18 +203,21 @@ TEST_CASE("volumetric efficiency and energy per tonne: from the prediction, with
   t.metadata.push_back({"effect", "fill_level f=0.5"});
   Model half(t);
   REQUIRE(half.status == Status::kOk);
-  Prediction h;
-  REQUIRE(half.est.predict(paper_query(50), OutOfRange::kRefuse, &h) == Status::kOk);
+  Prediction hp;
+  REQUIRE(half.est.predict(paper_query(50), OutOfRange::kRefuse, &hp) == Status::kOk);
+  const Efficiency h = half.est.efficiency(paper_query(50), hp);
   CHECK(h.eta_v == doctest::Approx(0.5 * p.eta_v));
   CHECK(h.specific_energy_J_per_kg == doctest::Approx(p.specific_energy_J_per_kg));
 
   // A table without a bulk density or the channels cannot say: NaN.
   Model plain(speed_table());
-  REQUIRE(plain.est.predict(paper_query(50), OutOfRange::kRefuse, &p) == Status::kOk);
-  CHECK(p.eta_v != p.eta_v);
-  CHECK(p.eta_v_std != p.eta_v_std);
-  CHECK(p.specific_energy_std_J_per_kg != p.specific_energy_std_J_per_kg);
-  CHECK(p.specific_energy_J_per_kg == doctest::Approx(0.05 * 3600.0));
+  REQUIRE(plain.est.predict(paper_query(50), OutOfRange::kRefuse, &pr) == Status::kOk);
+  const Efficiency none = plain.est.efficiency(paper_query(50), pr);
+  CHECK(plain.est.bulk_density_kg_m3() == 0.0);
+  CHECK(none.eta_v != none.eta_v);
+  CHECK(none.eta_v_std != none.eta_v_std);
+  CHECK(none.specific_energy_std_J_per_kg != none.specific_energy_std_J_per_kg);
+  CHECK(none.specific_energy_J_per_kg == doctest::Approx(0.05 * 3600.0));
 }
 
 TEST_CASE("a bulk density that is not a number in range is refused at open") {

@@ -37,18 +37,22 @@ struct Prediction {
   double power_W = 0.0;     ///< with the model's effects
   double base_flow_kg_s = 0.0;
   double base_power_W = 0.0;
-  /// Volumetric efficiency of flow_kg_s (efficiency.hpp, plug_flow_kg_s): NaN when the table
-  /// names no bulk density (`bulk_density_kg_m3` metadata) or the speed is 0.
+  double channels[kMaxChannels] = {};  ///< every channel as interpolated, in the table's units
+  std::uint32_t clamped_axes = 0;      ///< bit per table axis that was clamped
+};
+
+/// How well a prediction uses the screw's size and its power (Estimator::efficiency).
+struct Efficiency {
+  /// Volumetric efficiency of the predicted flow (efficiency.hpp, plug_flow_kg_s): NaN when
+  /// the table names no bulk density (`bulk_density_kg_m3` metadata) or the speed is 0.
   double eta_v = 0.0;
-  /// Specific energy power_W / flow_kg_s, J/kg: NaN where the flow is not positive.
+  /// Specific energy power / flow, J/kg: NaN where the flow is not positive.
   double specific_energy_J_per_kg = 0.0;
   /// Standard errors of the two: the table's relative error at this point (its eta_v_std over
   /// eta_v, E_std_kWh_per_t over E_kWh_per_t, as interpolated) times the value; NaN when the
   /// table has no such channels (a theory table, a table made before them).
   double eta_v_std = 0.0;
   double specific_energy_std_J_per_kg = 0.0;
-  double channels[kMaxChannels] = {};  ///< every channel as interpolated, in the table's units
-  std::uint32_t clamped_axes = 0;      ///< bit per table axis that was clamped
 };
 
 class Estimator {
@@ -74,8 +78,13 @@ class Estimator {
   std::size_t extra_axis(std::size_t i) const { return extra_axes_[i]; }
   int flow_channel() const { return flow_channel_; }
   int power_channel() const { return power_channel_; }
-  /// The table's bulk density (`bulk_density_kg_m3` metadata), kg/m3; 0 when it names none.
-  double bulk_density_kg_m3() const { return bulk_density_kg_m3_; }
+  /// The table's bulk density (`bulk_density_kg_m3` metadata, checked by open), kg/m3; 0 when
+  /// it names none. Reads the metadata: O(its length).
+  double bulk_density_kg_m3() const;
+  /// The efficiency of a prediction `p` this estimator made at `query` (its flow and power,
+  /// effects included). Looks up the table's channels and metadata each time (nothing is kept,
+  /// so the state a controller holds does not grow): O(channels + metadata), no heap.
+  Efficiency efficiency(const Query& query, const Prediction& p) const;
 
   /// Range of the speed axis in rad/s.
   double min_speed_rad_s() const;
@@ -87,14 +96,8 @@ class Estimator {
   double to_table_[kMaxAxes] = {};           // SI -> table unit factor per axis
   std::size_t extra_axes_[kMaxAxes] = {};
   std::size_t extra_count_ = 0;
-  // Fills the efficiency fields of p from its flow and power and the interpolated channels.
-  void add_efficiency(const Query& query, Prediction& p) const;
-
   int flow_channel_ = -1, power_channel_ = -1;
   double flow_to_si_ = 1.0, power_to_si_ = 1.0;
-  double bulk_density_kg_m3_ = 0.0;
-  // eta_v, eta_v_std, E_kWh_per_t, E_std_kWh_per_t (-1: absent).
-  int efficiency_channel_[4] = {-1, -1, -1, -1};
   EffectSet effects_;
 };
 
