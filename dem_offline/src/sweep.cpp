@@ -154,10 +154,15 @@ SweepSpec load_sweep(const std::string& path) {
   if (sweep == nullptr) throw std::runtime_error(path + ": missing [sweep] (name, L_m)");
   if (grid == nullptr) throw std::runtime_error(path + ": missing [grid] (D_mm, d_mm, s_mm, n_rpm)");
   if (kase == nullptr) throw std::runtime_error(path + ": missing [case] (kind, and what the case runs)");
-  check_keys(*sweep, path, "sweep", {"name", "L_m"});
+  check_keys(*sweep, path, "sweep", {"name", "L_m", "provenance"});
   check_keys(*grid, path, "grid", {"D_mm", "d_mm", "s_mm", "n_rpm", "fill_set"});
   spec.name = sweep->get("name") && sweep->get("name")->is_string() ? *sweep->get("name")->value<std::string>() : "";
   if (spec.name.empty()) throw std::runtime_error(path + ": [sweep] name must be a non-empty string");
+  if (const toml::node* p = sweep->get("provenance")) {
+    if (!p->is_string() || p->value<std::string>()->find('\n') != std::string::npos)
+      throw std::runtime_error(at_line(path, *p) + ": [sweep] provenance must be a string of one line");
+    spec.provenance = *p->value<std::string>();
+  }
   if (const toml::node* L = sweep->get("L_m")) {
     if (!L->is_number() || !(*L->value<double>() > 0))
       throw std::runtime_error(at_line(path, *L) + ": [sweep] L_m must be a positive number (m)");
@@ -299,6 +304,7 @@ class JournalWriter {
     p += "# source: auger-dem sweep " + spec.name + "\n";
     p += "# scenario: " + spec.source.substr(spec.source.find_last_of('/') + 1) + " (crc32 " + crc_text(spec.crc) +
          ", case kind " + spec.case_kind + ")\n";
+    if (!spec.provenance.empty()) p += "# provenance: " + spec.provenance + "\n";
     if (!options.engine_version.empty()) p += "# engine_version: " + options.engine_version + "\n";
     if (!options.created.empty()) p += "# created: " + options.created + "\n";
     if (options.bulk_density_kg_m3 > 0)

@@ -17,6 +17,11 @@ inline dem::CaseResult analytic_case(const dem::SweepSpec& spec, const dem::Swee
   r.fill = 0.5 + s;
   r.run_s = 1.0 + c.n_rpm / 100.0;
   r.steps = r.run_s / 2.66e-5;
+  // psi over the annulus share of D^2, and the basic method's c0 g L / 3.6e6 per tonne.
+  r.eta_v = 0.9 * D * D / (D * D - 0.06 * 0.06);
+  r.eta_v_std = 0.01 * r.eta_v;
+  r.E_kWh_per_t = r.P_kW / r.Q_tph;
+  r.E_std_kWh_per_t = 0.015 * r.E_kWh_per_t;
   return r;
 }
 

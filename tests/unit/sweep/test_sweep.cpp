@@ -66,9 +66,12 @@ TEST_CASE("a full sweep writes the table and its CSV with every case's result an
   o.output = kDir + "full.augtab";
   o.engine_version = "test";
   o.created = "2026-12-14";
+  o.bulk_density_kg_m3 = 1050;
   clean(o.output);
   std::ostringstream progress;
-  const SweepReport r = run_sweep(spec, test::analytic_case, o, progress);
+  SweepSpec with_provenance = spec;
+  with_provenance.provenance = "psi 0.9 and c0 5.5 fitted by the paper";
+  const SweepReport r = run_sweep(with_provenance, test::analytic_case, o, progress);
   CHECK(r.run == 12);
   CHECK(r.table_written);
   const Table t = load_table(o.output);
@@ -77,11 +80,17 @@ TEST_CASE("a full sweep writes the table and its CSV with every case's result an
   CHECK(t.meta("source") == "auger-dem sweep t");
   CHECK(t.meta("created") == "2026-12-14");
   CHECK(t.meta("engine_version") == "test");
+  CHECK(t.meta("bulk_density_kg_m3") == "1050");
+  CHECK(t.meta("provenance") == "psi 0.9 and c0 5.5 fitted by the paper");
   for (const SweepCase& c : sweep_cases(spec)) {
     const CaseResult want = test::analytic_case(spec, c, progress);
     CHECK(t.at(c.index, static_cast<std::size_t>(t.find_channel("Q_tph"))) == want.Q_tph);
     CHECK(t.at(c.index, static_cast<std::size_t>(t.find_channel("P_std_kW"))) == want.P_std_kW);
     CHECK(t.at(c.index, static_cast<std::size_t>(t.find_channel("run_s"))) == want.run_s);
+    CHECK(t.at(c.index, static_cast<std::size_t>(t.find_channel("eta_v"))) == want.eta_v);
+    CHECK(t.at(c.index, static_cast<std::size_t>(t.find_channel("eta_v_std"))) == want.eta_v_std);
+    CHECK(t.at(c.index, static_cast<std::size_t>(t.find_channel("E_kWh_per_t"))) == want.E_kWh_per_t);
+    CHECK(t.at(c.index, static_cast<std::size_t>(t.find_channel("E_std_kWh_per_t"))) == want.E_std_kWh_per_t);
   }
   CHECK(progress.str().find("ETA") != std::string::npos);
 }
@@ -201,6 +210,12 @@ TEST_CASE("bad sweep files and shards get messages that say where") {
   const std::string shaft =
       error("e4.toml", "[sweep]\nname = \"x\"\n[grid]\nD_mm = [150]\nd_mm = [160]\ns_mm = [100]\nn_rpm = [20]\n[case]\nkind = \"k\"\n");
   CHECK(shaft.find("not below outer diameter") != std::string::npos);
+  CHECK(error("e5.toml", "[sweep]\nname = \"x\"\nprovenance = 4\n[grid]\nD_mm = [150]\nd_mm = [60]\ns_mm = [100]\n"
+                         "n_rpm = [20]\n[case]\nkind = \"k\"\n")
+            .find("e5.toml:3: [sweep] provenance must be a string") != std::string::npos);
+  CHECK(load_sweep(write_file("e6.toml", "[sweep]\nname = \"x\"\nprovenance = \"fitted\"\n[grid]\nD_mm = [150]\n"
+                                         "d_mm = [60]\ns_mm = [100]\nn_rpm = [20]\n[case]\nkind = \"k\"\n"))
+            .provenance == "fitted");
   CHECK_THROWS_AS(parse_shard("3/3"), std::invalid_argument);
   CHECK_THROWS_AS(parse_shard("a/3"), std::invalid_argument);
   CHECK(parse_shard("2/5").count == 5);

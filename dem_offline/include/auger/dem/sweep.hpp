@@ -21,6 +21,9 @@ struct SweepSpec {
   std::string source;  ///< the sweep file, for messages and provenance
   std::string name;
   double length_m = 4.0;
+  /// [sweep] provenance: where the case's values come from (which targets fitted which
+  /// parameters), written into the table's metadata; one line.
+  std::string provenance;
   std::vector<double> D_mm, d_mm, s_mm, n_rpm;
   std::vector<double> fill_set;  ///< empty: the table has no fill axis
   std::string case_kind;         ///< [case] kind

@@ -4,6 +4,8 @@
 /// (power over flow). One definition for the DEM tables, the estimator and the firmware. No heap.
 #include <cstddef>
 
+#include "auger/units.hpp"
+
 namespace auger {
 
 /// Bulk densities a table may name (`bulk_density_kg_m3` metadata), kg/m3.
@@ -13,7 +15,7 @@ constexpr double kMaxBulkDensity_kg_m3 = 20000.0;
 /// The flow of a full section as a plug at the screw's advance: rho_b pi/4 (D^2 - d^2) s n,
 /// n in rev/s; kg/s.
 constexpr double plug_flow_kg_s(double bulk_density_kg_m3, double D_m, double d_m, double s_m, double rev_s) {
-  return bulk_density_kg_m3 * (3.14159265358979323846 / 4.0) * (D_m * D_m - d_m * d_m) * s_m * rev_s;
+  return bulk_density_kg_m3 * (kPi / 4.0) * (D_m * D_m - d_m * d_m) * s_m * rev_s;
 }
 
 /// 1 kWh/t = 3.6e6 J per 1000 kg.
