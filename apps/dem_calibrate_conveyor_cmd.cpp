@@ -22,7 +22,7 @@ using auger::dem::SectionResult;
 
 std::string values_text(const ConveyorCalibrationSpec& spec, const std::vector<double>& v) {
   std::string s;
-  for (std::size_t j = 0; j < v.size(); ++j) s += (j ? ", " : "") + spec.parameters[j].key + " " + cli::format_value(v[j]);
+  for (std::size_t j = 0; j < v.size(); ++j) s += (j ? ", " : "") + spec.parameters[j].key + " " + auger::dem::six_digits(v[j]);
   return s;
 }
 
@@ -70,7 +70,7 @@ void CalibrateConveyorCommand::run(std::ostream& out, std::ostream& progress) co
   const auto eval = auger::dem::section_evaluator(spec, journal, progress);
   std::size_t n = 0;
   const auto r = auger::dem::calibrate_conveyor(spec, eval, [&](const CalibrationPoint& p) {
-    progress << "point " << ++n << ": " << values_text(spec, p.values) << "  misfit " << cli::format_value(p.misfit)
+    progress << "point " << ++n << ": " << values_text(spec, p.values) << "  misfit " << auger::dem::six_digits(p.misfit)
              << "\n" << std::flush;
   });
 
@@ -78,20 +78,20 @@ void CalibrateConveyorCommand::run(std::ostream& out, std::ostream& progress) co
   out << "points evaluated: " << r.points.size() << "; stopped: " << r.stop_reason << "\n";
   for (std::size_t i = 0; i < r.points.size(); ++i)
     out << (i == r.best ? "* " : "  ") << values_text(spec, r.points[i].values) << "   misfit "
-        << cli::format_value(r.points[i].misfit) << "\n";
+        << auger::dem::six_digits(r.points[i].misfit) << "\n";
   const CalibrationPoint& best = r.points[r.best];
   out << "best: " << values_text(spec, best.values) << (r.matched ? " (every target within " : " (not every target within ")
       << cli::format_value(100.0 * spec.tolerance) << " %)\n";
   for (std::size_t j = 0; j < spec.parameters.size(); ++j)
     out << "  " << spec.parameters[j].key << " in [" << cli::format_value(spec.parameters[j].min) << ", "
-        << cli::format_value(spec.parameters[j].max) << "]: " << cli::format_value(best.values[j])
-        << (std::isfinite(r.uncertainty[j]) ? " +- " + cli::format_value(r.uncertainty[j]) + " (misfit + 1)"
+        << cli::format_value(spec.parameters[j].max) << "]: " << auger::dem::six_digits(best.values[j])
+        << (std::isfinite(r.uncertainty[j]) ? " +- " + auger::dem::six_digits(r.uncertainty[j]) + " (misfit + 1)"
                                             : std::string(" (uncertainty not bracketed by the search)"))
         << "\n";
   out << "fitted targets:\n";
   print_targets(out, spec.targets, best.results);
   if (!spec.checks.empty()) {
-    out << "held-out checks (not fitted), misfit " << cli::format_value(r.check_misfit) << ":\n";
+    out << "held-out checks (not fitted), misfit " << auger::dem::six_digits(r.check_misfit) << ":\n";
     print_targets(out, spec.checks, r.checks);
   }
   for (const std::string& c : r.conflicts) out << "targets pull against each other: " << c << "\n";

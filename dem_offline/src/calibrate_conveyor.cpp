@@ -112,11 +112,17 @@ void describe_best(const ConveyorCalibrationSpec& spec, ConveyorCalibrationResul
       return s;
     };
     r.conflicts.push_back("to meet " + names(up) + ", " + spec.parameters[j].key + " must rise; to meet " +
-                          names(down) + ", it must fall (at " + format_number(best.values[j]) + ")");
+                          names(down) + ", it must fall (at " + six_digits(best.values[j]) + ")");
   }
 }
 
 }  // namespace
+
+std::string six_digits(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 
 ConveyorCalibrationSpec load_conveyor_calibration(const std::string& path) {
   const toml::table root = tomlkeys::parse_file(path);
@@ -295,7 +301,7 @@ SectionEvaluator section_evaluator(const ConveyorCalibrationSpec& spec, const st
     std::string what;
     for (std::size_t j = 0; j < values.size(); ++j) {
       root["material"].as_table()->insert_or_assign(spec.parameters[j].key, values[j]);
-      what += (what.empty() ? "" : ", ") + spec.parameters[j].key + " " + format_number(values[j]);
+      what += (what.empty() ? "" : ", ") + spec.parameters[j].key + " " + six_digits(values[j]);
     }
     PeriodicSectionSpec s = periodic_section_from_file(root, spec.scenario);
     s.speed_rpm = t.speed_rpm;

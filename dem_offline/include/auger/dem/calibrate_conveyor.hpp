@@ -90,6 +90,10 @@ double conveyor_misfit(const ConveyorCalibrationSpec& spec, const std::vector<Co
 ConveyorCalibrationResult calibrate_conveyor(const ConveyorCalibrationSpec& spec, const SectionEvaluator& eval,
                                              const std::function<void(const CalibrationPoint&)>& progress = {});
 
+/// Six significant digits: a point is min + u (max - min) with u a binary fraction, whose
+/// shortest exact text may carry rounding noise (0.30500000000000005).
+std::string six_digits(double value);
+
 /// The evaluator that runs the scenario (run_periodic_section) with the journal `journal`:
 /// a CSV of every run, read first, so that a run already made is not made again.
 SectionEvaluator section_evaluator(const ConveyorCalibrationSpec& spec, const std::string& journal,
