@@ -111,11 +111,13 @@ struct Provenance {
 // turns with the screw: 0.15 (LIGGGHTS agrees with our flow there within about 6 %, issue 12).
 // Power bands: the DEM's power is the bulk dragged against the trough, above CEMA's shaft power
 // without its overload factor; at most 4 times it (LIGGGHTS's torque on REF-160 is 1.7 times
-// ours, docs/study/crosscheck.md, which would put REF-160 near 4). In REF-160's short pitch
-// (s/D 0.47) the bulk turned per tonne conveyed is largest: at least 1.5 times CEMA; in Table 4's pitches (s/D
-// 0.5-1.33) CEMA's capacity term grows with the pitch where the DEM power does not: at least 1.
+// ours, docs/study/crosscheck.md, which would put REF-160 near 4). In REF-160's closed tube
+// (pitch s/D 0.47) the bulk turned per tonne conveyed is largest: at least 1.5 times CEMA. Where
+// the bulk is not turned (the extended model's flights slip, at 0.2525 against the trough's
+// 0.52), or in Table 4's pitches (s/D 0.5-1.33, CEMA's capacity term growing with the pitch where
+// the DEM power does not): at least 1.
 const Provenance kRef160Periodic{"ref160-periodic.augtab", 904.0, Provenance::Trough::kTube, 0.005, 0.005, 0.15, 1.5, 4.0};
-const Provenance kRef160Extended{"ref160-extended.augtab", 1024.0, Provenance::Trough::kUTrough, 0.010, 0.005, 0.6, 1.5, 4.0};
+const Provenance kRef160Extended{"ref160-extended.augtab", 1024.0, Provenance::Trough::kUTrough, 0.010, 0.005, 0.6, 1.0, 4.0};
 const Provenance kTable4{"paper-table4-cement.augtab", 1024.0, Provenance::Trough::kUTrough, 0.017, 0.005, 0.6, 1.0, 4.0};
 
 struct Point {
@@ -165,6 +167,13 @@ double plug_flow_tph(double rho_b, double fill, const Point& p) {
   return rho_b * fill * annulus_m2(p) * p.s_m * (p.n_rpm / 60.0) * 3.6;  // kg/s to t/h
 }
 
+// Everything in the section moving at the screw's advance n s: the most a screw can carry, the
+// material in the clearance and above the flights included (a full trough whose bulk slips on
+// the flights carries more than the annulus's plug flow).
+double section_plug_flow_tph(const Provenance& v, const Point& p) {
+  return v.bulk_density_kg_m3 * p.fill * free_area_m2(v, p) * p.s_m * (p.n_rpm / 60.0) * 3.6;
+}
+
 // CEMA Table L, diameter factor Fd over screw diameter in inches, interpolated (6 in and below: 18).
 double cema_Fd(double D_in) {
   static const double in[] = {6, 9, 10, 12, 14, 16, 18, 20, 24}, fd[] = {18, 31, 37, 55, 78, 106, 135, 165, 235};
@@ -206,7 +215,7 @@ void check_against_independent_figures(const Provenance& v) {
                 << " +- " << p.Q_se_tph << " t/h, plug flow " << plug << " t/h at annulus fill " << f << " (Q/plug "
                 << p.Q_tph / plug << "); P " << p.P_kW << " kW, CEMA shaft " << cema << " kW (P/CEMA "
                 << p.P_kW / cema << ")");
-    CHECK(p.Q_tph - 2.0 * p.Q_se_tph <= plug);
+    CHECK(p.Q_tph - 2.0 * p.Q_se_tph <= section_plug_flow_tph(v, p));
     CHECK(p.Q_tph >= v.q_min_of_plug * plug);
     CHECK(p.P_kW >= v.p_lo * cema);
     CHECK(p.P_kW <= v.p_hi * cema);
@@ -231,15 +240,15 @@ TEST_CASE("shipped tables: every table in tables/ is held to independent figures
   CHECK(found == 4);
 }
 
-TEST_CASE("ref160-periodic: Q within plug flow and above 0.15 of it, P within 1.5-4 times CEMA's") {
+TEST_CASE("ref160-periodic: Q within the section's plug flow and above 0.15 of the annulus's, P within 1.5-4 times CEMA's") {
   check_against_independent_figures(kRef160Periodic);
 }
 
-TEST_CASE("ref160-extended: Q within plug flow and above 0.6 of it, P within 1.5-4 times CEMA's") {
+TEST_CASE("ref160-extended: Q within the section's plug flow and above 0.6 of the annulus's, P within 1-4 times CEMA's") {
   check_against_independent_figures(kRef160Extended);
 }
 
-TEST_CASE("paper-table4-cement: Q within plug flow and above 0.6 of it, P within 1-4 times CEMA's") {
+TEST_CASE("paper-table4-cement: Q within the section's plug flow and above 0.6 of the annulus's, P within 1-4 times CEMA's") {
   check_against_independent_figures(kTable4);
 }
 
@@ -322,6 +331,26 @@ TEST_CASE("ref160-periodic: flow and power rise with speed") {
 TEST_CASE("ref160-extended: flow and power rise with speed") {
   const auger::Table t = shipped("ref160-extended.augtab");
   CHECK(check_rises_along(t, "n_rpm") == 5);
+}
+
+// The paper's measurement as it reports it: its corrected basic method (Eq. 1 and 2 with psi 0.9,
+// c0 5.5, cement 1050 kg/m3, L 4 m) agrees with its experiment. Q = 60 psi rho pi D^2/4 s n
+// (t/h, rho in t/m3) and P = c0 Q L / 367 (kW), by hand. The extended model's flights' friction
+// was fitted at 20 and 50 rpm only (dem_offline/calibrations/ref160-flight-friction.toml): every
+// speed of 20-70 rpm within 15 % in flow and in power is the issue's bar for the model.
+TEST_CASE("ref160-extended: within 15 % of the paper's flow and power at every speed 20-70 rpm") {
+  const auger::Table t = shipped(kRef160Extended.file);
+  int speeds = 0;
+  for (const Point& p : points(t)) {
+    const double Q_paper = 60.0 * 0.9 * 1.05 * kPi * p.D_m * p.D_m / 4.0 * p.s_m * p.n_rpm;
+    const double P_paper = 5.5 * Q_paper * 4.0 / 367.0;
+    INFO("n " << p.n_rpm << " rpm: Q " << p.Q_tph << " t/h against " << Q_paper << ", P " << p.P_kW << " kW against "
+              << P_paper);
+    CHECK(std::abs(p.Q_tph / Q_paper - 1.0) <= 0.15);
+    CHECK(std::abs(p.P_kW / P_paper - 1.0) <= 0.15);
+    ++speeds;
+  }
+  CHECK(speeds == 6);
 }
 
 // The six constructions of the paper's Table 4 (D 150 / 200, d 60, s 100 / 150 / 200 mm) at
