@@ -187,6 +187,7 @@ static void test_init_errors(void) {
 
   CHECK(strcmp(auger_fw_status_text(AUGER_FW_OK), "ok") == 0);
   CHECK(strstr(auger_fw_status_text(AUGER_FW_E_BAD_CHECKSUM), "CRC") != NULL);
+  CHECK(strstr(auger_fw_status_text(AUGER_FW_E_BAD_METADATA), "bulk_density_kg_m3") != NULL);
   CHECK(strcmp(auger_fw_status_text((auger_fw_status_t)999), "unknown status") == 0);
 }
 
