@@ -190,8 +190,8 @@ double conveyor_misfit(const ConveyorCalibrationSpec& spec, const std::vector<Co
 
 ConveyorCalibrationResult calibrate_conveyor(const ConveyorCalibrationSpec& spec, const SectionEvaluator& eval,
                                              const std::function<void(const CalibrationPoint&)>& progress) {
-  if (spec.parameters.empty() || spec.targets.empty())
-    throw std::invalid_argument("calibration: needs at least one parameter and one target");
+  if (spec.parameters.empty() || spec.targets.empty() || spec.budget < 1)
+    throw std::invalid_argument("calibration: needs at least one parameter, one target and a budget of one point");
   for (const CalibrationParameter& p : spec.parameters)
     if (!(p.max > p.min) || p.start < p.min || p.start > p.max)
       throw std::invalid_argument("calibration: parameter " + p.key + " needs min < max and start within them");
@@ -263,9 +263,9 @@ SectionEvaluator section_evaluator(const ConveyorCalibrationSpec& spec, const st
   std::string header;
   for (const CalibrationParameter& p : spec.parameters) header += p.key + ",";
   header += "speed_rpm,Q_tph,Q_se_tph,P_kW,P_se_kW";
+  std::size_t n = 0;  // lines read from an existing journal
   if (std::ifstream in(journal); in) {
     std::string line;
-    std::size_t n = 0;
     while (std::getline(in, line)) {
       ++n;
       if (n == 1) {
@@ -287,7 +287,8 @@ SectionEvaluator section_evaluator(const ConveyorCalibrationSpec& spec, const st
       const std::size_t at = spec.parameters.size() + 1;
       (*cache)[key] = SectionResult{v[at], v[at + 1], v[at + 2], v[at + 3]};
     }
-  } else {
+  }
+  if (n == 0) {  // no journal yet, or an empty one
     std::ofstream out(journal);
     if (!(out << header << "\n")) throw std::runtime_error(journal + ": cannot write the calibration journal");
   }

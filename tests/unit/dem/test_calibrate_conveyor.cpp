@@ -109,6 +109,9 @@ TEST_CASE("calibration: the budget bounds the runs, and bad specs are refused") 
   CHECK_THROWS_AS(calibrate_conveyor(bad, {}), std::invalid_argument);
   bad = spec_with({}, {{50.0, 3.8, 0.25}});
   CHECK_THROWS_AS(calibrate_conveyor(bad, {}), std::invalid_argument);
+  bad = spec_with({{"wall_friction", 0.1, 0.6, 0.3}}, {{50.0, 3.8, 0.25}});
+  bad.budget = 0;
+  CHECK_THROWS_AS(calibrate_conveyor(bad, {}), std::invalid_argument);
 }
 
 TEST_CASE("calibration file: values read, mistakes named with file and line") {
