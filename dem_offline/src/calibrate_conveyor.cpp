@@ -54,6 +54,22 @@ std::vector<double> residuals(const std::vector<ConveyorTarget>& targets, const 
   return out;
 }
 
+// Every target's Q and P within the tolerance.
+bool within_tolerance(const ConveyorCalibrationSpec& spec, const std::vector<SectionResult>& results) {
+  const std::vector<double> res = residuals(spec.targets, results);
+  return std::all_of(res.begin(), res.end(), [&](double x) { return std::abs(x) <= spec.tolerance; });
+}
+
+// The scenario with the parameters at `values` written into its [material] table.
+toml::table with_values(const toml::table& scenario, const ConveyorCalibrationSpec& spec,
+                        const std::vector<double>& values) {
+  toml::table root = scenario;
+  if (!root.contains("material")) root.insert("material", toml::table{});
+  for (std::size_t j = 0; j < values.size(); ++j)
+    root["material"].as_table()->insert_or_assign(spec.parameters[j].key, values[j]);
+  return root;
+}
+
 std::string channel_name(const std::vector<ConveyorTarget>& targets, std::size_t c) {
   return std::string(c % 2 == 0 ? "Q" : "P") + " at " + format_number(targets[c / 2].speed_rpm) + " rpm";
 }
@@ -77,7 +93,7 @@ void neighbours(const ConveyorCalibrationResult& r, std::size_t j, int* below, i
 void describe_best(const ConveyorCalibrationSpec& spec, ConveyorCalibrationResult& r) {
   const CalibrationPoint& best = r.points[r.best];
   const std::vector<double> res = residuals(spec.targets, best.results);
-  r.matched = std::all_of(res.begin(), res.end(), [&](double x) { return std::abs(x) <= spec.tolerance; });
+  r.matched = within_tolerance(spec, best.results);
   for (std::size_t j = 0; j < spec.parameters.size(); ++j) {
     int lo = -1, hi = -1;
     neighbours(r, j, &lo, &hi);
@@ -168,10 +184,9 @@ ConveyorCalibrationSpec load_conveyor_calibration(const std::string& path) {
   const toml::table scenario = tomlkeys::parse_file(s.scenario);
   if (tomlkeys::case_kind(scenario, s.scenario) != "periodic_section")
     throw std::runtime_error(s.scenario + ": the calibration runs a periodic_section scenario");
-  toml::table probe = scenario;
-  if (!probe.contains("material")) probe.insert("material", toml::table{});
-  for (const CalibrationParameter& p : s.parameters) probe["material"].as_table()->insert_or_assign(p.key, p.start);
-  periodic_section_from_file(probe, s.scenario);
+  std::vector<double> starts;
+  for (const CalibrationParameter& p : s.parameters) starts.push_back(p.start);
+  periodic_section_from_file(with_values(scenario, s, starts), s.scenario);
   return s;
 }
 
@@ -221,8 +236,7 @@ ConveyorCalibrationResult calibrate_conveyor(const ConveyorCalibrationSpec& spec
   double step = spec.start_step;
   bool spent = false;
   while (!spent && step >= spec.min_step) {
-    const std::vector<double> res = residuals(spec.targets, r.points[r.best].results);
-    if (std::all_of(res.begin(), res.end(), [&](double x) { return std::abs(x) <= spec.tolerance; })) break;
+    if (within_tolerance(spec, r.points[r.best].results)) break;
     bool moved = false;
     for (std::size_t j = 0; j < u.size() && !moved && !spent; ++j) {
       for (double dir : {+1.0, -1.0}) {
@@ -244,9 +258,7 @@ ConveyorCalibrationResult calibrate_conveyor(const ConveyorCalibrationSpec& spec
     }
     if (!moved) step *= 0.5;
   }
-  const std::vector<double> res = residuals(spec.targets, r.points[r.best].results);
-  const bool within = std::all_of(res.begin(), res.end(), [&](double x) { return std::abs(x) <= spec.tolerance; });
-  r.stop_reason = within ? "every target within the tolerance"
+  r.stop_reason = within_tolerance(spec, r.points[r.best].results) ? "every target within the tolerance"
                   : spent ? "the budget of " + std::to_string(spec.budget) + " points is spent"
                           : "the step fell below " + format_number(spec.min_step) + " of the ranges";
   describe_best(spec, r);
@@ -297,14 +309,10 @@ SectionEvaluator section_evaluator(const ConveyorCalibrationSpec& spec, const st
     std::vector<double> key = values;
     key.push_back(t.speed_rpm);
     if (auto it = cache->find(key); it != cache->end()) return it->second;
-    toml::table root = scenario;
-    if (!root.contains("material")) root.insert("material", toml::table{});
     std::string what;
-    for (std::size_t j = 0; j < values.size(); ++j) {
-      root["material"].as_table()->insert_or_assign(spec.parameters[j].key, values[j]);
+    for (std::size_t j = 0; j < values.size(); ++j)
       what += (what.empty() ? "" : ", ") + spec.parameters[j].key + " " + six_digits(values[j]);
-    }
-    PeriodicSectionSpec s = periodic_section_from_file(root, spec.scenario);
+    PeriodicSectionSpec s = periodic_section_from_file(with_values(scenario, spec, values), spec.scenario);
     s.speed_rpm = t.speed_rpm;
     s.outputs.prefix.clear();  // no files per run: the journal holds what the search needs
     if (spec.threads > 0) s.threads = spec.threads;

@@ -27,7 +27,7 @@ TEST_CASE("ratio of means: a constant denominator gives the numerator's batch-me
 
 TEST_CASE("ratio of means: a numerator proportional to the denominator has no error") {
   // Flow surging, power following it exactly: the energy per tonne is known exactly. An error
-  // formula without the covariance would report about 14 % here.
+  // formula without the covariance would report 6.2 % here.
   std::vector<double> num, den;
   for (int i = 0; i < 80; ++i) {
     const double q = 1.0 + 0.3 * std::sin(0.37 * i);
