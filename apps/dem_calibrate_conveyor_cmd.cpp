@@ -15,6 +15,8 @@ namespace auger::dem_cli {
 
 namespace {
 
+using auger::dem::BulkResult;
+using auger::dem::BulkTarget;
 using auger::dem::CalibrationPoint;
 using auger::dem::ConveyorCalibrationSpec;
 using auger::dem::ConveyorTarget;
@@ -37,6 +39,33 @@ void print_targets(std::ostream& out, const std::vector<ConveyorTarget>& targets
   }
 }
 
+void print_bulk(std::ostream& out, const std::vector<BulkTarget>& targets, const std::vector<BulkResult>& r) {
+  char buf[200];
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const bool angle = targets[i].test == BulkTarget::Test::kAngleOfRepose;
+    std::snprintf(buf, sizeof buf, "  %s %.4g +- %.2g %s (target %.4g +- %.2g, %zu spheres)\n",
+                  auger::dem::bulk_target_name(targets[i]).c_str(), r[i].value, r[i].se, angle ? "deg" : "kg/m3",
+                  targets[i].value, targets[i].tolerance, targets[i].particles);
+    out << buf;
+  }
+}
+
+nlohmann::ordered_json bulk_json(const std::vector<BulkTarget>& targets, const std::vector<BulkResult>& r) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < targets.size(); ++i)
+    a.push_back({{"test", auger::dem::bulk_target_name(targets[i])}, {"value", r[i].value}, {"se", r[i].se},
+                 {"target", targets[i].value}, {"tolerance", targets[i].tolerance}, {"particles", targets[i].particles}});
+  return a;
+}
+
+// The bulk tests' journal beside the runs' journal: NAME.journal.csv -> NAME.journal.bulk.csv.
+std::string bulk_journal(const std::string& journal) {
+  const std::string ext = ".csv";
+  if (journal.size() > ext.size() && journal.compare(journal.size() - ext.size(), ext.size(), ext) == 0)
+    return journal.substr(0, journal.size() - ext.size()) + ".bulk.csv";
+  return journal + ".bulk.csv";
+}
+
 nlohmann::ordered_json results_json(const std::vector<ConveyorTarget>& targets, const std::vector<SectionResult>& r) {
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < targets.size(); ++i)
@@ -52,8 +81,11 @@ CalibrateConveyorCommand::CalibrateConveyorCommand(CLI::App& app) {
   sub_ = app.add_subcommand("calibrate-conveyor",
                             "fit material keys of a periodic-section scenario to measured flow and power at several "
                             "speeds, then check the fit at held-out speeds (resumable through its journal)");
-  sub_->add_option("file", file_, "calibration .toml ([calibration], [[parameter]], [[target]], [[check]])")->required();
-  sub_->add_option("--journal", journal_, "journal of every run (default: FILE's name .journal.csv in the current folder)");
+  sub_->add_option("file", file_, "calibration .toml ([calibration], [[parameter]], [[target]], [[bulk_target]], [[check]])")
+      ->required();
+  sub_->add_option("--journal", journal_,
+                   "journal of every run (default: FILE's name .journal.csv in the current folder; the bulk tests "
+                   "beside it as .journal.bulk.csv)");
   sub_->add_option("--json", json_, "write the result as JSON to this file");
   sub_->add_flag("--check", check_, "read the calibration file and its scenario, report faults, run nothing");
 }
@@ -62,14 +94,16 @@ void CalibrateConveyorCommand::run(std::ostream& out, std::ostream& progress) co
   const ConveyorCalibrationSpec spec = auger::dem::load_conveyor_calibration(file_);
   if (check_) {
     out << file_ << ": ok (" << spec.parameters.size() << " parameters, " << spec.targets.size() << " targets, "
-        << spec.checks.size() << " checks; scenario " << spec.scenario << ")\n";
+        << spec.bulk_targets.size() << " bulk targets, " << spec.checks.size() << " checks; scenario " << spec.scenario << ")\n";
     return;
   }
   const std::string journal =
       journal_.empty() ? std::filesystem::path(file_).stem().string() + ".journal.csv" : journal_;
   const auto eval = auger::dem::section_evaluator(spec, journal, progress);
+  const auto bulk_eval = spec.bulk_targets.empty() ? auger::dem::BulkEvaluator{}
+                                                   : auger::dem::bulk_evaluator(spec, bulk_journal(journal), progress);
   std::size_t n = 0;
-  const auto r = auger::dem::calibrate_conveyor(spec, eval, [&](const CalibrationPoint& p) {
+  const auto r = auger::dem::calibrate_conveyor(spec, eval, bulk_eval, [&](const CalibrationPoint& p) {
     progress << "point " << ++n << ": " << values_text(spec, p.values) << "  misfit " << auger::dem::six_digits(p.misfit)
              << "\n" << std::flush;
   });
@@ -90,6 +124,7 @@ void CalibrateConveyorCommand::run(std::ostream& out, std::ostream& progress) co
         << "\n";
   out << "fitted targets:\n";
   print_targets(out, spec.targets, best.results);
+  print_bulk(out, spec.bulk_targets, best.bulk);
   if (!spec.checks.empty()) {
     out << "held-out checks (not fitted), misfit " << auger::dem::six_digits(r.check_misfit) << ":\n";
     print_targets(out, spec.checks, r.checks);
@@ -109,6 +144,7 @@ void CalibrateConveyorCommand::run(std::ostream& out, std::ostream& progress) co
       for (std::size_t k = 0; k < p.values.size(); ++k) pj["parameters"][spec.parameters[k].key] = p.values[k];
       pj["misfit"] = p.misfit;
       pj["targets"] = results_json(spec.targets, p.results);
+      pj["bulk_targets"] = bulk_json(spec.bulk_targets, p.bulk);
       j["points"].push_back(pj);
     }
     j["best"] = r.best;

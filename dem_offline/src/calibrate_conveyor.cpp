@@ -1,5 +1,5 @@
 // Calibration on the conveyor's own flow and power (calibrate_conveyor.hpp): the file, the
-// compass search, what the best point says, and the journaled section runs.
+// compass search, what the best point says, and the journaled section and bulk-test runs.
 #include "auger/dem/calibrate_conveyor.hpp"
 
 #include <algorithm>
@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "auger/dem/conveyor_scenario.hpp"
+#include "auger/dem/heap_test.hpp"
 #include "auger/dem/section_run.hpp"
 #include "auger/estimator/table.hpp"
 #include "auger/units.hpp"
@@ -32,6 +33,33 @@ ConveyorTarget read_target(const toml::table& t, const std::string& file, const 
   return {k.positive("speed_rpm"), k.positive("Q_tph"), k.positive("P_kW")};
 }
 
+BulkTarget read_bulk_target(const toml::table& t, const std::string& file, const std::string& section) {
+  const Keys k(t, file, section);
+  k.allow({"angle_deg", "tolerance_deg", "measure", "bulk_density_kg_m3", "tolerance_kg_m3", "particles", "seeds"});
+  BulkTarget b;
+  if (k.has("angle_deg") == k.has("bulk_density_kg_m3"))
+    k.fail("angle_deg", "or bulk_density_kg_m3: give exactly one of the two (the heap's angle or a container's bulk density)");
+  if (k.has("angle_deg")) {
+    if (k.has("tolerance_kg_m3")) k.fail("tolerance_kg_m3", "belongs to a bulk density target; an angle takes tolerance_deg");
+    b.value = k.positive("angle_deg");
+    if (b.value >= 90.0) k.fail("angle_deg", "must be below 90");
+    b.tolerance = k.positive("tolerance_deg", 1.0);
+    b.measure = k.choice("measure", "cone", {"cone", "line"}) == "line" ? AngleMeasure::kLine : AngleMeasure::kCone;
+  } else {
+    if (k.has("tolerance_deg") || k.has("measure")) k.fail("measure", "and tolerance_deg belong to an angle target");
+    b.test = BulkTarget::Test::kBulkDensity;
+    b.value = k.positive("bulk_density_kg_m3");
+    b.tolerance = k.positive("tolerance_kg_m3", 0.02 * b.value);
+    b.particles = 1500;
+  }
+  // A heap or a container beyond 20,000 spheres costs hours a point; fewer than 200 has no flank or core.
+  b.particles = static_cast<std::size_t>(k.integer("particles", static_cast<std::int64_t>(b.particles), 200));
+  if (b.particles > 20000) k.fail("particles", "must be at most 20000 (each point runs the test again)");
+  b.seeds = static_cast<std::size_t>(k.integer("seeds", 1, 1));
+  if (b.seeds > 8) k.fail("seeds", "must be at most 8");
+  return b;
+}
+
 double square(double x) { return x * x; }
 
 // A point in the search's [0, 1] coordinates as parameter values.
@@ -44,20 +72,23 @@ std::vector<double> values_at(const ConveyorCalibrationSpec& spec, const std::ve
   return v;
 }
 
-// The signed relative residuals of a point: Q then P of each target.
-std::vector<double> residuals(const std::vector<ConveyorTarget>& targets, const std::vector<SectionResult>& r) {
+// The signed residuals of a point in units of their tolerance (within it: |x| <= 1): Q then P
+// of each target, then each bulk target.
+std::vector<double> residuals(const ConveyorCalibrationSpec& spec, const CalibrationPoint& p) {
   std::vector<double> out;
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    out.push_back(r[i].Q_tph / targets[i].Q_tph - 1.0);
-    out.push_back(r[i].P_kW / targets[i].P_kW - 1.0);
+  for (std::size_t i = 0; i < spec.targets.size(); ++i) {
+    out.push_back((p.results[i].Q_tph / spec.targets[i].Q_tph - 1.0) / spec.tolerance);
+    out.push_back((p.results[i].P_kW / spec.targets[i].P_kW - 1.0) / spec.tolerance);
   }
+  for (std::size_t i = 0; i < spec.bulk_targets.size(); ++i)
+    out.push_back((p.bulk[i].value - spec.bulk_targets[i].value) / spec.bulk_targets[i].tolerance);
   return out;
 }
 
-// Every target's Q and P within the tolerance.
-bool within_tolerance(const ConveyorCalibrationSpec& spec, const std::vector<SectionResult>& results) {
-  const std::vector<double> res = residuals(spec.targets, results);
-  return std::all_of(res.begin(), res.end(), [&](double x) { return std::abs(x) <= spec.tolerance; });
+// Every channel within its tolerance.
+bool within_tolerance(const ConveyorCalibrationSpec& spec, const CalibrationPoint& p) {
+  const std::vector<double> res = residuals(spec, p);
+  return std::all_of(res.begin(), res.end(), [](double x) { return std::abs(x) <= 1.0; });
 }
 
 // The scenario with the parameters at `values` written into its [material] table.
@@ -70,8 +101,9 @@ toml::table with_values(const toml::table& scenario, const ConveyorCalibrationSp
   return root;
 }
 
-std::string channel_name(const std::vector<ConveyorTarget>& targets, std::size_t c) {
-  return std::string(c % 2 == 0 ? "Q" : "P") + " at " + format_number(targets[c / 2].speed_rpm) + " rpm";
+std::string channel_name(const ConveyorCalibrationSpec& spec, std::size_t c) {
+  if (c >= 2 * spec.targets.size()) return bulk_target_name(spec.bulk_targets[c - 2 * spec.targets.size()]);
+  return std::string(c % 2 == 0 ? "Q" : "P") + " at " + format_number(spec.targets[c / 2].speed_rpm) + " rpm";
 }
 
 // The nearest evaluated neighbours of the best point along parameter j, below and above.
@@ -92,8 +124,8 @@ void neighbours(const ConveyorCalibrationResult& r, std::size_t j, int* below, i
 
 void describe_best(const ConveyorCalibrationSpec& spec, ConveyorCalibrationResult& r) {
   const CalibrationPoint& best = r.points[r.best];
-  const std::vector<double> res = residuals(spec.targets, best.results);
-  r.matched = within_tolerance(spec, best.results);
+  const std::vector<double> res = residuals(spec, best);
+  r.matched = within_tolerance(spec, best);
   for (std::size_t j = 0; j < spec.parameters.size(); ++j) {
     int lo = -1, hi = -1;
     neighbours(r, j, &lo, &hi);
@@ -112,11 +144,11 @@ void describe_best(const ConveyorCalibrationSpec& spec, ConveyorCalibrationResul
     const int nb = hi >= 0 ? hi : lo;
     if (nb < 0) continue;
     const CalibrationPoint& other = r.points[static_cast<std::size_t>(nb)];
-    const std::vector<double> res_nb = residuals(spec.targets, other.results);
+    const std::vector<double> res_nb = residuals(spec, other);
     const double dx = other.values[j] - best.values[j];
     std::vector<std::size_t> up, down;
     for (std::size_t c = 0; c < res.size(); ++c) {
-      if (std::abs(res[c]) <= spec.tolerance) continue;
+      if (std::abs(res[c]) <= 1.0) continue;
       const double slope = (res_nb[c] - res[c]) / dx;
       if (slope == 0.0) continue;
       (res[c] * slope < 0.0 ? up : down).push_back(c);
@@ -124,7 +156,7 @@ void describe_best(const ConveyorCalibrationSpec& spec, ConveyorCalibrationResul
     if (up.empty() || down.empty()) continue;
     auto names = [&](const std::vector<std::size_t>& cs) {
       std::string s;
-      for (std::size_t c : cs) s += (s.empty() ? "" : ", ") + channel_name(spec.targets, c);
+      for (std::size_t c : cs) s += (s.empty() ? "" : ", ") + channel_name(spec, c);
       return s;
     };
     r.conflicts.push_back("to meet " + names(up) + ", " + spec.parameters[j].key + " must rise; to meet " +
@@ -143,7 +175,7 @@ std::string six_digits(double v) {
 ConveyorCalibrationSpec load_conveyor_calibration(const std::string& path) {
   const toml::table root = tomlkeys::parse_file(path);
   const Keys top(root, path, "top level");
-  top.allow({"calibration", "parameter", "target", "check"});
+  top.allow({"calibration", "parameter", "target", "bulk_target", "check"});
   const toml::table* c = top.table("calibration");
   if (c == nullptr) throw std::runtime_error(path + ": missing [calibration] (scenario, L_m, ...)");
   const Keys k(*c, path, "[calibration]");
@@ -177,6 +209,9 @@ ConveyorCalibrationSpec load_conveyor_calibration(const std::string& path) {
   if (targets.empty()) throw std::runtime_error(path + ": give at least one [[target]] (speed_rpm, Q_tph, P_kW)");
   for (std::size_t i = 0; i < targets.size(); ++i)
     s.targets.push_back(read_target(*targets[i], path, "[[target]] #" + std::to_string(i + 1)));
+  const auto bulk = top.tables("bulk_target");
+  for (std::size_t i = 0; i < bulk.size(); ++i)
+    s.bulk_targets.push_back(read_bulk_target(*bulk[i], path, "[[bulk_target]] #" + std::to_string(i + 1)));
   const auto checks = top.tables("check");
   for (std::size_t i = 0; i < checks.size(); ++i)
     s.checks.push_back(read_target(*checks[i], path, "[[check]] #" + std::to_string(i + 1)));
@@ -203,10 +238,27 @@ double conveyor_misfit(const ConveyorCalibrationSpec& spec, const std::vector<Co
   return m;
 }
 
+double bulk_misfit(const std::vector<BulkTarget>& targets, const std::vector<BulkResult>& results) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < targets.size(); ++i)
+    m += square(results[i].value - targets[i].value) / (square(targets[i].tolerance) + square(results[i].se));
+  return m;
+}
+
+std::string bulk_target_name(const BulkTarget& t) {
+  if (t.test == BulkTarget::Test::kBulkDensity) return "bulk density";
+  return t.measure == AngleMeasure::kCone ? "angle of repose (cone)" : "angle of repose (line)";
+}
+
 ConveyorCalibrationResult calibrate_conveyor(const ConveyorCalibrationSpec& spec, const SectionEvaluator& eval,
+                                             const BulkEvaluator& bulk_eval,
                                              const std::function<void(const CalibrationPoint&)>& progress) {
   if (spec.parameters.empty() || spec.targets.empty() || spec.budget < 1)
     throw std::invalid_argument("calibration: needs at least one parameter, one target and a budget of one point");
+  if (!spec.bulk_targets.empty() && !bulk_eval)
+    throw std::invalid_argument("calibration: bulk targets need a bulk evaluator");
+  for (const BulkTarget& b : spec.bulk_targets)
+    if (!(b.tolerance > 0.0)) throw std::invalid_argument("calibration: a bulk target needs a positive tolerance");
   for (const CalibrationParameter& p : spec.parameters)
     if (!(p.max > p.min) || p.start < p.min || p.start > p.max)
       throw std::invalid_argument("calibration: parameter " + p.key + " needs min < max and start within them");
@@ -222,7 +274,8 @@ ConveyorCalibrationResult calibrate_conveyor(const ConveyorCalibrationSpec& spec
     CalibrationPoint p;
     p.values = values_at(spec, u);
     for (const ConveyorTarget& t : spec.targets) p.results.push_back(eval(p.values, t));
-    p.misfit = conveyor_misfit(spec, spec.targets, p.results);
+    for (const BulkTarget& b : spec.bulk_targets) p.bulk.push_back(bulk_eval(p.values, b));
+    p.misfit = conveyor_misfit(spec, spec.targets, p.results) + bulk_misfit(spec.bulk_targets, p.bulk);
     r.points.push_back(p);
     *index = seen[u] = r.points.size() - 1;
     if (progress) progress(p);
@@ -236,7 +289,7 @@ ConveyorCalibrationResult calibrate_conveyor(const ConveyorCalibrationSpec& spec
   double step = spec.start_step;
   bool spent = false;
   while (!spent && step >= spec.min_step) {
-    if (within_tolerance(spec, r.points[r.best].results)) break;
+    if (within_tolerance(spec, r.points[r.best])) break;
     bool moved = false;
     for (std::size_t j = 0; j < u.size() && !moved && !spent; ++j) {
       for (double dir : {+1.0, -1.0}) {
@@ -258,7 +311,7 @@ ConveyorCalibrationResult calibrate_conveyor(const ConveyorCalibrationSpec& spec
     }
     if (!moved) step *= 0.5;
   }
-  r.stop_reason = within_tolerance(spec, r.points[r.best].results) ? "every target within the tolerance"
+  r.stop_reason = within_tolerance(spec, r.points[r.best]) ? "every target within the tolerance"
                   : spent ? "the budget of " + std::to_string(spec.budget) + " points is spent"
                           : "the step fell below " + format_number(spec.min_step) + " of the ranges";
   describe_best(spec, r);
@@ -329,6 +382,122 @@ SectionEvaluator section_evaluator(const ConveyorCalibrationSpec& spec, const st
     j << format_number(out.Q_tph) << "," << format_number(out.Q_se_tph) << "," << format_number(out.P_kW) << ","
       << format_number(out.P_se_kW) << "\n";
     if (!j.flush()) throw std::runtime_error(journal + ": cannot write the calibration journal (disk full?)");
+    (*cache)[key] = out;
+    return out;
+  };
+}
+
+namespace {
+
+// The text of everything a bulk test reads (no commas: it is the journal's first column), so
+// that a point which changes only the screw or the trough's floor reuses the run.
+std::string pair_text(const PairProperties& p) {
+  return format_number(p.restitution) + "/" + format_number(p.friction) + "/" + format_number(p.rolling_friction) + "/" +
+         p.contact_model + "/" + p.rolling_model + "/" + format_number(p.rolling_damping) + "/" + p.cohesion_model + "/" +
+         format_number(p.cohesion_energy_density_J_m3);
+}
+
+std::string material_text(const Material& m) {
+  return format_number(m.density_kg_m3) + "/" + format_number(m.shear_modulus) + "/" + format_number(m.poisson);
+}
+
+// The heap test's radius and spread for the scenario's sizes (fixed or uniform; the container
+// takes one radius).
+void heap_radius(const SizeDistribution& sizes, const std::string& file, double* radius, double* spread) {
+  if (sizes.kind == SizeDistribution::Kind::kFixed) {
+    *radius = sizes.radius_m;
+    *spread = 0.0;
+  } else if (sizes.kind == SizeDistribution::Kind::kUniform) {
+    *radius = 0.5 * (sizes.min_m + sizes.max_m);
+    *spread = (sizes.max_m - sizes.min_m) / (sizes.max_m + sizes.min_m);
+  } else {
+    throw std::runtime_error(file + ": bulk targets run one radius or a uniform spread, not size classes");
+  }
+}
+
+}  // namespace
+
+BulkEvaluator bulk_evaluator(const ConveyorCalibrationSpec& spec, const std::string& journal, std::ostream& progress) {
+  const std::string header = "material,value,se";
+  auto cache = std::make_shared<std::map<std::string, BulkResult>>();
+  std::size_t n = 0;
+  if (std::ifstream in(journal); in) {
+    for (std::string line; std::getline(in, line);) {
+      if (++n == 1) {
+        if (line != header) throw std::runtime_error(journal + ":1: not a bulk-test journal (columns " + line + ")");
+        continue;
+      }
+      const std::size_t b = line.rfind(','), a = b == std::string::npos || b == 0 ? std::string::npos : line.rfind(',', b - 1);
+      if (a == std::string::npos) continue;  // a line cut by a stop: run it again
+      char* end = nullptr;
+      const double v = std::strtod(line.c_str() + a + 1, &end);
+      if (end != line.c_str() + b) continue;
+      const double se = std::strtod(line.c_str() + b + 1, &end);
+      if (end == line.c_str() + b + 1 || *end != '\0') continue;
+      (*cache)[line.substr(0, a)] = BulkResult{v, se};
+    }
+  }
+  if (n == 0) {
+    std::ofstream out(journal);
+    if (!(out << header << "\n")) throw std::runtime_error(journal + ": cannot write the bulk-test journal");
+  }
+  const toml::table scenario = tomlkeys::parse_file(spec.scenario);
+  return [spec, journal, cache, scenario, &progress](const std::vector<double>& values, const BulkTarget& t) {
+    const PeriodicSectionSpec s = periodic_section_from_file(with_values(scenario, spec, values), spec.scenario);
+    const ConveyorMaterial& m = s.material;
+    const PairProperties wall_pair = m.particle_trough.value_or(m.particle_wall);
+    const int threads = spec.threads > 0 ? spec.threads : s.threads;
+    double radius = 0.0, spread = 0.0;
+    heap_radius(m.sizes, spec.scenario, &radius, &spread);
+    const bool heap = t.test == BulkTarget::Test::kAngleOfRepose;
+    if (!heap && spread > 0.0)
+      throw std::runtime_error(spec.scenario + ": the bulk density target runs one radius, not a spread");
+    std::string key = std::string(heap ? (t.measure == AngleMeasure::kCone ? "heap_cone" : "heap_line") : "container") +
+                      ";particle " + material_text(m.particle) + ";r " + format_number(radius) + "/" +
+                      format_number(spread) + ";pp " + pair_text(m.particle_particle) + ";wall " +
+                      material_text(m.wall) + " " + pair_text(wall_pair) + ";n " + std::to_string(t.particles) +
+                      ";seeds " + std::to_string(t.seeds) + ";threads " + std::to_string(threads);
+    if (auto it = cache->find(key); it != cache->end()) return it->second;
+    progress << "calibration " << bulk_target_name(t) << " test: " << t.particles << " spheres, " << t.seeds
+             << (t.seeds == 1 ? " seed\n" : " seeds\n") << std::flush;
+    std::vector<double> v;
+    for (std::size_t k = 0; k < t.seeds; ++k) {
+      if (heap) {
+        HeapTestConfig h;
+        h.particle = m.particle;
+        h.wall = m.wall;
+        h.radius_m = radius;
+        h.radius_spread = spread;
+        h.particle_particle = m.particle_particle;
+        h.particle_floor = m.particle_particle;  // a bed of the material, as `auger-dem calibrate` runs it
+        h.particles = t.particles;
+        h.seed = static_cast<std::uint32_t>(k + 1);
+        h.threads = threads;
+        const HeapTestResult r = run_heap_test(h);
+        v.push_back(t.measure == AngleMeasure::kCone ? r.angle_cone_deg : r.angle_deg);
+      } else {
+        ContainerFillConfig c;
+        c.particle = m.particle;
+        c.wall = m.wall;
+        c.radius_m = radius;
+        c.particle_particle = m.particle_particle;
+        c.particle_wall = wall_pair;
+        c.particles = t.particles;
+        c.seed = k + 1;
+        c.threads = threads;
+        v.push_back(run_container_fill(c).bulk_density_kg_m3);
+      }
+    }
+    BulkResult out;
+    for (double x : v) out.value += x / static_cast<double>(v.size());
+    if (v.size() > 1) {
+      double var = 0.0;
+      for (double x : v) var += square(x - out.value) / static_cast<double>(v.size() - 1);
+      out.se = std::sqrt(var / static_cast<double>(v.size()));
+    }
+    std::ofstream j(journal, std::ios::app);
+    j << key << "," << format_number(out.value) << "," << format_number(out.se) << "\n";
+    if (!j.flush()) throw std::runtime_error(journal + ": cannot write the bulk-test journal (disk full?)");
     (*cache)[key] = out;
     return out;
   };

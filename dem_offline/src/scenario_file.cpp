@@ -1,6 +1,9 @@
+// `auger-dem run` on a scenario file: its kind read, the matching runner called, and what it
+// measured put into the lines the command prints.
 #include "auger/dem/scenario_file.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <type_traits>
@@ -15,9 +18,10 @@ namespace auger::dem {
 
 namespace {
 
-std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double d = 0.0, double e = 0.0,
+                double g = 0.0) {
   char buf[256];
-  std::snprintf(buf, sizeof(buf), f, a, b, c, d);
+  std::snprintf(buf, sizeof(buf), f, a, b, c, d, e, g);
   return buf;
 }
 
@@ -103,6 +107,17 @@ std::vector<std::string> run_scenario_file(const std::string& path, const Scenar
       out.push_back("wall '" + sc.torque_walls[w] + "': " +
                     fmt("torque %.4f +- %.4f N m, power %.4f +- %.4f W", s.torque_N_m[w].mean, s.torque_N_m[w].stderr_,
                         s.power_W[w].mean, s.power_W[w].stderr_));
+    for (std::size_t w = 0; w < s.force_N.size(); ++w) {
+      const auto& f = s.force_N[w];
+      out.push_back("wall '" + sc.force_walls[w] + "': " +
+                    fmt("force (%.4g +- %.2g, %.4g +- %.2g, %.4g +- %.2g) N", f[0].mean, f[0].stderr_, f[1].mean,
+                        f[1].stderr_, f[2].mean, f[2].stderr_));
+      if (std::isfinite(s.normal_N[w].mean))
+        out.push_back("wall '" + sc.force_walls[w] + "': " +
+                      fmt("normal %.4g +- %.2g N, tangential %.4g +- %.2g N, tangential / normal %.4f +- %.4f",
+                          s.normal_N[w].mean, s.normal_N[w].stderr_, s.tangential_N[w].mean, s.tangential_N[w].stderr_,
+                          s.tangential_over_normal[w].mean, s.tangential_over_normal[w].stderr_));
+    }
     for (std::size_t q = 0; q < s.plane_flow_kg_s.size(); ++q)
       out.push_back("flow plane '" + sc.flow_planes[q].name + "': " +
                     fmt("%.5f +- %.5f kg/s", s.plane_flow_kg_s[q].mean, s.plane_flow_kg_s[q].stderr_));

@@ -1,3 +1,5 @@
+// General scenarios ([case] kind = "general"): the file read into walls, meshes, insertions,
+// inlets, outlets and measurements, the system built from it, and the run with its CSV.
 #include "auger/dem/scenario_general.hpp"
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -217,14 +220,16 @@ GeneralScenario load_general_scenario(const std::string& path) {
   }
   if (const toml::table* t = top.table("measure")) {
     const Keys k(*t, path, "[measure]");
-    k.allow({"torque_walls", "fill_bins", "fill_every_steps", "fill_origin_m", "fill_axis", "fill_length_m",
+    k.allow({"torque_walls", "force_walls", "fill_bins", "fill_every_steps", "fill_origin_m", "fill_axis", "fill_length_m",
              "fill_period_m", "fill_area_m2"});
-    if (const toml::node* n = t->get("torque_walls")) {
+    for (const char* key : {"torque_walls", "force_walls"}) {
+      const toml::node* n = t->get(key);
+      if (!n) continue;
       const toml::array* a = n->as_array();
-      if (!a) k.fail("torque_walls", "must be an array of wall names");
+      if (!a) k.fail(key, "must be an array of wall names");
       for (const toml::node& e : *a) {
-        if (!e.is_string()) k.fail("torque_walls", "must hold wall names (strings)");
-        sc.torque_walls.push_back(*e.value<std::string>());
+        if (!e.is_string()) k.fail(key, "must hold wall names (strings)");
+        (std::string(key) == "torque_walls" ? sc.torque_walls : sc.force_walls).push_back(*e.value<std::string>());
       }
     }
     sc.fill_bins = static_cast<std::size_t>(k.integer("fill_bins", 0));
@@ -256,15 +261,17 @@ GeneralScenario load_general_scenario(const std::string& path) {
     sc.checkpoint = k.string("checkpoint", "");
     sc.checkpoint_every_s = k.number("checkpoint_every_s", 0.0);
   }
-  // Wall names must be unique for torque_walls and the checkpoint check.
+  // Wall names must be unique for torque_walls, force_walls and the checkpoint check.
   std::vector<std::string> names;
   for (const auto& w : sc.planes) names.push_back(w.name);
   for (const auto& w : sc.cylinders) names.push_back(w.name);
   for (const auto& w : sc.meshes) names.push_back(w.name);
-  for (const std::string& tw : sc.torque_walls)
-    if (std::find(names.begin(), names.end(), tw) == names.end())
-      throw std::runtime_error(Keys(*top.table("measure"), path, "[measure]").at("torque_walls") + " '" + tw +
-                               "' is not the name of a wall or mesh");
+  for (const auto* list : {&sc.torque_walls, &sc.force_walls})
+    for (const std::string& tw : *list)
+      if (std::find(names.begin(), names.end(), tw) == names.end())
+        throw std::runtime_error(Keys(*top.table("measure"), path, "[measure]")
+                                     .at(list == &sc.torque_walls ? "torque_walls" : "force_walls") +
+                                 " '" + tw + "' is not the name of a wall or mesh");
   return sc;
 }
 
@@ -278,6 +285,8 @@ GeneralSystem build_general_system(const GeneralScenario& sc) {
   for (const auto& w : sc.meshes) { sys.add_mesh(w); names.push_back(w.name); }
   for (const std::string& tw : sc.torque_walls)
     g.torque_walls.push_back(static_cast<std::size_t>(std::find(names.begin(), names.end(), tw) - names.begin()));
+  for (const std::string& fw : sc.force_walls)
+    g.force_walls.push_back(static_cast<std::size_t>(std::find(names.begin(), names.end(), fw) - names.begin()));
   for (const auto& o : sc.outlets) sys.add_outlet(o);
   for (const auto& in : sc.inlets) sys.add_inlet(in);
   for (const auto& f : sc.flow_planes) sys.add_flow_plane(f);
@@ -321,7 +330,7 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
   const double dt = sys.dt_s();
   const std::uint64_t n_warm = run_steps(sc.warmup_s, dt, sc.source + ": [run] warmup_s");
   const std::uint64_t total = run_steps(sc.warmup_s + sc.measure_s, dt, sc.source + ": [run] warmup_s + measure_s");
-  const std::size_t nw = g.torque_walls.size(), np = sc.flow_planes.size();
+  const std::size_t nw = g.torque_walls.size(), nf = g.force_walls.size(), np = sc.flow_planes.size();
   std::ofstream csv;
   if (!sc.csv.empty()) {
     csv.open(sc.csv);
@@ -332,6 +341,10 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
       const std::string n = column_name(sc.torque_walls[w]);
       csv << ",torque_" << n << "_N_m,power_" << n << "_W";
     }
+    for (const std::string& w : sc.force_walls) {
+      const std::string n = column_name(w);
+      csv << ",fx_" << n << "_N,fy_" << n << "_N,fz_" << n << "_N";
+    }
     for (const auto& f : sc.flow_planes) csv << ",Q_" << column_name(f.name) << "_kg_s";
     csv << "\n" << std::setprecision(8);
     s.files.push_back(sc.csv);
@@ -339,6 +352,7 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
   FillProfile fill(sc.fill_origin_m, sc.fill_axis, sc.fill_bins ? sc.fill_length_m : 1.0,
                    std::max<std::size_t>(sc.fill_bins, 1), sc.fill_period_m);
   std::vector<std::vector<double>> torque(nw), power(nw), planes(np);
+  std::vector<std::array<std::vector<double>, 3>> force(nf);
   const std::uint64_t start = std::min(sys.steps(), total);
   std::uint64_t done = start;
   int snapshot = 0;
@@ -346,6 +360,7 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
   const auto t0 = std::chrono::steady_clock::now();
   double next_progress = sc.progress_every_s;
   std::vector<double> tq(nw), pw(nw);
+  std::vector<Vec3> fsum(nf);
   while (done < total) {
     if (sc.vtk_every_s > 0 && sys.time_s() >= next_vtk - 0.5 * dt) {
       char tag[16];
@@ -361,6 +376,7 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
     }
     std::fill(tq.begin(), tq.end(), 0.0);
     std::fill(pw.begin(), pw.end(), 0.0);
+    std::fill(fsum.begin(), fsum.end(), Vec3{});
     sys.begin_interval();
     std::uint64_t k = 0;
     for (; k < sc.sample_every_steps && done < total; ++k, ++done) {
@@ -369,6 +385,7 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
         tq[w] += sys.wall_load(g.torque_walls[w]).axial_torque_N_m;
         pw[w] += sys.wall_load(g.torque_walls[w]).power_W;
       }
+      for (std::size_t w = 0; w < nf; ++w) fsum[w] += sys.wall_load(g.force_walls[w]).force_N;
       if (sc.fill_bins > 0 && done + 1 > n_warm && (done + 1) % sc.fill_every_steps == 0) fill.sample(sys.particles());
     }
     // Closed loops: what an outlet removed goes back to its inlet.
@@ -387,6 +404,13 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
     for (std::size_t w = 0; w < nw; ++w) {
       if (measuring) { torque[w].push_back(tq[w] * inv); power[w].push_back(pw[w] * inv); }
       if (csv.is_open()) csv << "," << tq[w] * inv << "," << pw[w] * inv;
+    }
+    for (std::size_t w = 0; w < nf; ++w) {
+      const Vec3 f = fsum[w] * inv;
+      for (int c = 0; c < 3; ++c) {
+        if (measuring) force[w][static_cast<std::size_t>(c)].push_back(f[c]);
+        if (csv.is_open()) csv << "," << f[c];
+      }
     }
     for (std::size_t q = 0; q < np; ++q) {
       const double flow = sys.flow_plane_tally(q).interval_mass_kg / (static_cast<double>(k) * dt);
@@ -424,6 +448,31 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
     }
   for (auto& q : planes)
     if (!q.empty()) s.plane_flow_kg_s.push_back(batch_means(q, sc.batches));
+  for (std::size_t w = 0; w < nf; ++w) {
+    if (force[w][0].empty()) continue;
+    s.force_N.push_back({batch_means(force[w][0], sc.batches), batch_means(force[w][1], sc.batches),
+                         batch_means(force[w][2], sc.batches)});
+    // A plane's normal and tangential load, interval by interval (walls are numbered planes first).
+    SeriesStats none;
+    none.mean = std::numeric_limits<double>::quiet_NaN();
+    if (g.force_walls[w] >= sc.planes.size()) {
+      s.normal_N.push_back(none);
+      s.tangential_N.push_back(none);
+      s.tangential_over_normal.push_back(none);
+      continue;
+    }
+    const Vec3 n = sc.planes[g.force_walls[w]].normal * (1.0 / norm(sc.planes[g.force_walls[w]].normal));
+    std::vector<double> fn, ft;
+    for (std::size_t i = 0; i < force[w][0].size(); ++i) {
+      const Vec3 f{force[w][0][i], force[w][1][i], force[w][2][i]};
+      const double along = -dot(f, n);  // the particles push the wall against its normal
+      fn.push_back(along);
+      ft.push_back(norm(f + n * along));
+    }
+    s.normal_N.push_back(batch_means(fn, sc.batches));
+    s.tangential_N.push_back(batch_means(ft, sc.batches));
+    s.tangential_over_normal.push_back(ratio_of_means(ft, fn, sc.batches));
+  }
   for (std::size_t i = 0; i < sys.outlet_count(); ++i) s.outlet_mass_kg.push_back(sys.outlet_tally(i).mass_kg);
   if (sc.fill_bins > 0 && fill.samples() > 0) {
     s.fill_fraction = fill.fill_fraction(sc.fill_area_m2);

@@ -1,15 +1,18 @@
 // The conveyor calibration's search and what it says about its best point, on models whose
-// answer is known: a flow and a power linear in one parameter, two parameters, and targets
-// that no value can meet together.
+// answer is known: a flow and a power linear in one parameter, two parameters, targets that no
+// value can meet together, and bulk targets beside the conveyor's; the bulk tests' evaluator
+// against the heap test run directly.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "auger/dem/calibrate_conveyor.hpp"
+#include "auger/dem/heap_test.hpp"
 
 using namespace auger::dem;
 
@@ -114,6 +117,92 @@ TEST_CASE("calibration: the budget bounds the runs, and bad specs are refused") 
   CHECK_THROWS_AS(calibrate_conveyor(bad, {}), std::invalid_argument);
 }
 
+TEST_CASE("calibration: a bulk target fitted beside the conveyor's own") {
+  // Q and P depend on the flights' friction x only (linear_model, targets at x = 0.3), the heap
+  // angle on the rolling friction y only: 20 + 30 y deg, target 35 +- 0.5 (y = 0.5 +- 0.017).
+  auto spec = spec_with({{"wall_friction", 0.1, 0.6, 0.5}, {"rolling_friction", 0.0, 1.0, 0.9}},
+                        {{20.0, 0.4 * 3.8, 0.4 * 0.25}, {50.0, 3.8, 0.25}});
+  BulkTarget heap;
+  heap.value = 35.0;
+  heap.tolerance = 0.5;
+  spec.bulk_targets = {heap};
+  std::size_t bulk_calls = 0;
+  const auto r = calibrate_conveyor(
+      spec, [](const std::vector<double>& v, const ConveyorTarget& t) { return linear_model(v[0], t.speed_rpm); },
+      [&](const std::vector<double>& v, const BulkTarget&) {
+        ++bulk_calls;
+        return BulkResult{20.0 + 30.0 * v[1], 0.1};
+      });
+  const CalibrationPoint& best = r.points[r.best];
+  MESSAGE("x " << best.values[0] << ", y " << best.values[1] << " after " << r.points.size() << " points");
+  CHECK(r.matched);
+  CHECK(std::abs(best.values[0] - 0.3) < 0.02);
+  CHECK(std::abs(best.values[1] - 0.5) <= 0.5 / 30.0 + 1e-12);
+  REQUIRE(best.bulk.size() == 1);
+  CHECK(std::abs(best.bulk[0].value - 35.0) <= 0.5);
+  CHECK(bulk_calls == r.points.size());
+  // The misfit holds the bulk channel: (v - target)^2 / (tol^2 + se^2).
+  CHECK(bulk_misfit({heap}, {{36.0, 0.0}}) == doctest::Approx(4.0));
+  CHECK(bulk_misfit({heap}, {{36.0, 0.5}}) == doctest::Approx(2.0));
+}
+
+TEST_CASE("calibration: a bulk target that pulls against the conveyor is named") {
+  // One parameter, the rolling friction: the power wants it high (P = 0.1 + 0.5 x, target 0.35:
+  // x = 0.5), the heap angle wants it low (20 + 30 x, target 23: x = 0.1).
+  auto spec = spec_with({{"rolling_friction", 0.0, 1.0, 0.3}}, {{50.0, 5.0, 0.35}});
+  BulkTarget heap;
+  heap.value = 23.0;
+  heap.tolerance = 0.5;
+  spec.bulk_targets = {heap};
+  const auto r = calibrate_conveyor(
+      spec, [](const std::vector<double>& v, const ConveyorTarget&) { return SectionResult{5.0, 0.0, 0.1 + 0.5 * v[0], 0.0}; },
+      [](const std::vector<double>& v, const BulkTarget&) { return BulkResult{20.0 + 30.0 * v[0], 0.0}; });
+  CHECK_FALSE(r.matched);
+  REQUIRE(r.conflicts.size() == 1);
+  CHECK(r.conflicts[0].find("to meet P at 50 rpm, rolling_friction must rise; to meet angle of repose (cone), it must fall") !=
+        std::string::npos);
+  // Bulk targets without an evaluator are refused.
+  CHECK_THROWS_AS(calibrate_conveyor(spec, [](const std::vector<double>&, const ConveyorTarget&) { return SectionResult{}; }),
+                  std::invalid_argument);
+}
+
+TEST_CASE("bulk evaluator: the heap test on the scenario's material, journaled by that material") {
+  const std::string dir = std::string(AUGER_BINARY_DIR);
+  const std::string scen = dir + "/bulk_scenario.toml", journal = dir + "/bulk.journal.csv";
+  std::ofstream(scen) << "[case]\nkind = \"periodic_section\"\nD_mm = 100\nd_mm = 40\ns_mm = 60\n[material]\n"
+                         "friction = 0.5\nrolling_friction = 0.3\nradius_m = 0.004\ntrough_friction = 0.52\n[run]\nthreads = 1\n";
+  std::remove(journal.c_str());
+  ConveyorCalibrationSpec spec;
+  spec.scenario = scen;
+  spec.parameters = {{"wall_friction", 0.1, 0.6, 0.3}};
+  BulkTarget heap;
+  heap.value = 30.0;
+  heap.tolerance = 1.0;
+  heap.particles = 300;
+  std::ostringstream progress;
+  const BulkResult a = bulk_evaluator(spec, journal, progress)({0.3}, heap);
+  // The same test run directly on the scenario's particle and pair, on a bed of the material.
+  HeapTestConfig h;
+  h.radius_m = 0.004;
+  h.particle_particle.friction = 0.5;
+  h.particle_particle.rolling_friction = 0.3;
+  h.particle_floor = h.particle_particle;
+  h.particles = 300;
+  h.seed = 1;
+  const HeapTestResult direct = run_heap_test(h);
+  CHECK(a.value == direct.angle_cone_deg);
+  CHECK(a.se == 0.0);
+  // Another flight friction leaves the material as it was (the trough has its own pair): the
+  // journal answers, nothing runs.
+  std::ostringstream again;
+  const BulkResult b = bulk_evaluator(spec, journal, again)({0.5}, heap);
+  CHECK(b.value == a.value);
+  CHECK(again.str().find("test:") == std::string::npos);
+  CHECK(progress.str().find("angle of repose (cone) test: 300 spheres") != std::string::npos);
+  std::remove(journal.c_str());
+  std::remove(scen.c_str());
+}
+
 TEST_CASE("calibration file: values read, mistakes named with file and line") {
   const std::string dir = std::string(AUGER_BINARY_DIR);
   const std::string scen = dir + "/calib_scenario.toml", path = dir + "/calib.toml";
@@ -144,6 +233,35 @@ TEST_CASE("calibration file: values read, mistakes named with file and line") {
                          "[[parameter]]\nkey = \"wall_friction\"\nmin = 0.1\nmax = 0.6\n"
                          "[[target]]\nspeed_rpm = 50\nQ_tph = -4.3\nP_kW = 0.26\n";
   CHECK_THROWS_WITH_AS(load_conveyor_calibration(path), doctest::Contains("Q_tph"), std::runtime_error);
+  // Bulk targets: an angle (cone by default, 1 deg), a bulk density (2 % by default), and their mistakes.
+  std::ofstream(path) << "[calibration]\nscenario = \"calib_scenario.toml\"\n"
+                         "[[parameter]]\nkey = \"rolling_friction\"\nmin = 0.1\nmax = 0.9\n"
+                         "[[target]]\nspeed_rpm = 50\nQ_tph = 4.3\nP_kW = 0.26\n"
+                         "[[bulk_target]]\nangle_deg = 36.2\nmeasure = \"line\"\nseeds = 2\n"
+                         "[[bulk_target]]\nbulk_density_kg_m3 = 1050\n";
+  const ConveyorCalibrationSpec b = load_conveyor_calibration(path);
+  REQUIRE(b.bulk_targets.size() == 2);
+  CHECK(b.bulk_targets[0].test == BulkTarget::Test::kAngleOfRepose);
+  CHECK(b.bulk_targets[0].measure == AngleMeasure::kLine);
+  CHECK(b.bulk_targets[0].tolerance == 1.0);
+  CHECK(b.bulk_targets[0].seeds == 2);
+  CHECK(b.bulk_targets[0].particles == 1000);
+  CHECK(b.bulk_targets[1].test == BulkTarget::Test::kBulkDensity);
+  CHECK(b.bulk_targets[1].tolerance == doctest::Approx(21.0));
+  CHECK(b.bulk_targets[1].particles == 1500);
+  const std::string head = "[calibration]\nscenario = \"calib_scenario.toml\"\n"
+                           "[[parameter]]\nkey = \"rolling_friction\"\nmin = 0.1\nmax = 0.9\n"
+                           "[[target]]\nspeed_rpm = 50\nQ_tph = 4.3\nP_kW = 0.26\n";
+  std::ofstream(path) << head << "[[bulk_target]]\nangle_deg = 36.2\nbulk_density_kg_m3 = 1050\n";
+  CHECK_THROWS_WITH_AS(load_conveyor_calibration(path), doctest::Contains("calib.toml:12"), std::runtime_error);
+  std::ofstream(path) << head << "[[bulk_target]]\nangle_deg = 36.2\ntolerance_kg_m3 = 10\n";
+  CHECK_THROWS_WITH_AS(load_conveyor_calibration(path), doctest::Contains("tolerance_kg_m3"), std::runtime_error);
+  std::ofstream(path) << head << "[[bulk_target]]\nangle_deg = 95\n";
+  CHECK_THROWS_WITH_AS(load_conveyor_calibration(path), doctest::Contains("below 90"), std::runtime_error);
+  std::ofstream(path) << head << "[[bulk_target]]\nbulk_density_kg_m3 = 1050\nparticles = 1e6\n";
+  CHECK_THROWS_AS(load_conveyor_calibration(path), std::runtime_error);
+  std::ofstream(path) << head << "[[bulk_target]]\nbulk_densty_kg_m3 = 1050\n";
+  CHECK_THROWS_WITH_AS(load_conveyor_calibration(path), doctest::Contains("bulk_densty_kg_m3"), std::runtime_error);
   std::remove(path.c_str());
   std::remove(scen.c_str());
 }

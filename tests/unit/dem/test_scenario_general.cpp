@@ -1,3 +1,4 @@
+// General scenarios: the file read and its errors, runs checked against conservation and statics.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -160,6 +161,84 @@ progress_every_s = 100
   CHECK(s.particles_end == 300);
   CHECK(s.ledger.removed == 0);
   CHECK(s.rms_speed_end_m_s < 0.02);
+  std::remove(path.c_str());
+}
+
+TEST_CASE("general scenario: a bed at rest on a tilted floor loads it with its weight, tangential / normal tan theta") {
+  // Periodic along x, frictionless side walls in y, gravity tilted 10 deg towards +x: a bed held
+  // by the floor's friction (0.5 > tan 10 deg) presses on it with N = m g cos 10 deg and drags it
+  // with T = m g sin 10 deg; the side walls take no load along x.
+  const double g = 9.81, theta = 10.0 * M_PI / 180.0;
+  std::ostringstream text;
+  text << kMaterials << R"([[material]]
+name = "ptfe"
+density_kg_m3 = 2200
+shear_modulus_Pa = 1.0e7
+[[pair]]
+a = "glass"
+b = "ptfe"
+restitution = 0.3
+friction = 0.0
+[system]
+periodic_axis = "x"
+periodic_lo_m = -0.03
+periodic_hi_m = 0.03
+gravity_m_s2 = [)" << g * std::sin(theta) << ", 0, " << -g * std::cos(theta) << R"(]
+)" << kFloor << R"([[plane]]
+name = "left"
+point_m = [0, -0.03, 0]
+normal = [0, 1, 0]
+material = "ptfe"
+[[plane]]
+name = "right"
+point_m = [0, 0.03, 0]
+normal = [0, -1, 0]
+material = "ptfe"
+[[insert]]
+region = { shape = "box", lo_m = [-0.03, -0.03, 0.002], hi_m = [0.03, 0.03, 0.06] }
+radius_m = 0.003
+material = "glass"
+count = 250
+seed = 5
+[measure]
+force_walls = ["floor", "left", "right"]
+[run]
+warmup_s = 0.4
+measure_s = 0.2
+sample_every_steps = 50
+[output]
+progress_every_s = 100
+)";
+  const std::string path = write_scratch("dem_gen_tilt.toml", text.str());
+  const GeneralScenario sc = load_general_scenario(path);
+  std::ostringstream quiet;
+  const GeneralRunSummary s = run_general_scenario(sc, {}, quiet);
+  REQUIRE(s.force_N.size() == 3);
+  REQUIRE(s.particles_end == 250);
+  const double m = 250 * 2500.0 * 4.0 / 3.0 * M_PI * std::pow(0.003, 3);
+  MESSAGE("floor N " << s.normal_N[0].mean << " N against " << m * g * std::cos(theta) << ", T / N "
+                     << s.tangential_over_normal[0].mean << " against " << std::tan(theta) << "; rms speed "
+                     << s.rms_speed_end_m_s);
+  CHECK(s.rms_speed_end_m_s < 0.02);
+  CHECK(s.normal_N[0].mean == doctest::Approx(m * g * std::cos(theta)).epsilon(0.02));
+  CHECK(s.tangential_N[0].mean == doctest::Approx(m * g * std::sin(theta)).epsilon(0.02));
+  CHECK(s.tangential_over_normal[0].mean == doctest::Approx(std::tan(theta)).epsilon(0.02));
+  // The floor is pushed down and dragged along +x by the whole weight's x part (T also holds the
+  // y loads locked in by the fill); the frictionless side walls carry nothing along x.
+  CHECK(s.force_N[0][2].mean < 0.0);
+  CHECK(s.force_N[0][0].mean == doctest::Approx(m * g * std::sin(theta)).epsilon(0.005));
+  for (int w : {1, 2}) CHECK(std::abs(s.force_N[static_cast<std::size_t>(w)][0].mean) < 1e-9);
+  // The walls together carry the weight.
+  for (int c : {0, 1, 2}) {
+    const double sum = s.force_N[0][static_cast<std::size_t>(c)].mean + s.force_N[1][static_cast<std::size_t>(c)].mean +
+                       s.force_N[2][static_cast<std::size_t>(c)].mean;
+    const double weight = m * sc.config.gravity_m_s2[c];
+    CHECK(sum == doctest::Approx(weight).epsilon(0.02).scale(m * g));
+  }
+  // A force wall must be a wall.
+  std::string bad = text.str();
+  bad.replace(bad.find("\"right\"]"), 8, "\"rigth\"]");
+  CHECK(error_of("dem_gen_tilt_bad.toml", bad).find("force_walls 'rigth' is not the name of a wall") != std::string::npos);
   std::remove(path.c_str());
 }
 

@@ -3,20 +3,27 @@
 /// four: wall or trough friction, sliding or rolling friction, density, ...) searched within
 /// stated bounds until the section's flow and power match measured values at one or more
 /// speeds (reference/screw-conveyor-methods.md, section 8.1: verify a bulk calibration on the
-/// screw itself at two speeds). Checks are targets the search never sees: the best point is
-/// run at their speeds afterwards, and their misfit says how well the fit carries over.
+/// screw itself at two speeds). Bulk targets (the heap's angle of repose, a container's bulk
+/// density) may be fitted in the same search, run on the scenario's material as it stands at each
+/// point, so that the conveyor's fit cannot drift away from the bulk tests. Checks are targets the
+/// search never sees: the best point is run at their speeds afterwards, and their misfit says
+/// how well the fit carries over.
 ///
 /// The misfit of a run against a target is the sum over Q and P of r^2 / (tol^2 + se^2), r
-/// and se relative to the target: a match within `tolerance` counts about 1 per channel. The
+/// and se relative to the target, and over the bulk targets (v - target)^2 / (tol^2 + se^2) in
+/// their own units: a match within the tolerance counts about 1 per channel. The
 /// search is a compass search in each parameter's range scaled to [0, 1] (Kolda, Lewis and
 /// Torczon 2003): try a step up and down along each parameter in turn, move to the first point
 /// that lowers the misfit, halve the step when none does. Every run is kept in a journal, so a
 /// stopped calibration goes on where it was and one that is run again costs nothing.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "auger/dem/calibrate.hpp"
 
 namespace auger::dem {
 
@@ -32,6 +39,23 @@ struct ConveyorTarget {
   double P_kW = 0.0;
 };
 
+/// A bulk test of the scenario's material at each point: the heap test's angle of repose (on a
+/// bed of the material, the tube frictionless, heap_test.hpp) or the bulk density in a
+/// container's core (the trough's wall pair on its floor and side, calibrate.hpp).
+struct BulkTarget {
+  enum class Test : std::uint8_t { kAngleOfRepose, kBulkDensity } test = Test::kAngleOfRepose;
+  double value = 0.0;      ///< deg or kg/m3
+  double tolerance = 0.0;  ///< in the same unit: a match within it counts about 1
+  AngleMeasure measure = AngleMeasure::kCone;  ///< which heap angle (calibrate.hpp)
+  std::size_t particles = 1000;
+  std::size_t seeds = 1;   ///< runs averaged (seeds 1 .. seeds); their spread gives the error
+};
+
+/// A bulk test's mean over its seeds and the standard error of that mean (0 for one seed).
+struct BulkResult {
+  double value = 0.0, se = 0.0;
+};
+
 struct ConveyorCalibrationSpec {
   std::string source;    ///< the calibration file
   std::string scenario;  ///< a periodic_section scenario file (relative paths: to `source`)
@@ -43,10 +67,12 @@ struct ConveyorCalibrationSpec {
   int threads = 0;           ///< OpenMP threads per run (0: the scenario's)
   std::vector<CalibrationParameter> parameters;
   std::vector<ConveyorTarget> targets;  ///< what the search fits
+  std::vector<BulkTarget> bulk_targets; ///< fitted too ([[bulk_target]])
   std::vector<ConveyorTarget> checks;   ///< held out: run at the best point only
 };
 
-/// Reads a calibration file ([calibration], [[parameter]], [[target]], [[check]]). Throws
+/// Reads a calibration file ([calibration], [[parameter]], [[target]], [[bulk_target]],
+/// [[check]]). Throws
 /// std::runtime_error naming the file, the line and the key.
 ConveyorCalibrationSpec load_conveyor_calibration(const std::string& path);
 
@@ -58,10 +84,13 @@ struct SectionResult {
 
 /// Runs the scenario with the parameters at `values` at the target's speed.
 using SectionEvaluator = std::function<SectionResult(const std::vector<double>& values, const ConveyorTarget& target)>;
+/// Runs a bulk test on the scenario's material with the parameters at `values`.
+using BulkEvaluator = std::function<BulkResult(const std::vector<double>& values, const BulkTarget& target)>;
 
 struct CalibrationPoint {
   std::vector<double> values;           ///< one per parameter
   std::vector<SectionResult> results;   ///< one per target
+  std::vector<BulkResult> bulk;         ///< one per bulk target
   double misfit = 0.0;
 };
 
@@ -84,10 +113,16 @@ struct ConveyorCalibrationResult {
 /// Misfit of the results against the targets (the sum above).
 double conveyor_misfit(const ConveyorCalibrationSpec& spec, const std::vector<ConveyorTarget>& targets,
                        const std::vector<SectionResult>& results);
+double bulk_misfit(const std::vector<BulkTarget>& targets, const std::vector<BulkResult>& results);
+
+/// A bulk target's name in reports ("angle of repose (cone)", "bulk density").
+std::string bulk_target_name(const BulkTarget& t);
 
 /// The search. `progress` (may be empty) hears of every point. Throws std::invalid_argument on
-/// a bad spec (no parameter or target, bounds in the wrong order, a start outside them).
+/// a bad spec (no parameter or target, bounds in the wrong order, a start outside them, bulk
+/// targets without a bulk evaluator).
 ConveyorCalibrationResult calibrate_conveyor(const ConveyorCalibrationSpec& spec, const SectionEvaluator& eval,
+                                             const BulkEvaluator& bulk_eval = {},
                                              const std::function<void(const CalibrationPoint&)>& progress = {});
 
 /// Six significant digits: a point is min + u (max - min) with u a binary fraction, whose
@@ -98,5 +133,10 @@ std::string six_digits(double value);
 /// a CSV of every run, read first, so that a run already made is not made again.
 SectionEvaluator section_evaluator(const ConveyorCalibrationSpec& spec, const std::string& journal,
                                    std::ostream& progress);
+
+/// The evaluator that runs the bulk tests on the scenario's material (its particle, its
+/// particle pair and its trough's pair), journaled in `journal` keyed by that material, so a
+/// point that leaves the material as it was (a flight friction, say) reuses the run.
+BulkEvaluator bulk_evaluator(const ConveyorCalibrationSpec& spec, const std::string& journal, std::ostream& progress);
 
 }  // namespace auger::dem

@@ -2,6 +2,7 @@
 /// General TOML scenarios (`[case] kind = "general"`): materials, pairs, walls, meshes,
 /// insertions, inlets, outlets and flow planes named in the file, run for a warm-up and a
 /// measurement. The keys, with units, are listed in docs/dem.md ("General scenarios").
+#include <array>
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
@@ -43,6 +44,9 @@ struct GeneralScenario {
   std::vector<Outlet> outlets;
   std::vector<FlowPlane> flow_planes;
   std::vector<std::string> torque_walls;  ///< wall names whose axial torque and power are recorded
+  /// Wall names whose force is recorded; for a plane also its normal and tangential load and
+  /// their ratio (a bed sliding on the plane: the bulk wall friction).
+  std::vector<std::string> force_walls;
   // Fill profile (fill_bins 0: none).
   Vec3 fill_origin_m, fill_axis{1, 0, 0};
   double fill_length_m = 0.0, fill_period_m = 0.0, fill_area_m2 = 0.0;
@@ -68,6 +72,7 @@ GeneralScenario load_general_scenario(const std::string& path);
 struct GeneralSystem {
   std::unique_ptr<System> system;
   std::vector<std::size_t> torque_walls;  ///< wall indices of GeneralScenario::torque_walls
+  std::vector<std::size_t> force_walls;   ///< wall indices of GeneralScenario::force_walls
   std::vector<InsertReport> inserted;
 };
 GeneralSystem build_general_system(const GeneralScenario& sc);
@@ -81,14 +86,21 @@ struct GeneralRunSummary {
   MassLedger ledger;
   std::vector<SeriesStats> torque_N_m, power_W;  ///< per torque wall
   std::vector<SeriesStats> plane_flow_kg_s;      ///< per flow plane
+  /// Per force wall: the particles' force on it (x, y, z), N.
+  std::vector<std::array<SeriesStats, 3>> force_N;
+  /// Per force wall that is a plane (NaN mean otherwise): the load along its normal (towards the
+  /// wall, > 0 when pressed), the tangential load |F - N n|, and tangential over normal as a
+  /// ratio of means.
+  std::vector<SeriesStats> normal_N, tangential_N, tangential_over_normal;
   std::vector<double> outlet_mass_kg;            ///< removed per outlet over the whole run
   std::vector<double> fill_fraction;             ///< per bin (fill_bins > 0)
   std::vector<std::string> files;                ///< files written
 };
 
 /// Builds and runs: warm-up, then measurement; CSV columns t_s, phase, particles, kinetic_J,
-/// rms_speed_m_s, contacts, then torque_<wall>_N_m and power_<wall>_W per torque wall and
-/// Q_<plane>_kg_s per flow plane (means over each sample interval). With o.restart the system
+/// rms_speed_m_s, contacts, then torque_<wall>_N_m and power_<wall>_W per torque wall,
+/// fx_<wall>_N, fy_<wall>_N, fz_<wall>_N per force wall and Q_<plane>_kg_s per flow plane
+/// (means over each sample interval). With o.restart the system
 /// state continues from that checkpoint (the statistics start afresh).
 GeneralRunSummary run_general_scenario(const GeneralScenario& sc, const ScenarioOverrides& o, std::ostream& progress);
 
