@@ -34,7 +34,8 @@ auger_set_warnings(auger)
 install(TARGETS auger RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(AUGER_BUILD_DEM AND TARGET auger_dem)
-  add_executable(auger-dem auger_dem_main.cpp dem_mesh_cmd.cpp dem_calibrate_cmd.cpp dem_calibrate_conveyor_cmd.cpp dem_contacts_cmd.cpp cli_util.cpp)
+  add_executable(auger-dem auger_dem_main.cpp dem_bench_cmd.cpp dem_run_cmd.cpp dem_sweep_cmd.cpp dem_export_cmd.cpp
+    dem_series_cmd.cpp dem_check_cmd.cpp dem_mesh_cmd.cpp dem_calibrate_cmd.cpp dem_calibrate_conveyor_cmd.cpp dem_contacts_cmd.cpp cli_util.cpp)
   target_link_libraries(auger-dem PRIVATE auger::dem CLI11::CLI11 nlohmann_json::nlohmann_json)
   # The engine version and the source revision go into each table's provenance.
   set(version_header ${CMAKE_CURRENT_BINARY_DIR}/generated/auger_dem_version.h)

@@ -3,12 +3,9 @@
 // options, calls a library and prints. Errors are thrown and mapped to exit codes in main.
 #include <CLI/CLI.hpp>
 
-namespace auger::cli {
+#include "command_exit.hpp"
 
-/// Thrown by a command to end with this exit status after it has printed its message.
-struct CommandExit {
-  int code;
-};
+namespace auger::cli {
 
 void register_table_commands(CLI::App& app);    // table info / convert / header / merge
 void register_predict_commands(CLI::App& app);  // predict

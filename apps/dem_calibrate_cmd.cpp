@@ -1,5 +1,6 @@
 #include "dem_calibrate_cmd.hpp"
 
+#include <iostream>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -52,6 +53,7 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
   s->add_option("--json", json_, "write the report as JSON to this file");
   s->add_option("--report", report_, "write a Markdown report (and a PNG plot beside it) to this file");
   s->add_option("--threads", threads_, "OpenMP threads per run");
+  sub_->callback([this] { run(std::cout, std::cerr); });
 }
 
 void CalibrateCommand::run(std::ostream& out, std::ostream& progress) const {

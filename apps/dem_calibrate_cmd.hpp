@@ -13,12 +13,11 @@ namespace auger::dem_cli {
 
 class CalibrateCommand {
  public:
-  /// Adds the `calibrate` subcommand to app; the object must outlive app's parsing.
+  /// Adds the `calibrate` subcommand to app, run by its callback; the object must outlive app's parsing.
   explicit CalibrateCommand(CLI::App& app);
   CalibrateCommand(const CalibrateCommand&) = delete;
   CalibrateCommand& operator=(const CalibrateCommand&) = delete;
 
-  bool selected() const { return sub_->parsed(); }
   /// Runs the calibration and writes the table, the JSON and the report. Throws
   /// std::invalid_argument naming the option for a bad value, std::runtime_error when a file
   /// cannot be written or a run fails.

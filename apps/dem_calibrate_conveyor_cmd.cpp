@@ -1,5 +1,6 @@
 #include "dem_calibrate_conveyor_cmd.hpp"
 
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -88,6 +89,7 @@ CalibrateConveyorCommand::CalibrateConveyorCommand(CLI::App& app) {
                    "beside it as .journal.bulk.csv)");
   sub_->add_option("--json", json_, "write the result as JSON to this file");
   sub_->add_flag("--check", check_, "read the calibration file and its scenario, report faults, run nothing");
+  sub_->callback([this] { run(std::cout, std::cerr); });
 }
 
 void CalibrateConveyorCommand::run(std::ostream& out, std::ostream& progress) const {

@@ -11,12 +11,11 @@ namespace auger::dem_cli {
 
 class CalibrateConveyorCommand {
  public:
-  /// Adds the `calibrate-conveyor` subcommand to app; the object must outlive app's parsing.
+  /// Adds the `calibrate-conveyor` subcommand to app, run by its callback; the object must outlive app's parsing.
   explicit CalibrateConveyorCommand(CLI::App& app);
   CalibrateConveyorCommand(const CalibrateConveyorCommand&) = delete;
   CalibrateConveyorCommand& operator=(const CalibrateConveyorCommand&) = delete;
 
-  bool selected() const { return sub_->parsed(); }
   /// Runs the calibration (resuming its journal) and writes the table and the JSON. Throws
   /// std::runtime_error naming the file for a bad calibration file or a failed run.
   void run(std::ostream& out, std::ostream& progress) const;

@@ -1,5 +1,6 @@
 #include "dem_contacts_cmd.hpp"
 
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -52,6 +53,7 @@ ContactsCommand::ContactsCommand(CLI::App& app) {
   sub_->add_option("--case", case_json_, "case.json of the exported case (geometry, timestep, window)")->required();
   sub_->add_option("--from-s", from_s_, "start of the window, s (default: the case's start + warm-up)");
   sub_->add_flag("--json", json_, "print JSON");
+  sub_->callback([this] { run(std::cout); });
 }
 
 void ContactsCommand::run(std::ostream& out) const {

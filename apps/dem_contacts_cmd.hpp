@@ -13,12 +13,11 @@ namespace auger::dem_cli {
 
 class ContactsCommand {
  public:
-  /// Adds the `contacts` subcommand to app; the object must outlive app's parsing.
+  /// Adds the `contacts` subcommand to app, run by its callback; the object must outlive app's parsing.
   explicit ContactsCommand(CLI::App& app);
   ContactsCommand(const ContactsCommand&) = delete;
   ContactsCommand& operator=(const ContactsCommand&) = delete;
 
-  bool selected() const { return sub_->parsed(); }
   /// Reads the case and the contacts and prints the census. Throws std::runtime_error naming
   /// the file (and key or line) of a fault.
   void run(std::ostream& out) const;

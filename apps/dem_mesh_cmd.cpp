@@ -1,5 +1,6 @@
 #include "dem_mesh_cmd.hpp"
 
+#include <iostream>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -129,6 +130,7 @@ MeshCommand::MeshCommand(CLI::App& app) {
   sub_->add_option("--at-mm", at_mm_, "centre of the bottom opening X,Y,Z (0,0,0) [hopper]");
   options_["at-mm"] = {sub_->get_option("--at-mm"), "hopper"};
   add("element-mm", element_mm_, "target element size (largest size / 16)", "hopper");
+  sub_->callback([this] { run(std::cout); });
 }
 
 void MeshCommand::run(std::ostream& out) const {

@@ -13,12 +13,11 @@ namespace auger::dem_cli {
 
 class MeshCommand {
  public:
-  /// Adds the `mesh` subcommand to app; the object must outlive app's parsing.
+  /// Adds the `mesh` subcommand to app, run by its callback; the object must outlive app's parsing.
   explicit MeshCommand(CLI::App& app);
   MeshCommand(const MeshCommand&) = delete;
   MeshCommand& operator=(const MeshCommand&) = delete;
 
-  bool selected() const { return sub_->parsed(); }
   /// Builds, writes and summarises the mesh. Throws std::invalid_argument naming the option for
   /// a bad or misplaced option, std::runtime_error when the file cannot be written.
   void run(std::ostream& out) const;

@@ -226,9 +226,13 @@ MeshBins::MeshBins(const TriangleMesh& mesh, double margin_m, double cell_m) : m
   mesh.bounds(lo, hi);
   lo -= Vec3{margin_m, margin_m, margin_m};
   hi += Vec3{margin_m, margin_m, margin_m};
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < 3; ++k) {
     if (!std::isfinite(lo[k]) || !std::isfinite(hi[k]))
       throw std::invalid_argument("MeshBins: the mesh has a coordinate that is not finite");
+    // An infinite span would make every cell count infinite, and the coarsening below endless.
+    if (!std::isfinite(hi[k] - lo[k]))
+      throw std::invalid_argument("MeshBins: the mesh with its margin spans more than a double holds");
+  }
   // Keep the grid under ~2^24 cells and the bin lists under ~2^25 entries (about 200 MB in
   // all), whatever the triangles' sizes: large triangles make the cells coarser.
   const std::size_t nt_all = mesh.triangle_count();

@@ -430,8 +430,9 @@ void System::load_regions(ByteReader& r) {
   for (OutletState& s : g.outlets) {
     name(s.def.name);
     s.tally = get_tally(r);
-    const auto n = r.get<std::uint64_t>("removed particles");
-    if (n > (1ull << 32)) r.fail("removed particle count is implausible");
+    constexpr std::size_t kRemovedBytes =
+        sizeof(std::uint32_t) + 3 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(MaterialIndex);
+    const auto n = r.get_count("removed particles", kRemovedBytes);
     s.removed.assign(static_cast<std::size_t>(n), {});
     for (RemovedParticle& q : s.removed) {
       q.id = r.get<std::uint32_t>("removed particle");

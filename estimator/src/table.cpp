@@ -573,6 +573,16 @@ Table table_from_view(const TableView& v) {
   return t;
 }
 
+Table parse_augtab(const std::uint8_t* data, std::size_t size, const std::string& source) {
+  TableView view;
+  const Status s = view.open(data, size);
+  if (s != Status::kOk) throw TableError(source + ": " + status_message(s));
+  Table t = table_from_view(view);
+  validate_table(t, source);
+  check_table_values(t, source);
+  return t;
+}
+
 std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw TableError(path + ": is a folder, not a table file");
@@ -587,15 +597,7 @@ Table load_table(const std::string& path) {
   const std::vector<std::uint8_t> bytes = read_file_bytes(path);
   const bool binary_name = path.size() >= 7 && path.compare(path.size() - 7, 7, ".augtab") == 0;
   const bool binary_magic = bytes.size() >= 6 && std::memcmp(bytes.data(), kAugtabMagic, 6) == 0;
-  if (binary_name || binary_magic) {
-    TableView view;
-    const Status s = view.open(bytes.data(), bytes.size());
-    if (s != Status::kOk) throw TableError(path + ": " + status_message(s));
-    Table t = table_from_view(view);
-    validate_table(t, path);
-    check_table_values(t, path);
-    return t;
-  }
+  if (binary_name || binary_magic) return parse_augtab(bytes.data(), bytes.size(), path);
   if (std::find(bytes.begin(), bytes.end(), 0) != bytes.end())
     throw TableError(path + ": neither an .augtab table (wrong magic) nor CSV text");
   return parse_table_csv(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path);

@@ -15,7 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 extern std::size_t auger_fuzz_accepted;  // inputs the target's parser accepted
 
 // The share of mutants that must still parse, per mille: 50 unless a target's reader is strict
-// enough that most single edits make a file invalid (the plant file, the measured CSV).
+// enough that most single edits make a file invalid (the plant file, the measured CSV, a DEM
+// checkpoint).
 #ifndef AUGER_FUZZ_MIN_ACCEPTED_PERMILLE
 #define AUGER_FUZZ_MIN_ACCEPTED_PERMILLE 50
 #endif

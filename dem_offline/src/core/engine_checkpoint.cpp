@@ -1,9 +1,13 @@
 // The engine's part of a checkpoint (System::save_engine, load_engine): what the set-up must
 // match, the clock and counters, the particles, the neighbour list and every contact history.
 #include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "auger/dem/checkpoint.hpp"
+#include "auger/dem/run_limits.hpp"
 #include "core/engine_state.hpp"
 
 namespace auger::dem {
@@ -12,7 +16,22 @@ using engine::kWallSlots;
 
 namespace {
 constexpr std::uint32_t kEngineTag = 0x454e4731u;  // "ENG1"
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
 }
+
+bool all_finite(const std::vector<Vec3>& v) {
+  return std::all_of(v.begin(), v.end(),
+                     [](const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); });
+}
+
+bool all_positive(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double a) { return a > 0.0 && std::isfinite(a); });
+}
+}  // namespace
 
 void System::save_engine(ByteWriter& w) const {
   const Impl& m = *impl_;
@@ -98,6 +117,13 @@ void System::load_engine(ByteReader& r) {
   const auto nthreads = r.get<std::int32_t>("threads");
   const auto r_max = r.get<double>("r_max");
   const auto skin = r.get<double>("skin");
+  // These size the per-thread buffers, the mesh bins and the run's steps: refused before use.
+  if (!(dt > 0.0) || !std::isfinite(dt)) r.fail("dt " + num(dt) + " s is not a timestep");
+  if (!(time >= 0.0) || !std::isfinite(time)) r.fail("time " + num(time) + " s is not a simulated time");
+  if (nthreads < 1 || nthreads > kMaxThreads)
+    r.fail("written with " + std::to_string(nthreads) + " threads, not 1 .. " + std::to_string(kMaxThreads));
+  if (!(r_max > 0.0) || !std::isfinite(r_max)) r.fail("largest radius r_max " + num(r_max) + " m is not a radius");
+  if (!(skin >= 0.0) || !std::isfinite(skin)) r.fail("neighbour skin " + num(skin) + " m is not a distance");
   r.get_vector(p_.x, "positions");
   const std::uint64_t n = p_.x.size();
   r.get_vector(p_.v, "velocities", n); r.get_vector(p_.w, "angular velocities", n);
@@ -109,7 +135,15 @@ void System::load_engine(ByteReader& r) {
     if (mat >= materials_.size()) r.fail("particle material " + std::to_string(mat) + " is not in the table");
   for (double rad : p_.radius)
     if (!(rad > 0.0) || rad > r_max) r.fail("a particle radius is out of range");
-  setup();  // pair table, bins and buffers for these particles; then the stored values win
+  // The next step integrates these: a NaN would run on as NaN or index the bins with it.
+  if (!all_finite(p_.x) || !all_finite(p_.v) || !all_finite(p_.w) || !all_finite(p_.f) || !all_finite(p_.t))
+    r.fail("a particle position, velocity, force or torque is NaN or infinite");
+  if (!all_positive(p_.mass) || !all_positive(p_.inv_inertia)) r.fail("a particle mass or inertia is not a positive number");
+  try {
+    setup();  // pair table, bins and buffers for these particles; then the stored values win
+  } catch (const std::runtime_error& e) {
+    r.fail(std::string("these particles do not fit this set-up: ") + e.what());
+  }
   time_ = time;
   dt_ = dt;
   steps_ = steps;
@@ -161,7 +195,7 @@ void System::load_engine(ByteReader& r) {
     if (r.get<std::uint64_t>("mesh candidates") != n) r.fail("mesh candidate lists do not match the particle count");
     ms->cand.assign(static_cast<std::size_t>(n), {});
     for (auto& c : ms->cand) {
-      const auto nc = r.get<std::uint64_t>("mesh candidates");
+      const auto nc = r.get_count("mesh candidates", sizeof(std::uint32_t) + sizeof(float));
       if (nc > ms->def.mesh.triangle_count() * 3) r.fail("a mesh candidate list is too long");
       c.resize(static_cast<std::size_t>(nc));
       for (auto& e : c) {
@@ -170,7 +204,13 @@ void System::load_engine(ByteReader& r) {
         if ((e.first & 0x3fffffffu) >= ms->def.mesh.triangle_count()) r.fail("a mesh candidate is out of range");
       }
     }
-    if (ms->bins.margin() != margin) ms->bins = MeshBins(ms->def.mesh, margin, margin);
+    if (ms->bins.margin() != margin) {
+      try {
+        ms->bins = MeshBins(ms->def.mesh, margin, margin);
+      } catch (const std::invalid_argument& e) {
+        r.fail("r_max + skin " + num(margin) + " m does not fit mesh '" + ms->def.name + "': " + e.what());
+      }
+    }
   }
   for (std::size_t t = 1; t < m.acc.size(); ++t) {
     m.acc[t].f.assign(static_cast<std::size_t>(n), {});

@@ -9,12 +9,14 @@
 #include <stdexcept>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
 
 #include "auger/dem/checkpoint.hpp"
 #include "auger/dem/system.hpp"
+#include "auger/estimator/table_view.hpp"  // crc32_update, the frame's CRC-32
 
 using namespace auger::dem;
 
@@ -192,6 +194,73 @@ TEST_CASE("bad, corrupt, truncated and mismatched checkpoints are rejected with 
   const std::string m = error_of(*other, file);
   CHECK(m.find("3 walls") != std::string::npos);
   CHECK(error_of(*build(1), path_of("dem_ck_missing.bin")).find("cannot open") != std::string::npos);
+  std::remove(file.c_str());
+}
+
+namespace {
+
+// Values read from a framed file, and written back with its length and CRC set right, as a
+// file crafted past the checksum would be.
+template <class T>
+T value_at(const std::string& s, std::size_t at) {
+  T v;
+  std::memcpy(&v, s.data() + at, sizeof v);
+  return v;
+}
+template <class T>
+std::string with_value(std::string s, std::size_t at, T v) {
+  std::memcpy(&s[at], &v, sizeof v);
+  const std::uint64_t length = s.size() - 28;
+  const std::uint32_t crc = auger::crc32_update(0, reinterpret_cast<const std::uint8_t*>(s.data()) + 28, length);
+  std::memcpy(&s[16], &length, sizeof length);
+  std::memcpy(&s[24], &crc, sizeof crc);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a checkpoint whose counts or values cannot be is refused, before anything is sized by them") {
+  auto a = build(1);
+  a->step(200);
+  const std::string file = path_of("dem_unit_checkpoint_values.bin");
+  a->write_checkpoint(file);
+  const std::string good = slurp(file);
+  std::remove(file.c_str());
+  // Offsets in the payload (System::save_engine, save_regions): past the names and walls.
+  std::size_t at = 28;
+  at += 8 + value_at<std::uint64_t>(good, at) + 4 + 8;  // payload name, engine tag, material count
+  const auto walls = value_at<std::uint64_t>(good, at);
+  at += 8;
+  for (std::uint64_t w = 0; w < walls; ++w) at += 1 + 8 + value_at<std::uint64_t>(good, at + 1);
+  at += sizeof(int) + 2 * 8 + 5 * 8 + 3 * 8 + 4 + 1;  // periodic box, clock, counters, ledger, next id, pending
+  const std::size_t threads_at = at, r_max_at = at + 4, first_x_at = at + 4 + 2 * 8 + 8;
+  std::size_t removed_at = good.rfind(std::string("1NGR", 4)) + 4 + 8;  // the regions tag, one inlet
+  removed_at += 8 + value_at<std::uint64_t>(good, removed_at) + 5 * 8 + 32 + 8;  // its state; one outlet
+  removed_at += 8 + value_at<std::uint64_t>(good, removed_at) + 32;
+  REQUIRE(value_at<std::int32_t>(good, threads_at) == 1);
+  REQUIRE(value_at<std::uint64_t>(good, removed_at) < 1000);
+  auto message = [&](const std::string& bytes) {
+    const std::string p = path_of("dem_ck_values.bin");
+    spit(p, bytes);
+    auto s = build(0);  // the thread count of the file is kept
+    const std::string m = error_of(*s, p);
+    std::remove(p.c_str());
+    CHECK(m.find(p) != std::string::npos);
+    return m;
+  };
+  // Found by tests/fuzz/fuzz_checkpoint.cpp: these sized a buffer of 2^31 threads, or 2^40 removed particles.
+  CHECK(message(with_value<std::int32_t>(good, threads_at, 0x7fffffff)).find("2147483647 threads, not 1 .. 1024") !=
+        std::string::npos);
+  CHECK(message(with_value<std::uint64_t>(good, removed_at, 1ull << 40)).find("removed particles: count 1099511627776") !=
+        std::string::npos);
+  CHECK(message(with_value<double>(good, r_max_at, std::nan(""))).find("r_max nan m is not a radius") != std::string::npos);
+  // Found by review: the mesh bins coarsened for ever over an infinite span.
+  CHECK(message(with_value<double>(good, r_max_at, 1e308)).find("does not fit mesh 'paddle'") != std::string::npos);
+  CHECK(message(with_value<double>(good, first_x_at, std::numeric_limits<double>::infinity())).find("position, velocity, force or torque is NaN") !=
+        std::string::npos);
+  // The same bytes framed again unchanged still restore: the offsets above are those fields.
+  spit(file, with_value<std::int32_t>(good, threads_at, 1));
+  CHECK(error_of(*build(0), file).empty());
   std::remove(file.c_str());
 }
 

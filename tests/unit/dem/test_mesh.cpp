@@ -162,4 +162,6 @@ TEST_CASE("STL: a coordinate that is not finite or absurdly large is refused wit
   big.weld(1e-9);
   const MeshBins bins(big, 0.001, 0.001);
   CHECK(bins.bytes() < 400u * 1024u * 1024u);
+  // A margin whose span overflows (a checkpoint's r_max of 1e308) is refused; it coarsened for ever.
+  CHECK_THROWS_WITH_AS(MeshBins(big, 1e308, 1e308), doctest::Contains("spans more than a double"), std::invalid_argument);
 }

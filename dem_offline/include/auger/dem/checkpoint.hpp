@@ -73,6 +73,15 @@ class ByteReader {
     std::memcpy(out.data(), buf_.data() + pos_, static_cast<std::size_t>(n) * sizeof(T));
     pos_ += static_cast<std::size_t>(n) * sizeof(T);
   }
+  /// Reads the count of the records that follow, each at least `bytes_each` bytes: a count that
+  /// the rest of the buffer cannot hold fails here, before anything is sized by it.
+  std::uint64_t get_count(const char* what, std::size_t bytes_each) {
+    const auto n = get<std::uint64_t>(what);
+    if (n > (buf_.size() - pos_) / bytes_each)
+      fail(std::string(what) + ": count " + std::to_string(n) + " needs more than the " + std::to_string(buf_.size() - pos_) +
+           " bytes left");
+    return n;
+  }
   std::string get_string(const char* what) {
     const auto n = get<std::uint64_t>(what);
     need(n, what);

@@ -93,6 +93,9 @@ std::string format_table_csv(const Table& table);
 std::vector<std::uint8_t> encode_augtab(const Table& table);
 /// Copies a validated view into an owning table.
 Table table_from_view(const TableView& view);
+/// Reads .augtab bytes as load_table does (TableView::open, table_from_view, validate_table,
+/// check_table_values). Throws TableError naming `source` and the fault.
+Table parse_augtab(const std::uint8_t* data, std::size_t size, const std::string& source);
 
 /// Reads a CSV or .augtab file (told apart by its first bytes), validating it fully.
 Table load_table(const std::string& path);
