@@ -1,3 +1,6 @@
+// The option helpers the `auger` commands share (cli_util.hpp): value lists and ranges such as
+// 20:70:10, single numbers, the guard against an output that would overwrite an input, and the
+// efficiency columns and number formats of their text and JSON output.
 #include "cli_util.hpp"
 
 #include "auger/estimator/efficiency.hpp"

@@ -1,3 +1,6 @@
+// Calibration on bulk tests (calibrate.hpp): the container fill, the search of rolling (and
+// sliding) friction for a heap angle, and the report as JSON, Markdown and a plot. The conveyor's
+// own flow and power are calibrate_conveyor.cpp's.
 #include "auger/dem/calibrate.hpp"
 
 #include <algorithm>

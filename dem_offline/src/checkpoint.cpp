@@ -1,3 +1,5 @@
+// Checkpoint files on disk (checkpoint.hpp): the framed payload written with its CRC-32 and read
+// back with every header field checked, and a run's series CSV cut back to its checkpointed length.
 #include "auger/dem/checkpoint.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// The screw's wall contacts written at sample steps (WallContactDump), and the census that reads
+// ours or a LIGGGHTS dump local, sorts the contacts to flight faces, rim and shaft, and counts the
+// spheres pinched between rim and trough (contact_census.hpp).
 #include "auger/dem/contact_census.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// One grid point of `auger-dem sweep` (conveyor_case.hpp): the [case] table read and checked, the
+// REF-160, periodic-section or hopper-conveyor run to steady state, and its table row (Q, P
+// scaled to the table's length, fill, eta_v, energy per tonne and their standard errors).
 #include "auger/dem/conveyor_case.hpp"
 
 #include "auger/dem/run_limits.hpp"

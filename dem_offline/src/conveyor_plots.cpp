@@ -1,3 +1,5 @@
+// Output files of the conveyor scenario kinds (conveyor_plots.hpp): the fill-profile CSV and the
+// PNGs that gnuplot draws from the CSVs; a missing gnuplot costs the plots, never the numbers.
 #include "conveyor_plots.hpp"
 
 #include <fstream>

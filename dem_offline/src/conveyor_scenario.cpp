@@ -1,3 +1,6 @@
+// The screw-conveyor kinds built and run (conveyor_scenario.hpp): the periodic section in a tube
+// or U-trough, poured in layers and run to steady state (restartable from a checkpoint), and the
+// hopper-fed closed loop of the paper's Fig. 11, to steady state or through a speed schedule.
 #include "auger/dem/conveyor_scenario.hpp"
 
 #include <algorithm>

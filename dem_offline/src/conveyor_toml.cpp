@@ -1,3 +1,6 @@
+// The conveyor kinds' keys read from TOML (conveyor_toml.hpp): a scenario file's [case],
+// [material], [pour], [run] and [output] tables, or a sweep's flat [case] table; unknown keys
+// are refused.
 #include "conveyor_toml.hpp"
 
 #include <set>

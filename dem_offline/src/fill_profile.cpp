@@ -1,3 +1,5 @@
+// The fill along an axis (fill_profile.hpp): particle mass and solids volume summed into bins at
+// each sample, optionally wrapped into a period, and their time averages as mass and fill fraction.
 #include "auger/dem/fill_profile.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Reads a file whole and inflates it with zlib when it starts with the gzip magic, so that STL
+// meshes and the REF-160 state files may be stored compressed or not.
 #include "auger/dem/gzip_io.hpp"
 
 #include <zlib.h>

@@ -1,3 +1,5 @@
+// The lifted-cylinder heap test (heap_test.hpp): random placement without overlap, settling, the
+// tube lifted away, and the angle of repose read from the heap's ring-by-ring surface profile.
 #include "auger/dem/heap_test.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The material table (material.hpp): materials checked and stored, each pair's effective moduli
+// and law coefficients (through contact/registry.hpp), and the damping ratio and Rayleigh time.
 #include "auger/dem/material.hpp"
 
 #include <cmath>

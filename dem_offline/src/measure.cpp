@@ -1,3 +1,5 @@
+// Batch-mean statistics of time series (measure.hpp): mean, standard deviation and standard error,
+// and a ratio of means (power over flow) whose error keeps the two series' covariance.
 #include "auger/dem/measure.hpp"
 
 #include <algorithm>

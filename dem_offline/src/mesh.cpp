@@ -1,3 +1,5 @@
+// Triangle meshes (mesh.hpp): vertex welding (with periodic images), STL read and written in
+// ASCII or binary with its coordinates checked, and the bin grid of a mesh's contact search.
 #include "auger/dem/mesh.hpp"
 
 #include <algorithm>

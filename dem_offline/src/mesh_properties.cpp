@@ -1,3 +1,5 @@
+// Whole-mesh measures for checking generated and imported meshes (mesh_properties.hpp): enclosed
+// volume, surface area and the count of edges that keep a mesh from being closed.
 #include "auger/dem/mesh_properties.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The REF-160 case built from its shared folder (ref160.hpp): the folder found, the screw STL and
+// the settled start state read (its sphere count checked), and the paper's cement materials set.
 #include "auger/dem/ref160.hpp"
 
 #include <algorithm>

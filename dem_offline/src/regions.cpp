@@ -1,3 +1,5 @@
+// The geometry behind insertion, inlets and outlets (regions.hpp): box and annulus-sector regions
+// (containment, volume, random points) and the fixed, uniform and discrete size distributions.
 #include "auger/dem/regions.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// REF-160 scenario files (scenario.hpp): the TOML read with every key checked, the run with its
+// CSVs, snapshots and checkpoints (the runner's state in the user bytes), and `auger-dem bench`.
 #include "auger/dem/scenario.hpp"
 
 #include <algorithm>

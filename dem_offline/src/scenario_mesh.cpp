@@ -1,3 +1,5 @@
+// A [[mesh]] table, or a conveyor kind's geometry, made into a RotatingMesh (scenario_mesh.hpp):
+// an STL file or a screw, trough, tube or hopper generator in mm and degrees, placed and turning.
 #include "scenario_mesh.hpp"
 
 #include <cmath>

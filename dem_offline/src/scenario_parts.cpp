@@ -1,3 +1,5 @@
+// The TOML pieces every scenario parser shares (scenario_parts.hpp): regions, size distributions,
+// materials and pair properties, each read with its keys checked.
 #include "scenario_parts.hpp"
 
 #include <stdexcept>

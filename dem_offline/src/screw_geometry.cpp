@@ -1,3 +1,5 @@
+// The parametric conveyor meshes (screw_geometry.hpp): the screw's flights laid out stretch by
+// stretch and meshed with shaft and rim, and the U-trough, tube and hopper walls, each checked.
 #include "auger/dem/screw_geometry.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The periodic-section runner's state in a checkpoint's user bytes (section_checkpoint.hpp),
+// written and read back with a tag that refuses another scenario's checkpoint.
 #include "section_checkpoint.hpp"
 
 #include <stdexcept>

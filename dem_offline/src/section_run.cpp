@@ -1,3 +1,5 @@
+// The block loop that runs a periodic section to steady state (section_run.hpp): flow from the
+// axial momentum, torque and power from the screw's wall load, checkpoints and stop requests.
 #include "auger/dem/section_run.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The steady-state detector (steady_state.hpp): block means fed in time order, warm-up until the
+// halves of the latest window agree, then measurement until every channel's error is small enough.
 #include "auger/dem/steady_state.hpp"
 
 #include <algorithm>

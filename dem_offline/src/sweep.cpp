@@ -1,3 +1,5 @@
+// Sweeps (sweep.hpp): the sweep file and grid read, every case run by a case runner and journaled
+// (a sweep resumes), shards of the grid, the table written, and the same loop over MPI ranks.
 #include "auger/dem/sweep.hpp"
 
 #include <unistd.h>

@@ -1,3 +1,5 @@
+// The key-by-key TOML reader of the scenario parsers (toml_keys.hpp): typed, range-checked reads
+// whose errors name file, line and key, and a scenario file parsed whole with its [case] kind.
 #include "toml_keys.hpp"
 
 #include "auger/dem/run_limits.hpp"

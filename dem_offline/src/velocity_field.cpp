@@ -1,3 +1,5 @@
+// The mean axial velocity in a cross-section slice (velocity_field.hpp): particle visits and v_x
+// summed per (y, z) bin, their means and occupancy, and the CSV the plots read.
 #include "auger/dem/velocity_field.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// ParaView snapshots (vtk.hpp): particles written as .vtu points and a mesh at its turned pose as
+// .vtp polygons, both in ASCII VTK XML.
 #include "auger/dem/vtk.hpp"
 
 #include <fstream>

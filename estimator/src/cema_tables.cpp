@@ -1,3 +1,5 @@
+// CEMA 350's factor tables as data, each with its source (cema_tables.hpp): diameter, bearing,
+// flight, paddle and overload factors, drive efficiency and maximum speed, looked up in SI.
 #include "auger/estimator/cema_tables.hpp"
 
 #include <cmath>

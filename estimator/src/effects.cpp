@@ -1,3 +1,6 @@
+// The effect forms of the extended model, written once because the controller applies them
+// (effects.hpp): the catalogue, applying an effect set in order, the scale-lag filter, and the
+// text form of an effect parsed, checked and written. No heap, no exceptions.
 #include "auger/estimator/effects.hpp"
 
 #include <cmath>

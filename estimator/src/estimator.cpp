@@ -1,3 +1,5 @@
+// The estimator core (estimator.hpp): a table's axes and Q, P channels resolved with their units,
+// predictions from the table with the fitted effects on top, the efficiencies and speed limits.
 #include "auger/estimator/estimator.hpp"
 
 #include <cstring>

@@ -1,3 +1,5 @@
+// Multilinear interpolation of every channel of a table at one point (interpolate.hpp), clamping
+// or refusing outside the grid. No heap, no exceptions: the firmware runs it too.
 #include "auger/estimator/interpolate.hpp"
 
 #include <cmath>

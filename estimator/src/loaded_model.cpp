@@ -1,3 +1,5 @@
+// A table opened for prediction on the workstation (loaded_model.hpp): the table encoded into
+// the .augtab bytes it owns, its view and estimator opened on them, or a TableError.
 #include "auger/estimator/loaded_model.hpp"
 
 namespace auger {

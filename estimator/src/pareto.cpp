@@ -1,3 +1,5 @@
+// The Pareto front of (construction, speed) points for least power and most flow, its knee, and
+// the front of a whole table (pareto.hpp). Not the paper's Eq. 9: docs/theory.md says why.
 #include "auger/estimator/pareto.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// PNG plots drawn by gnuplot fed a generated script (plot.hpp): Q and P over speed and the
+// Pareto front, with the checks that gnuplot is there and that the PNG was written.
 #include "auger/estimator/plot.hpp"
 
 #include <charconv>

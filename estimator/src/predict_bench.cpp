@@ -1,3 +1,5 @@
+// `auger bench-predict`'s timing loop (predict_bench.hpp): every query predicted per pass, each
+// pass timed, the median taken. A benchmark, never a test.
 #include "auger/estimator/predict_bench.hpp"
 
 #include <algorithm>

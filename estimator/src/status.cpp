@@ -1,3 +1,5 @@
+// The English text of each status code of the estimator core (status.hpp): the query path never
+// throws, so the commands, the logger and auger_fw_status_text print these at the edges.
 #include "auger/status.hpp"
 
 namespace auger {

@@ -1,3 +1,5 @@
+// The speed suggestion (suggest.hpp): uniform samples, bisection to where the flow meets the
+// requirement, then a golden-section refinement of the least P/Q. No heap: the controller runs it.
 #include "auger/estimator/suggest.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// The workstation's owning table (table.hpp): CSV and .augtab read, checked and written, shards
+// merged onto one grid, and the text of `auger table info`. Errors: TableError, file and line.
 #include "auger/estimator/table.hpp"
 
 #include "auger/estimator/effects.hpp"

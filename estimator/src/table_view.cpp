@@ -1,3 +1,5 @@
+// The read-only view of an .augtab blob (table_view.hpp): layout, CRC-32 and values checked once
+// in open(), then names, axes, values and metadata read in place. No copy, no heap.
 #include "auger/estimator/table_view.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// The paper's theoretical methods evaluated (theory.hpp): the basic method, ISO 7119 and CEMA 350,
+// with the checks of their inputs and the methods' names. No heap: the firmware compiles it too.
 #include "auger/estimator/theory.hpp"
 
 #include <cmath>

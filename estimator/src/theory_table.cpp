@@ -1,3 +1,5 @@
+// A theory made into a table (theory_table.hpp): a method evaluated on a grid of D, d, s and n
+// with its part powers as extra channels and its coefficients in the provenance.
 #include "auger/estimator/theory_table.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The rows of the contact-law registry (contact/registry.hpp) and each law's factory, which checks
+// the pair properties it reads; a property that none of a pair's chosen laws reads is refused.
 #include "auger/dem/contact/registry.hpp"
 
 #include <cstring>

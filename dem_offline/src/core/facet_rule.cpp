@@ -1,3 +1,5 @@
+// LIGGGHTS 3.8's per-facet contact rule computed for a mesh (core/facet_rule.hpp): which face,
+// edges and corners of each triangle make contacts. Only for the cross-code check (kPerFacet).
 #include "core/facet_rule.hpp"
 
 #include <algorithm>

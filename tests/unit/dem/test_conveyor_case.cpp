@@ -1,3 +1,5 @@
+// A sweep's periodic_section case run end to end (conveyor_case.hpp): Q, P and their errors
+// scaled to L_m, the measured fill, flow against plug flow, eta_v and the energy per tonne by hand.
 #include <doctest/doctest.h>
 
 #include <algorithm>

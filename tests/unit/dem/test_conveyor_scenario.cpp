@@ -1,3 +1,5 @@
+// The screw-conveyor kinds on small, fast cases (conveyor_scenario.hpp): the periodic section's
+// volume, pour and direction of flow, and the hopper conveyor's mass balance and speed schedule.
 #include <doctest/doctest.h>
 
 #include <algorithm>

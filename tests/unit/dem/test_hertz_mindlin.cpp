@@ -1,3 +1,5 @@
+// The Hertz-Mindlin contact law on one contact (contact/hertz_mindlin.hpp): the normal force
+// against its elastic energy, the damping, the capped tangential spring and the rolling torque.
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// The material table (material.hpp): a pair's effective moduli, the damping ratio from the
+// restitution, REF-160's Rayleigh time and the refusal of bad materials.
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// Triangle meshes (mesh.hpp): closest point and feature, STL read and written in both forms and
+// its errors, the contact bins, the periodic weld and the refusal of absurd coordinates.
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// The contact-law registry (contact/registry.hpp): the laws of each slot, unknown names and
+// unread or missing properties refused, and the default pair's composed laws.
 #include <doctest/doctest.h>
 
 #include <stdexcept>

@@ -1,3 +1,5 @@
+// REF-160 scenario files (scenario.hpp, ref160.hpp): keys read and mistakes named with file and
+// line, the shipped scenario and case, bad start states refused; batch means and VTK snapshots.
 #include <doctest/doctest.h>
 
 #include <cmath>

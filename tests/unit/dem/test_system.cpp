@@ -1,3 +1,5 @@
+// The engine as a whole (system.hpp): momentum kept and contacts alike across the periodic
+// boundary, determinism per thread count, setup errors, and unstable runs stopped with a message.
 #include <doctest/doctest.h>
 
 #include <algorithm>
