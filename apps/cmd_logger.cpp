@@ -13,6 +13,7 @@
 #include "auger/logger/can_source.hpp"
 #include "auger/logger/dbc.hpp"
 #include "auger/logger/decoder.hpp"
+#include "auger/logger/log_formats.hpp"
 #include "auger/logger/plant.hpp"
 #include "auger/logger/replay.hpp"
 #include "auger/logger/sample.hpp"
@@ -78,9 +79,9 @@ void register_decode(CLI::App& app) {
     bool json = false;
   };
   auto o = std::make_shared<Opts>();
-  CLI::App* cmd = app.add_subcommand("decode", "decode the frames of a candump or python-can log with a DBC");
+  CLI::App* cmd = app.add_subcommand("decode", "decode the frames of a recorded CAN log with a DBC");
   cmd->add_option("--dbc", o->dbc, "DBC file")->required();
-  cmd->add_option("log", o->log, "candump -l log or python-can SQLite .db")->required();
+  cmd->add_option("log", o->log, "the log: " + log_format_list())->required();
   cmd->add_flag("--json", o->json, "JSON lines: ts, id, ext, msg, phys (and text for value tables)");
   cmd->callback([o] {
     const DbcDatabase dbc = load_dbc(o->dbc);
@@ -107,10 +108,13 @@ void register_decode(CLI::App& app) {
     std::fflush(stdout);
     std::cerr << "decoded " << known << " of " << st.frames << " frames; unknown ids " << unknown
               << ", error frames " << error_frames << ", signals cut off by short frames " << cut_off
-              << ", bad lines " << st.bad_lines << ", duplicates " << st.duplicates << ", backward time stamps "
+              << (st.byte_offsets ? ", bad objects " : ", bad lines ") << st.bad_lines << ", duplicates " << st.duplicates << ", backward time stamps "
               << st.backward << "\n";
     for (std::size_t i = 0; i < st.issues.size() && i < 10; ++i) {
-      std::cerr << o->log << ":" << st.issues[i].line << ": " << st.issues[i].reason << "\n";
+      if (st.byte_offsets)
+        std::cerr << o->log << ": " << issue_place(st, st.issues[i]) << ": " << st.issues[i].reason << "\n";
+      else
+        std::cerr << o->log << ":" << st.issues[i].line << ": " << st.issues[i].reason << "\n";
     }
   });
 }
@@ -124,8 +128,8 @@ void register_replay(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   CLI::App* cmd = app.add_subcommand(
-      "replay", "replay a candump or python-can log into a logger database, with the live comparison");
-  cmd->add_option("log", o->log, "candump -l log or python-can SQLite .db")->required()->check(CLI::ExistingFile);
+      "replay", "replay a recorded CAN log into a logger database, with the live comparison");
+  cmd->add_option("log", o->log, "the log: " + log_format_list())->required()->check(CLI::ExistingFile);
   cmd->add_option("--plant", o->plant, "plant file (TOML): signals, geometry, table; without it raw frames only");
   cmd->add_option("--db", o->db, "logger database to write (SQLite)")->required();
   cmd->add_flag("--realtime", o->realtime, "pace the frames by their time stamps");

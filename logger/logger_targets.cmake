@@ -1,14 +1,18 @@
-# auger::logger: plant data from the bus to the database (candump and python-can logs, SocketCAN
-# through Boost.Asio, DBC decoding, plant files, SQLite store, live monitor, replay).
+# auger::logger: plant data from the bus to the database (candump, python-can, Vector ASC and BLF
+# logs, SocketCAN through Boost.Asio, DBC decoding, plant files, SQLite store, live monitor, replay).
 find_package(SQLite3 REQUIRED)
 find_package(Boost REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # BLF log containers
 
 add_library(auger_logger
   src/logger/frame.cpp
   src/logger/candump.cpp
+  src/logger/asc.cpp
+  src/logger/blf.cpp
+  src/logger/log_formats.cpp
   src/logger/dbc.cpp
   src/logger/decoder.cpp
   src/logger/store.cpp
@@ -26,7 +30,7 @@ target_include_directories(auger_logger PUBLIC
 target_link_libraries(auger_logger
   PUBLIC auger::estimator
   PRIVATE SQLite::SQLite3 Boost::headers tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-          Threads::Threads)
+          Threads::Threads ZLIB::ZLIB)
 auger_set_warnings(auger_logger)
 
 install(TARGETS auger_logger EXPORT augerTargets

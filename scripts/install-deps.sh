@@ -7,7 +7,7 @@ core=(build-essential cmake pkg-config
       libeigen3-dev libboost-dev libsqlite3-dev sqlite3 zlib1g-dev
       doctest-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
       libomp-dev libopenmpi-dev openmpi-bin gnuplot-nox jq
-      clang libclang-rt-14-dev liggghts chromium)
+      clang libclang-rt-14-dev liggghts chromium python3-can)
 cross=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gcc-arm-none-eabi libnewlib-arm-none-eabi
        libstdc++-arm-none-eabi-newlib qemu-user)
 

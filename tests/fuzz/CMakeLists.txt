@@ -1,23 +1,25 @@
-# Fuzz targets of the parsers of outside input: the logger's (candump, DBC, plant file), the
+# Fuzz targets of the parsers of outside input: the logger's (candump, ASC, BLF, DBC, plant file), the
 # measured-data CSV, the DEM scenario files, the .augtab table and the DEM checkpoint. With any
 # compiler each target runs as a unit test over its seed corpus and deterministic mutations; with
-# clang it also builds as a libFuzzer binary (fuzz_candump, fuzz_dbc, fuzz_augtab).
+# clang it also builds as a libFuzzer binary (fuzz_candump, fuzz_dbc, fuzz_asc, fuzz_blf, fuzz_augtab).
 # tests/fuzz/run.sh builds and runs those (and measured, checkpoint) briefly with clang++.
 if(TARGET auger_logger)
   find_package(nlohmann_json REQUIRED)
-  foreach(t candump dbc)
+  find_package(ZLIB REQUIRED)
+  foreach(t candump dbc asc blf)
     auger_add_test(test_fuzz_${t}
       SOURCES fuzz_${t}.cpp fuzz_seed_test.cpp
-      LIBS auger::logger
+      LIBS auger::logger ZLIB::ZLIB
       LABELS "unit;fuzz"
       TIMEOUT 120)
     target_compile_definitions(test_fuzz_${t} PRIVATE AUGER_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}")
     if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
       # The parsers are compiled into the fuzzer itself, so that libFuzzer sees their coverage.
       set(src ${PROJECT_SOURCE_DIR}/logger/src/logger)
-      add_executable(fuzz_${t} fuzz_${t}.cpp ${src}/frame.cpp ${src}/candump.cpp ${src}/dbc.cpp ${src}/decoder.cpp)
+      add_executable(fuzz_${t} fuzz_${t}.cpp ${src}/frame.cpp ${src}/candump.cpp ${src}/dbc.cpp ${src}/decoder.cpp
+                     ${src}/asc.cpp ${src}/blf.cpp)
       target_include_directories(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/logger/include)
-      target_link_libraries(fuzz_${t} PRIVATE nlohmann_json::nlohmann_json)
+      target_link_libraries(fuzz_${t} PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
       target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
       target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
       auger_set_warnings(fuzz_${t})

@@ -1,10 +1,10 @@
 #!/bin/sh
-# Builds the libFuzzer targets of the parsers with clang++ and runs each briefly: candump, DBC,
-# measured CSV, the .augtab table a controller loads (fuzz_augtab) and the DEM checkpoint reader
-# (fuzz_checkpoint, which compiles the DEM engine in: a few minutes). The DEM scenario target
-# runs as the test_fuzz_scenario unit test.
+# Builds the libFuzzer targets of the parsers with clang++ and runs each briefly: candump, Vector
+# ASC and BLF logs, DBC, measured CSV, the .augtab table a controller loads (fuzz_augtab) and the
+# DEM checkpoint reader (fuzz_checkpoint, which compiles the DEM engine in: a few minutes). The
+# DEM scenario target runs as the test_fuzz_scenario unit test.
 #   tests/fuzz/run.sh [seconds per target, default 20] [build folder, default build-fuzz] ["targets"]
-# ("targets": some of candump dbc measured augtab checkpoint, in one argument; default all.)
+# ("targets": some of candump asc blf dbc measured augtab checkpoint, in one argument; default all.)
 # Exit status non-zero when a target crashes (the crashing input is left in the build folder).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -27,12 +27,14 @@ status=0
 # value scanner, which GCC builds compile to nothing); the cases that were undefined behaviour
 # in a GCC build too (non-ASCII text that toml++ tests as whitespace) are refused first by
 # toml_check::refuse_unparseable. It runs as the test_fuzz_plant unit test instead.
-for t in ${3:-candump dbc measured augtab checkpoint}; do
+for t in ${3:-candump asc blf dbc measured augtab checkpoint}; do
   echo "== fuzz_$t: building"
   len=4096
   case $t in
     measured) sources="$root/logger/src/diagnosis/measured.cpp"; extra="-lsqlite3" ;;
     augtab) sources=$estimator; extra="" ;;
+    asc) sources="$root/logger/src/logger/frame.cpp $root/logger/src/logger/asc.cpp"; extra="" ;;
+    blf) sources="$root/logger/src/logger/frame.cpp $root/logger/src/logger/blf.cpp"; extra="-lz" ;;
     checkpoint)
       sources="$dem $estimator"
       len=32768  # the seeds are real checkpoints of 5 and 19 kB

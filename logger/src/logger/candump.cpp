@@ -288,30 +288,17 @@ bool CandumpParser::parse_line(std::string_view line, CanFrame* out) {
     return false;
   }
   out->channel = intern(channel);
-  out->marks = 0;
-  if (have_last_) {
-    if (out->ts_s < last_.ts_s) {
-      out->marks |= kMarkBackward;
-      ++stats_.backward;
-      issue("time stamp goes backward");
-    } else if (out->ts_s == last_.ts_s && out->id == last_.id && out->flags == last_.flags &&
-               out->len == last_.len && out->channel == last_.channel &&
-               std::memcmp(out->data, last_.data, out->remote() ? 0 : out->len) == 0) {
-      out->marks |= kMarkDuplicate;
-      ++stats_.duplicates;
-      issue("duplicate of the frame before");
-    }
+  const std::uint8_t marks = order_.mark(out);
+  if (marks & kMarkBackward) {
+    ++stats_.backward;
+    issue("time stamp goes backward");
+  } else if (marks & kMarkDuplicate) {
+    ++stats_.duplicates;
+    issue("duplicate of the frame before");
   }
   ++stats_.frames;
   if (out->error()) ++stats_.error_frames;
   if (out->fd()) ++stats_.fd_frames;
-  last_.ts_s = out->ts_s;
-  last_.id = out->id;
-  last_.flags = out->flags;
-  last_.len = out->len;
-  last_.channel = out->channel;
-  if (!out->remote()) std::memcpy(last_.data, out->data, out->len);
-  have_last_ = true;
   return true;
 }
 

@@ -4,12 +4,34 @@
 #include <linux/can/error.h>
 
 #include <cstdio>
+#include <cstring>
 
 namespace auger::logger {
 
 std::uint8_t fd_dlc_to_len(std::uint8_t dlc) {
   static constexpr std::uint8_t kLen[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64};
   return kLen[dlc & 0x0F];
+}
+
+std::uint8_t FrameOrder::mark(CanFrame* f) {
+  f->marks = 0;
+  if (have_last_) {
+    if (f->ts_s < last_.ts_s) {
+      f->marks = kMarkBackward;
+    } else if (f->ts_s == last_.ts_s && f->id == last_.id && f->flags == last_.flags && f->len == last_.len &&
+               f->channel == last_.channel &&
+               std::memcmp(f->data, last_.data, f->remote() ? 0 : f->len) == 0) {
+      f->marks = kMarkDuplicate;
+    }
+  }
+  last_.ts_s = f->ts_s;
+  last_.id = f->id;
+  last_.flags = f->flags;
+  last_.len = f->len;
+  last_.channel = f->channel;
+  if (!f->remote()) std::memcpy(last_.data, f->data, f->len);
+  have_last_ = true;
+  return f->marks;
 }
 
 bool is_valid_fd_len(std::size_t len) {

@@ -163,28 +163,10 @@ void Pipeline::set_start_event(const std::string& kind, const std::string& detai
 }
 
 SourceStats read_frames(const std::string& path, const std::function<void(const CanFrame&)>& sink) {
-  SourceStats st;
+  const std::unique_ptr<FrameReader> reader = open_log(path);
   CanFrame frame;
-  if (is_sqlite_file(path)) {
-    MessagesReader reader(path);
-    while (reader.next(&frame)) {
-      ++st.frames;
-      sink(frame);
-    }
-    st.bad_rows = reader.bad_rows();
-    return st;
-  }
-  CandumpFile file(path);
-  while (file.next(&frame)) {
-    ++st.frames;
-    sink(frame);
-  }
-  const CandumpStats& cs = file.parser().stats();
-  st.bad_lines = cs.bad_lines;
-  st.duplicates = cs.duplicates;
-  st.backward = cs.backward;
-  st.issues = cs.issues;
-  return st;
+  while (reader->next(&frame)) sink(frame);
+  return reader->stats();
 }
 
 namespace {
@@ -259,6 +241,7 @@ ReplaySummary replay_file(const std::string& path, Store* store, PlantRuntime* p
   summary.duplicates = st.duplicates;
   summary.backward = st.backward;
   summary.issues = st.issues;
+  summary.byte_offsets = st.byte_offsets;
   summary.bad_rows = st.bad_rows;
   if ((st.bad_lines > 0 || st.duplicates > 0 || st.backward > 0 || st.bad_rows > 0) && pipeline.counters().frames > 0) {
     pipeline.event(last_ts, "log_issues",
@@ -288,13 +271,13 @@ void print_replay_summary(const ReplaySummary& s, std::ostream& out) {
     out << "  the database held frames up to t = " << number_text(s.resumed_after_s) << " s: "
         << s.pipeline.skipped << " frames of the log were there already and were not stored again\n";
   }
-  out << "  bad lines " << s.bad_lines << ", duplicates " << s.duplicates << ", backward time stamps "
+  out << (s.byte_offsets ? "  bad objects " : "  bad lines ") << s.bad_lines << ", duplicates " << s.duplicates << ", backward time stamps "
       << s.backward << ", error frames " << s.pipeline.error_frames;
   if (s.bad_rows > 0) out << ", unreadable rows " << s.bad_rows;
   out << "\n";
   const std::size_t shown = s.issues.size() < 10 ? s.issues.size() : 10;
   for (std::size_t i = 0; i < shown; ++i) {
-    out << "  line " << s.issues[i].line << ": " << s.issues[i].reason << "\n";
+    out << (s.byte_offsets ? "  byte " : "  line ") << s.issues[i].line << ": " << s.issues[i].reason << "\n";
   }
   if (s.issues.size() > shown) out << "  ... (" << s.issues.size() - shown << " more issues listed)\n";
   if (!s.have_plant) return;

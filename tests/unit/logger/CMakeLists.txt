@@ -2,14 +2,17 @@
 if(TARGET auger_logger)
   find_package(SQLite3 REQUIRED)
   find_package(Threads REQUIRED)
-  foreach(t frame candump dbc decoder store plant monitor replay can_source sample)
+  find_package(ZLIB REQUIRED)  # the tests write BLF logs
+  foreach(t frame candump asc blf log_formats dbc decoder store plant monitor replay can_source sample)
     set(may_skip "")
     if(t STREQUAL "can_source")
       set(may_skip MAY_SKIP)  # the vcan test needs a kernel with vcan
+    elseif(t STREQUAL "log_formats")
+      set(may_skip MAY_SKIP)  # the python-can test needs python3-can
     endif()
     auger_add_test(test_logger_${t}
       SOURCES test_${t}.cpp
-      LIBS auger::logger SQLite::SQLite3 Threads::Threads
+      LIBS auger::logger SQLite::SQLite3 Threads::Threads ZLIB::ZLIB
       LABELS "unit;logger"
       TIMEOUT 120
       ${may_skip})

@@ -77,8 +77,7 @@ class CandumpParser {
   CandumpStats stats_;
   std::vector<std::string> channels_;
   std::uint8_t last_channel_ = 0;
-  bool have_last_ = false;
-  CanFrame last_;
+  FrameOrder order_;
 };
 
 /// Reads a candump log file in large chunks (constant memory, any file size).

@@ -40,6 +40,18 @@ struct CanFrame {
   bool fd() const { return (flags & kFrameFd) != 0; }
 };
 
+/// Marks each frame against the one before it from the same source (kMarkBackward,
+/// kMarkDuplicate), as every file reader does; file order is kept, nothing is dropped.
+class FrameOrder {
+ public:
+  /// Sets `frame->marks` and returns them. O(payload length).
+  std::uint8_t mark(CanFrame* frame);
+
+ private:
+  CanFrame last_;
+  bool have_last_ = false;
+};
+
 /// Payload length of a CAN FD DLC code 0..15 (0..8, 12, 16, 20, 24, 32, 48, 64).
 std::uint8_t fd_dlc_to_len(std::uint8_t dlc);
 /// True for the payload lengths a CAN FD frame can have.

@@ -1,5 +1,5 @@
 #pragma once
-/// Replay of recorded CAN traffic (candump logs, python-can SQLite logs) through the same
+/// Replay of recorded CAN traffic (any format of log_formats.hpp) through the same
 /// pipeline as the live logger: raw frames to the store, error frames to bus events, and with a
 /// plant file the monitor's samples, residual events and suggested speed.
 #include <atomic>
@@ -17,6 +17,7 @@
 #include "auger/logger/candump.hpp"
 #include "auger/logger/dbc.hpp"
 #include "auger/logger/frame.hpp"
+#include "auger/logger/log_formats.hpp"
 #include "auger/logger/monitor.hpp"
 #include "auger/logger/plant.hpp"
 #include "auger/logger/store.hpp"
@@ -106,16 +107,8 @@ class Pipeline {
   PipelineCounters counters_;
 };
 
-/// What a log file held besides its frames.
-struct SourceStats {
-  std::size_t frames = 0;
-  std::size_t bad_lines = 0, duplicates = 0, backward = 0;  ///< candump logs
-  std::vector<LineIssue> issues;                             ///< the first ones, with line numbers
-  std::size_t bad_rows = 0;                                  ///< python-can databases
-};
-
-/// Calls `sink` with every frame of a candump log or a python-can SQLite log (told apart by
-/// the file's first bytes), in file order. Throws on I/O errors; bad lines are counted.
+/// Calls `sink` with every frame of a log in any format of log_formats() (told apart by the
+/// file's first bytes), in file order. Throws on I/O errors; bad lines are counted.
 SourceStats read_frames(const std::string& path, const std::function<void(const CanFrame&)>& sink);
 
 /// The longest wait between two frames of a --realtime replay (s of wall time): a forward leap
@@ -145,6 +138,7 @@ struct ReplaySummary {
   std::size_t duplicates = 0;
   std::size_t backward = 0;
   std::vector<LineIssue> issues;  ///< the first bad lines, duplicates, backward steps
+  bool byte_offsets = false;      ///< issues are placed by byte offset (binary logs), not line
   std::size_t bad_rows = 0;       ///< python-can database rows that could not be read
   PipelineCounters pipeline;
   MonitorCounters monitor;
@@ -157,8 +151,8 @@ struct ReplaySummary {
   double resumed_after_s = kNaN;
 };
 
-/// Replays a candump log or a python-can SQLite log (told apart by the file's first bytes)
-/// into `store`. `plant` may be null. Throws on I/O errors; bad lines are counted, not thrown.
+/// Replays a log of any format of log_formats() (told apart by the file's first bytes) into
+/// `store`. `plant` may be null. Throws on I/O errors; bad lines are counted, not thrown.
 ReplaySummary replay_file(const std::string& path, Store* store, PlantRuntime* plant,
                           const ReplayOptions& options);
 
