@@ -1,3 +1,5 @@
+// `auger-dem calibrate` (dem_calibrate_cmd.hpp): the options checked, and the outputs probed,
+// before minutes of heap runs; then the evaluation table, the fitted values, JSON and report.
 #include "dem_calibrate_cmd.hpp"
 
 #include <iostream>

@@ -1,3 +1,5 @@
+// `auger-dem calibrate-conveyor FILE` (dem_calibrate_conveyor_cmd.hpp): the journals named, each
+// point printed as it comes, then the best point with its uncertainty and targets, checks, JSON.
 #include "dem_calibrate_conveyor_cmd.hpp"
 
 #include <iostream>

@@ -1,3 +1,5 @@
+// `auger-dem contacts FILE` (dem_contacts_cmd.hpp): the census geometry and window read from the
+// exported case.json, with the key named when one is missing; then the groups as a table or JSON.
 #include "dem_contacts_cmd.hpp"
 
 #include <iostream>

@@ -1,3 +1,5 @@
+// `auger-dem mesh` (dem_mesh_cmd.hpp): each option tagged with the kinds it applies to and refused
+// for the others, mm to m, one generator per kind, then the file and its counts, bounds, volume.
 #include "dem_mesh_cmd.hpp"
 
 #include <iostream>

@@ -1,3 +1,6 @@
+// The diagnosis (diagnose.hpp): the usable samples, the fit and selection on the first part in
+// time, the named cause with its sentence of evidence and the test that separates alternatives,
+// the gain on the held-out tail, the extended model and the JSON; a theory as the model.
 #include "auger/diagnosis/diagnose.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,3 +1,6 @@
+// Fitting effects to a record (effects_fit.hpp): the fit data, each parameter's box, the
+// Levenberg-Marquardt fit with t0_s and tau_s profiled on a grid, the 95 % intervals over
+// clusters in time, and the ranges a plant's parameters can plausibly have.
 #include "auger/diagnosis/effects_fit.hpp"
 
 #include <Eigen/Dense>

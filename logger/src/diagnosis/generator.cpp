@@ -1,3 +1,5 @@
+// Hidden-effect records (generator.hpp): the shaped effects' parser, and the generator of
+// sessions, speed steps, level, drift, noise, spikes and dropouts (a seed gives one record).
 #include "auger/diagnosis/generator.hpp"
 
 #include <algorithm>

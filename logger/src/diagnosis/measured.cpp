@@ -1,3 +1,5 @@
+// Reading and writing measured records (measured.hpp): the CSV parser with file, line and field
+// in its errors, the logger's SQLite tables read read-only, and the CSV writer.
 #include "auger/diagnosis/measured.hpp"
 #include "auger/logger/sqlite_read_only.hpp"
 

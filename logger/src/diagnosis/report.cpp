@@ -1,3 +1,5 @@
+// The diagnosis report (report.hpp): samples.dat and the model curve, a gnuplot script run as a
+// process for the residual and side-by-side plots, and report.md, written even without plots.
 #include "auger/diagnosis/report.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// Which effects the data support (selection.hpp): blocked cross-validation and the noise of a
+// score difference, forward selection with flexible variants and pairs, the backward pass, and
+// the alternatives within the noise, the most plausible named.
 #include "auger/diagnosis/selection.hpp"
 
 #include <algorithm>

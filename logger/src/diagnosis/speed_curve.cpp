@@ -1,3 +1,5 @@
+// The model at one geometry over speed (speed_curve.hpp): the table sampled through the
+// estimator at its speed nodes, its own effects dropped, then interpolated linearly in speed.
 #include "auger/diagnosis/speed_curve.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// `auger logger-bench` (bench.hpp): generated frames timed through the candump parser, into the
+// store, and over a socket pair through the live path; it replaces only databases it wrote.
 #include "auger/logger/bench.hpp"
 
 #include <sqlite3.h>

@@ -1,3 +1,6 @@
+// Live SocketCAN input (can_source.hpp): kernel frame structs packed and unpacked, recvmsg with
+// its time stamps and drop counter, the raw socket, and the io_context loop that reads, commits,
+// reopens a lost interface and drains the socket before it stops.
 #include "auger/logger/can_source.hpp"
 
 #include <fcntl.h>

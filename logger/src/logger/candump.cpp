@@ -1,3 +1,5 @@
+// candump -l lines (candump.hpp): a line parser that allocates nothing, the line formatter, the
+// stateful parser's counts and issues, and the file reader in 1 MiB chunks.
 #include "auger/logger/candump.hpp"
 
 #include <linux/can.h>

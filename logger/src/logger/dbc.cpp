@@ -1,3 +1,5 @@
+// DBC reading (dbc.hpp): a lexer and a statement parser that, after a broken statement, goes on
+// at the next keyword that starts a line; the messages indexed by id and looked up by name.
 #include "auger/logger/dbc.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Signal bits in and out of a payload (decoder.hpp): Intel and Motorola bit walks, raw to
+// physical and back, a frame's signals by multiplexer page, and a decoded frame as JSON or text.
 #include "auger/logger/decoder.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// Frame helpers (frame.hpp): CAN FD lengths, the duplicate and backward-time marks, and error
+// frames (linux/can/error.h classes, locations, counters) decoded into words.
 #include "auger/logger/frame.hpp"
 
 #include <linux/can.h>

@@ -1,3 +1,6 @@
+// The live comparison (monitor.hpp): plant roles bound to DBC signals with their units checked,
+// bus-error events, the sample grid across gaps, predictions, residual band alarms, the
+// suggested speed and its frame, and frames stamped far ahead set aside as time outliers.
 #include "auger/logger/monitor.hpp"
 
 #include <cmath>

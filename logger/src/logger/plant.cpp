@@ -1,3 +1,5 @@
+// Reading the plant file (plant.hpp) with toml++: each key checked for type and range with its
+// line, unknown keys refused (a misspelt one is no silent default), relative paths from its folder.
 #include "auger/logger/plant.hpp"
 
 #include <cerrno>

@@ -1,3 +1,5 @@
+// The pipeline the replay and the live logger share (replay.hpp): the plant loaded, frames into
+// the store and the monitor, skipping what a database already holds, the paced replay, summary.
 #include "auger/logger/replay.hpp"
 
 #include <chrono>

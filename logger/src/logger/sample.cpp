@@ -1,3 +1,5 @@
+// The shipped sample's generator (sample.hpp): its DBC, a one-screw table, the candump log with
+// the documented effects and noise, and the writer that will not overwrite a file that differs.
 #include "auger/logger/sample.hpp"
 
 #include <linux/can.h>

@@ -1,3 +1,5 @@
+// The logger's SQLite database (store.hpp): opening with an integrity check, WAL and the schema
+// version, batched inserts, commits, retention, and the read-only readers of what was stored.
 #include "auger/logger/store.hpp"
 #include "auger/logger/sqlite_read_only.hpp"
 
