@@ -87,7 +87,7 @@ enum class Falling { kEveryStep, kNoRise };
 
 // Every step along the axis lowers the energy per tonne P / Q by more than twice its combined
 // standard error (kEveryStep) or at least does not raise it by that much (kNoRise), in the steps
-// from the axis's value `from` on (0: every step); returns the number of steps checked.
+// whose lower axis value lies in [from, to) (default: every step); returns the number checked.
 int check_specific_energy_falls_along(const auger::Table& t, const char* axis_name, Falling falling, double from = 0.0,
                                       double to = 1e300) {
   auto energy = [](const Cell& c) { return c.P / c.Q; };

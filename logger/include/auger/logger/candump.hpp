@@ -60,14 +60,7 @@ class CandumpParser {
   /// Parses a whole text buffer, calling `sink(const CanFrame&)` for every frame.
   template <class Sink>
   void parse_buffer(std::string_view text, Sink&& sink) {
-    std::size_t pos = 0;
-    CanFrame frame;
-    while (pos < text.size()) {
-      std::size_t end = text.find('\n', pos);
-      if (end == std::string_view::npos) end = text.size();
-      if (parse_line(text.substr(pos, end - pos), &frame)) sink(static_cast<const CanFrame&>(frame));
-      pos = end + 1;
-    }
+    parse_text_lines(*this, text, sink);
   }
 
  private:

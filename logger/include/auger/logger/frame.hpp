@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace auger::logger {
 
@@ -72,5 +73,19 @@ struct ErrorFrameInfo {
 
 /// Decodes an error frame. For a frame without kFrameError the result has no classes.
 ErrorFrameInfo decode_error_frame(const CanFrame& frame);
+
+/// Feeds each line of `text` (without its newline) to `parser.parse_line` and calls
+/// `sink(const CanFrame&)` with every frame: the text logs' parse_buffer.
+template <class Parser, class Sink>
+void parse_text_lines(Parser& parser, std::string_view text, Sink&& sink) {
+  std::size_t pos = 0;
+  CanFrame frame;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    if (parser.parse_line(text.substr(pos, end - pos), &frame)) sink(static_cast<const CanFrame&>(frame));
+    pos = end + 1;
+  }
+}
 
 }  // namespace auger::logger
