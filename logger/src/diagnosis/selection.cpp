@@ -282,11 +282,19 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
     double best_total = current_total;
     BlockSums best_blocks;
     std::size_t checked = 0, checked_pairs = 0;
-    // The pairs come second, only when no single step is accepted: a pair always fits at least
-    // as well as its better half, and its other half has not earned its place beside it.
+    // The pairs come second: a pair always fits at least as well as its better half, so where a
+    // single step is accepted, a pair must beat that step as clearly as the step beat what was
+    // there (its other half earns its place beside the better one).
+    double bar_total = current_total;
+    const BlockSums* bar_blocks = &current_blocks;
+    BlockSums single_blocks;
     for (const bool pairs : {false, true})
     for (std::size_t r : order) {
-      if (pairs && best != trials.size()) break;
+      if (pairs && best != trials.size() && bar_blocks == &current_blocks) {
+        bar_total = best_total;
+        single_blocks = best_blocks;
+        bar_blocks = &single_blocks;
+      }
       Trial& t = trials[r];
       if (t.pair != pairs) continue;
       if (t.size < o.min_effect && t.fit.candidate.terms.size() > current.terms.size()) continue;
@@ -307,8 +315,8 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
       // and over the record's runs (the drift they share can bend a line as well): it is there to
       // take up a mis-shaped form, not to follow the drift.
       const bool upgrade = t.fit.candidate.terms.size() == current.terms.size();
-      const double error = upgrade ? run_difference_error(blocks, current_blocks) : score_difference_error(blocks, current_blocks);
-      if (total < best_total && current_total - total > (upgrade ? 3.0 : 1.0) * o.significance * error) {
+      const double error = upgrade ? run_difference_error(blocks, *bar_blocks) : score_difference_error(blocks, *bar_blocks);
+      if (total < best_total && bar_total - total > (upgrade ? 3.0 : 1.0) * o.significance * error) {
         best_total = total;
         best = r;
         best_blocks = std::move(blocks);
@@ -372,43 +380,12 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
   sel.best_implausibility = implausibility_of(d, current_fit);
   if (current.terms.empty()) return sel;
 
-  // Alternatives: each chosen effect swapped for every other one the record can show. Those
-  // whose held-out score lies within the noise of the best are said aloud; among them the
-  // most plausible is named.
+  // Alternatives: each chosen effect swapped for every other one the record can show, and each
+  // of those near the best swapped once more (a fill factor is a weigher gain with drive losses
+  // exactly, so two explanations can be two swaps apart). Those whose held-out score lies within
+  // the noise of the best are said aloud; among them the most plausible is named.
   BlockSums best_blocks;
   cross_validate(d, current, active, current_fit.effects, o.folds, &best_blocks);
-  struct Swap {
-    FitResult fit;
-    double size = 0.0;
-  };
-  std::vector<Swap> swaps;
-  for (std::size_t j = 0; j < current.terms.size(); ++j) {
-    const EffectSet rest = without_kind(current_fit.effects, current.terms[j].kind);
-    std::vector<Swap> here;
-    for (std::size_t k = 0; k < static_cast<std::size_t>(EffectKind::kCount); ++k) {
-      const auto kind = static_cast<EffectKind>(k);
-      if (d.fixed.find(kind) != nullptr || current_fit.effects.find(kind) != nullptr || !applicable(d, kind)) continue;
-      for (const Term& term : terms_of(kind)) {
-        Candidate c = current;
-        c.terms[j] = term;
-        Swap sw;
-        sw.fit = fit_candidate(d, c, active, &rest, true);  // a quick screen; the best are refitted
-        if (!sw.fit.ok) continue;
-        sw.size = effect_size(d, sw.fit.effects, without_kind(sw.fit.effects, kind), active);
-        if (sw.size < o.min_effect) continue;
-        here.push_back(std::move(sw));
-      }
-    }
-    std::sort(here.begin(), here.end(), [&](const Swap& a, const Swap& b) {
-      return penalised_of(o, a.fit.score(), a.fit.candidate) < penalised_of(o, b.fit.score(), b.fit.candidate);
-    });
-    for (std::size_t r = 0; r < here.size() && r < 2; ++r) {
-      if (penalised_of(o, here[r].fit.score(), here[r].fit.candidate) > penalised_of(o, current_fit.score(), current) + 0.1)
-        break;
-      here[r].fit = fit_candidate(d, here[r].fit.candidate, active, &here[r].fit.effects, false);
-      if (here[r].fit.ok) swaps.push_back(std::move(here[r]));
-    }
-  }
   struct Option {
     FitResult fit;
     double cv = 0.0, implausible = 0.0;
@@ -416,28 +393,75 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
   };
   std::vector<Option> options;
   options.push_back({current_fit, sel.cv_best_penalised, sel.best_implausibility, best_blocks});
-  for (Swap& sw : swaps) {
-    // Far worse on the fit itself: no need to cross-validate.
-    if (penalised_of(o, sw.fit.score(), sw.fit.candidate) > penalised_of(o, current_fit.score(), current) + 0.1) continue;
-    Option op;
-    const double cv = cross_validate(d, sw.fit.candidate, active, sw.fit.effects, o.folds, &op.blocks);
-    op.cv = penalised_of(o, cv, sw.fit.candidate);
-    op.implausible = implausibility_of(d, sw.fit);
-    op.fit = std::move(sw.fit);
-    options.push_back(std::move(op));
-  }
-  std::size_t top = 0;
-  for (std::size_t k = 1; k < options.size(); ++k)
-    if (options[k].cv < options[top].cv) top = k;
-  std::vector<std::size_t> near;
-  double noise = o.penalty_per_param;
-  for (std::size_t k = 0; k < options.size(); ++k) {
-    const double tol = std::max(o.penalty_per_param, 2.0 * score_difference_error(options[k].blocks, options[top].blocks));
-    if (options[k].cv - options[top].cv <= tol) {
-      near.push_back(k);
-      if (k != top) noise = std::max(noise, tol);
+  const double fit_bar = penalised_of(o, current_fit.score(), current) + 0.1;
+  auto kinds_of = [](const Candidate& c) {
+    std::vector<EffectKind> k;
+    for (const Term& t : c.terms) k.push_back(t.kind);
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  auto known = [&](const Candidate& c) {
+    return std::any_of(options.begin(), options.end(),
+                       [&](const Option& op) { return kinds_of(op.fit.candidate) == kinds_of(c); });
+  };
+  // The two best swaps of each member of `from` not yet among the options, cross-validated.
+  auto add_swaps_of = [&](const FitResult from) {
+    for (std::size_t j = 0; j < from.candidate.terms.size(); ++j) {
+      const EffectSet rest = without_kind(from.effects, from.candidate.terms[j].kind);
+      std::vector<FitResult> here;
+      for (std::size_t k = 0; k < static_cast<std::size_t>(EffectKind::kCount); ++k) {
+        const auto kind = static_cast<EffectKind>(k);
+        if (d.fixed.find(kind) != nullptr || from.effects.find(kind) != nullptr || !applicable(d, kind)) continue;
+        for (const Term& term : terms_of(kind)) {
+          if (is_bend_variant(term)) continue;  // as in the forward pass: only as an upgrade
+          Candidate c = from.candidate;
+          c.terms[j] = term;
+          if (known(c)) continue;
+          FitResult f = fit_candidate(d, c, active, &rest, true);  // a quick screen; the best are refitted
+          if (!f.ok || effect_size(d, f.effects, without_kind(f.effects, kind), active) < o.min_effect) continue;
+          here.push_back(std::move(f));
+        }
+      }
+      std::sort(here.begin(), here.end(), [&](const FitResult& a, const FitResult& b) {
+        return penalised_of(o, a.score(), a.candidate) < penalised_of(o, b.score(), b.candidate);
+      });
+      for (std::size_t r = 0; r < here.size() && r < 2; ++r) {
+        if (penalised_of(o, here[r].score(), here[r].candidate) > fit_bar) break;
+        if (known(here[r].candidate)) continue;  // another variant of the same kinds came first
+        FitResult f = fit_candidate(d, here[r].candidate, active, &here[r].effects, false);
+        // Far worse on the fit itself: no need to cross-validate.
+        if (!f.ok || penalised_of(o, f.score(), f.candidate) > fit_bar) continue;
+        Option op;
+        op.cv = penalised_of(o, cross_validate(d, f.candidate, active, f.effects, o.folds, &op.blocks), f.candidate);
+        op.implausible = implausibility_of(d, f);
+        op.fit = std::move(f);
+        options.push_back(std::move(op));
+      }
     }
-  }
+  };
+  auto near_of = [&](std::size_t top) {
+    std::vector<std::size_t> near;
+    for (std::size_t k = 0; k < options.size(); ++k) {
+      const double tol = std::max(o.penalty_per_param, 2.0 * score_difference_error(options[k].blocks, options[top].blocks));
+      if (options[k].cv - options[top].cv <= tol) near.push_back(k);
+    }
+    return near;
+  };
+  auto top_of = [&] {
+    std::size_t top = 0;
+    for (std::size_t k = 1; k < options.size(); ++k)
+      if (options[k].cv < options[top].cv) top = k;
+    return top;
+  };
+  add_swaps_of(current_fit);
+  const std::size_t first_round = options.size();
+  for (std::size_t k : near_of(top_of()))
+    if (k != 0 && k < first_round) add_swaps_of(options[k].fit);
+  const std::size_t top = top_of();
+  std::vector<std::size_t> near = near_of(top);
+  double noise = o.penalty_per_param;
+  for (std::size_t k : near)
+    if (k != top) noise = std::max(noise, 2.0 * score_difference_error(options[k].blocks, options[top].blocks));
   // The most plausible of the near ones (implausibility below 0.05 counts as none), then the
   // best scored.
   auto rank = [&](std::size_t k) { return options[k].implausible < 0.05 ? 0.0 : options[k].implausible; };

@@ -19,7 +19,10 @@ TEST_CASE("suite: exact names, false alarms, ambiguity on records off the catalo
   const Table table = synthetic_table();
   GeneratorConfig g = test_config(1);
   const SpeedCurve curve = SpeedCurve::from_table(table, g.D_mm, g.d_mm, g.s_mm);
-  std::vector<SuiteCase> cases = make_suite(records, 1, curve, g);
+  // Another draw of the suite (AUGER_DIAG_SUITE_SEED) checks that the selection was not tuned
+  // to the records of the first.
+  const char* seed = std::getenv("AUGER_DIAG_SUITE_SEED");
+  std::vector<SuiteCase> cases = make_suite(records, seed != nullptr ? std::strtoull(seed, nullptr, 10) : 1, curve, g);
   if (const char* one = std::getenv("AUGER_DIAG_CASE")) cases = {cases.at(static_cast<std::size_t>(std::atoi(one)))};
   DiagnoseOptions options;
   // Calibration by hand: AUGER_DIAG_Z sets the significance of an added effect's gain.

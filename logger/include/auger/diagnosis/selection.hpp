@@ -20,7 +20,7 @@ struct SelectionOptions {
   double min_effect = 0.015;         ///< smallest RMS relative change of Q or P worth naming
   std::size_t prescreen = 4;         ///< candidates per step cross-validated (best by fit score)
   std::size_t prescreen_pairs = 3;   ///< of the pairs tried in place of one effect, cross-validated
-  std::size_t pair_kinds = 5;        ///< pairs are made of this many kinds (the best fitting alone)
+  std::size_t pair_kinds = 10;       ///< pairs are made of this many kinds (the best fitting alone)
   /// An effect is added only when its held-out gain (less the penalty) exceeds this many
   /// standard errors of the blocks' own gains (score_difference_error): slow drift moves whole
   /// blocks, and a gain that the blocks do not agree on is drift, not an effect.
