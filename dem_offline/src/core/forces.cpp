@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -32,6 +33,17 @@ struct ForceFrame {
   std::size_t nmat;
 };
 
+// x86-64 builds target the baseline instruction set (SSE2); the pair loop and the wall pass are
+// also compiled for AVX2 and chosen at run time (REF-160: 14 % fewer instructions per
+// particle-step, from three-operand forms and fewer register copies and spills). AVX2 brings no
+// FMA and GCC does not reorder floating-point arithmetic, so both run the same IEEE operations:
+// the same results bit for bit.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define AUGER_DEM_AVX2_CLONE [[gnu::target_clones("avx2", "default")]]
+#else
+#define AUGER_DEM_AVX2_CLONE
+#endif
+
 // The compiled-in laws that keep extra history (HistoryStore); without them the store is empty.
 template <bool kEpsd>
 constexpr bool kHistory = kEpsd;
@@ -53,16 +65,55 @@ inline void tally_energy(ThreadAcc& acc, const contact::ContactResult& res) {
   }
 }
 
+// A particle's list entries are screened first, without a branch, and only the touching ones are
+// evaluated: about 60 % of the entries touch, too close to half for the branch predictor when
+// screen and evaluation shared one loop. The screen clears every entry's tangential history; the
+// touching ones take the old value with them.
+struct Touch {
+  std::uint32_t k;
+  double r2;
+  Vec3 d;      // the other centre minus this one, wrapped
+  Vec3 shear;  // the history before this step
+};
+
+// The screen of entries [k0, k1) of a particle at xi with radius Ri: fills touch, returns how many
+// touch. The periodic axis is a template argument (-1: none), so the loop has no switch.
+template <bool kEpsd, int kAxis>
+inline std::uint32_t screen(EngineState& m, const Particles& p, const engine::PeriodicFrame& pf, const Vec3& xi,
+                            double Ri, std::uint32_t k0, std::uint32_t k1, Touch* touch) {
+  std::uint32_t nt = 0;
+  for (std::uint32_t k = k0; k < k1; ++k) {
+    const std::uint32_t j = m.nbr[k];
+    Vec3 d = p.x[j] - xi;
+    engine::wrap_axis(d, kAxis, pf.L, pf.half);
+    const double sum = Ri + p.radius[j];
+    const double r2 = norm2(d);
+    touch[nt] = Touch{k, r2, d, m.shear[k]};
+    m.shear[k] = Vec3{};
+    const bool hit = !(r2 >= sum * sum);
+    if constexpr (kHistory<kEpsd>)
+      if (!hit) m.pair_hist.clear_row(k);
+    nt += hit;
+  }
+  return nt;
+}
+
 // The pair forces of the half list, split over the threads by particle; thread 0 writes the
 // particle arrays (F, T), the others their own buffers. Runs inside the parallel region.
 template <bool kEpsd, bool kCohesion, bool kEnergy>
-void pair_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& acc, Vec3* F, Vec3* T) {
+AUGER_DEM_AVX2_CLONE void pair_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& acc, Vec3* F,
+                                      Vec3* T) {
   const long long nn = static_cast<long long>(p.size());
   const int pa = ff.pf.pa;
-  const double L = ff.pf.L, half = ff.pf.half;
   const double dt = ff.dt;
   const std::size_t nmat = ff.nmat;
   const std::uint32_t roll_at = m.hist.rolling;
+  std::vector<Touch> touch_buf(64);  // grown to the longest row when one is longer
+  Touch* touch = touch_buf.data();
+  // The thread's sums, kept out of memory in the loop (F[j] stores could alias them otherwise).
+  std::size_t contacts = 0;
+  double max_ratio = acc.max_overlap_ratio, dissipated = acc.dissipated, elastic = acc.elastic;
+  std::int64_t max_wall = acc.max_overlap_wall;
 #pragma omp for schedule(static)
   for (long long ii = 0; ii < nn; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
@@ -70,53 +121,70 @@ void pair_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& 
     const double Ri = p.radius[i], mi = p.mass[i];
     const PairCoefficients* prow = &m.pair[p.material[i] * nmat];
     Vec3 fi{}, ti{};
-    for (std::uint32_t k = m.offset[i]; k < m.offset[i + 1]; ++k) {
-      const std::uint32_t j = m.nbr[k];
-      Vec3 d = p.x[j] - xi;
-      engine::wrap_axis(d, pa, L, half);
-      const double Rj = p.radius[j];
-      const double sum = Ri + Rj;
-      const double r2 = norm2(d);
-      if (r2 >= sum * sum) {
-        m.shear[k] = Vec3{};
-        if constexpr (kHistory<kEpsd>) m.pair_hist.clear_row(k);
-        continue;
+    {
+      const std::uint32_t k0 = m.offset[i], k1 = m.offset[i + 1];
+      if (k1 - k0 > touch_buf.size()) [[unlikely]] {
+        touch_buf.resize(k1 - k0);
+        touch = touch_buf.data();
       }
-      const double r = std::sqrt(r2);
-      contact::ContactState s;
-      s.n = d * (1.0 / r);
-      s.overlap = sum - r;
-      const double ci = Ri - 0.5 * s.overlap, cj = Rj - 0.5 * s.overlap;
-      const Vec3 wj = p.w[j];
-      s.v_rel = vi - p.v[j] + cross(ci * wi + cj * wj, s.n);
-      s.w_rel = wi - wj;
-      s.R_star = Ri * Rj / sum;
-      const double mj = p.mass[j];
-      s.m_star = mi * mj / (mi + mj);
-      s.dt = dt;
-      Vec3 no_roll;
-      Vec3& roll = kHistory<kEpsd> ? m.pair_hist.row(k)[roll_at] : no_roll;
-      if constexpr (kEpsd) {
-        const double Ii = 1.4 * mi * Ri * Ri, Ij = 1.4 * mj * Rj * Rj;  // I + m R^2 of a sphere
-        s.I_star = Ii * Ij / (Ii + Ij);
+      std::uint32_t nt;
+      switch (pa) {
+        case 0: nt = screen<kEpsd, 0>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
+        case 1: nt = screen<kEpsd, 1>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
+        case 2: nt = screen<kEpsd, 2>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
+        default: nt = screen<kEpsd, -1>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
       }
-      const contact::ContactResult res =
-          contact::evaluate<kEpsd, kCohesion>(s, prow[p.material[j]], m.shear[k], roll);
-      fi += res.force;
-      F[j] -= res.force;
-      ti += cross(ci * s.n, res.tangential) + res.rolling_torque;
-      T[j] += cross(cj * s.n, res.tangential) - res.rolling_torque;
-      ++acc.contacts;
-      // Divide only for a new maximum: a division per contact is slow, and only the largest counts.
-      if (s.overlap > acc.max_overlap_ratio * s.R_star) {
-        acc.max_overlap_ratio = s.overlap / s.R_star;
-        acc.max_overlap_wall = -1;
+      contacts += nt;
+      for (std::uint32_t q = 0; q < nt; ++q) {
+        const Touch& tc = touch[q];
+        const std::uint32_t k = tc.k;
+        const std::uint32_t j = m.nbr[k];
+        const double Rj = p.radius[j];
+        const double sum = Ri + Rj;
+        const double r = std::sqrt(tc.r2);
+        contact::ContactState s;
+        s.n = tc.d * (1.0 / r);
+        s.overlap = sum - r;
+        const double ci = Ri - 0.5 * s.overlap, cj = Rj - 0.5 * s.overlap;
+        const Vec3 wj = p.w[j];
+        s.v_rel = vi - p.v[j] + cross(ci * wi + cj * wj, s.n);
+        s.w_rel = wi - wj;
+        s.R_star = Ri * Rj / sum;
+        const double mj = p.mass[j];
+        s.m_star = mi * mj / (mi + mj);
+        s.dt = dt;
+        Vec3 no_roll;
+        Vec3& roll = kHistory<kEpsd> ? m.pair_hist.row(k)[roll_at] : no_roll;
+        if constexpr (kEpsd) {
+          const double Ii = 1.4 * mi * Ri * Ri, Ij = 1.4 * mj * Rj * Rj;  // I + m R^2 of a sphere
+          s.I_star = Ii * Ij / (Ii + Ij);
+        }
+        Vec3 shear = tc.shear;
+        const contact::ContactResult res = contact::evaluate<kEpsd, kCohesion>(s, prow[p.material[j]], shear, roll);
+        m.shear[k] = shear;
+        fi += res.force;
+        F[j] -= res.force;
+        ti += cross(ci * s.n, res.tangential) + res.rolling_torque;
+        T[j] += cross(cj * s.n, res.tangential) - res.rolling_torque;
+        // Divide only for a new maximum: a division per contact is slow, and only the largest counts.
+        if (s.overlap > max_ratio * s.R_star) {
+          max_ratio = s.overlap / s.R_star;
+          max_wall = -1;
+        }
+        if constexpr (kEnergy) {
+          dissipated += res.dissipated_J;
+          elastic += res.elastic_J;
+        }
       }
-      tally_energy<kEnergy>(acc, res);
     }
     F[i] += fi;
     T[i] += ti;
   }
+  acc.contacts += contacts;
+  acc.max_overlap_ratio = max_ratio;
+  acc.max_overlap_wall = max_wall;
+  acc.dissipated = dissipated;
+  acc.elastic = elastic;
 }
 
 // Adds the other threads' force and torque buffers of particle i to it, in thread order
@@ -229,7 +297,8 @@ void wall_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& 
 // inlined whatever the inliner's size limits, which this small file reaches sooner than the
 // one-file engine did): about 1 % fewer instructions on REF-160 than without (callgrind).
 template <bool kEpsd, bool kCohesion, bool kEnergy>
-[[gnu::noinline, gnu::flatten]] void wall_pass(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& acc) {
+[[gnu::noinline, gnu::flatten]] AUGER_DEM_AVX2_CLONE void wall_pass(EngineState& m, Particles& p, const ForceFrame& ff,
+                                                                    ThreadAcc& acc) {
   const long long nn = static_cast<long long>(p.size());
   const bool walls = !m.walls.empty();
   WallContact wc[kMaxWallContacts];
