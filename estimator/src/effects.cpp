@@ -23,7 +23,8 @@ const EffectSpec kSpecs[] = {
     {"aeration", 1, {"a_per_rpm"}, {0.0}, 1},
     // bend: the level's exponent less 1 (0: the catalogue's straight line in the level).
     {"feed_head", 3, {"h_q", "h_p", "bend"}, {0.0, 0.0, 0.0}, 2},
-    {"hopper_shear", 1, {"c_kW"}, {0.0}, 1},
+    // bend: the level's exponent less 1 (0: the catalogue's straight line in the level).
+    {"hopper_shear", 2, {"c_kW", "bend"}, {0.0, 0.0}, 1},
     {"material_change", 2, {"t0_s", "m"}, {0.0, 1.0}, 2},
     {"drive_losses", 3, {"eta", "P0_kW", "k_kW_per_rpm"}, {1.0, 0.0, 0.0}, 3},
     {"scale_gain", 2, {"g", "b_tph"}, {1.0, 0.0}, 2},
@@ -119,7 +120,10 @@ bool apply_effects(const EffectSet& effects, const BaseModel& base, const Effect
         break;
       }
       case EffectKind::kHopperShear:
-        if (in.has_hopper_level) P += param(e, 0) * in.hopper_level;
+        if (in.has_hopper_level) {
+          const double level = in.hopper_level;
+          P += param(e, 0) * (param(e, 1) == 0.0 ? level : (level > 0.0 ? std::pow(level, 1.0 + param(e, 1)) : 0.0));
+        }
         break;
       case EffectKind::kMaterialChange:
         if (in.t_s >= param(e, 0)) P *= param(e, 1);
@@ -232,6 +236,7 @@ const char* effect_problem(const Effect& e) {
       if (!(p[0] > -1.0)) return "h_q must be > -1 (a full hopper cannot stop the flow)";
       if (!(p[1] > -1.0)) return "h_p must be > -1";
       return p[2] > -1.0 ? nullptr : "bend must be > -1 (the exponent 1 + bend > 0)";
+    case EffectKind::kHopperShear: return p[1] > -1.0 ? nullptr : "bend must be > -1 (the exponent 1 + bend > 0)";
     case EffectKind::kDriveLosses: return p[0] > 0.0 ? nullptr : "eta must be > 0";
     case EffectKind::kScaleGain: return p[0] > 0.0 ? nullptr : "g must be > 0";
     case EffectKind::kScaleLag:

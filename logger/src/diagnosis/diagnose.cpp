@@ -115,10 +115,15 @@ std::string evidence_for(const Effect& e, const FitData& d) {
       return fmt("Flow and power fall behind the model more the faster the screw turns, by %.1f %% "
                  "at %.0f rpm: the powder aerates and loses bulk density.",
                  100.0 * p[0] * n_max, n_max);
-    case EffectKind::kHopperShear:
-      return fmt("The power is %.3g kW higher with a full hopper than with an empty one while the "
-                 "flow does not change: the shear layer under the hopper takes power.",
-                 p[0]);
+    case EffectKind::kHopperShear: {
+      // The fitted form over the record's own levels (the level to the power 1 + bend when curved).
+      auto shear = [&](double L) { return p[0] * (p[1] == 0.0 ? L : std::pow(std::max(L, 0.0), 1.0 + p[1])); };
+      const double L_lo = min_of(d.level), L_hi = max_of(d.level);
+      return fmt("With the hopper level between %.2f and %.2f the power rises by %.3g kW", L_lo, L_hi,
+                 shear(L_hi) - shear(L_lo)) +
+             (p[1] == 0.0 ? fmt(" (%.3g kW at a full hopper)", p[0]) : fmt(" (a curve of exponent %.2f)", 1.0 + p[1])) +
+             " while the flow does not change: the shear layer under the hopper takes power.";
+    }
     case EffectKind::kMaterialChange:
       return fmt("From t = %.0f s (%.2f h into the record) the power is %+.1f %% off the model, "
                  "before that it agrees: the material changed.",

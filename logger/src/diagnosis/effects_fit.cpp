@@ -66,7 +66,10 @@ void bounds(const FitData& d, const Ranges& r, EffectKind kind, std::size_t i, d
       else { *lo = -0.7; *hi = 2.0; }
       break;
     case EffectKind::kAeration: *lo = -0.5 / r.n_max; *hi = 0.95 / r.n_max; *typical = 1.0 / r.n_max; break;
-    case EffectKind::kHopperShear: *lo = -10.0 * P; *hi = 10.0 * P; *typical = P; break;
+    case EffectKind::kHopperShear:
+      if (i == 0) { *lo = -10.0 * P; *hi = 10.0 * P; *typical = P; }
+      else { *lo = -0.7; *hi = 2.0; }
+      break;
     case EffectKind::kMaterialChange:
       if (i == 0) { *lo = r.t_min; *hi = r.t_max; *typical = r.t_max - r.t_min; }
       else { *lo = 0.05; *hi = 20.0; }
@@ -463,6 +466,7 @@ std::vector<Term> terms_of(EffectKind kind) {
     case EffectKind::kFlightWear: return {{kind, 0x1u}, {kind, 0x7u}};
     // The level to a power: the flexible variant for a head that is not a line in the level.
     case EffectKind::kFeedHead: return {{kind, 0x3u}, {kind, 0x7u}};
+    case EffectKind::kHopperShear: return {{kind, 0x1u}, {kind, 0x3u}};
     case EffectKind::kCount: return {};
     default: {
       const unsigned all = (1u << effect_spec(kind).param_count) - 1u;
@@ -548,6 +552,27 @@ FitResult fit_candidate(const FitData& d, const Candidate& c, const std::vector<
       Values s = v_init;
       for (std::size_t j : knees) s[j][0] = quantile(n_act, q);
       starts.push_back(s);
+    }
+  }
+  // A wear curve with its start free is also tried from a curve since hour zero (a square root,
+  // the same loss over the record): from the record's own first hours the fit cannot reach the
+  // wear the record began with.
+  const Ranges r = ranges_of(d);
+  for (std::size_t j = 0; j < c.terms.size(); ++j) {
+    if (c.terms[j].kind != EffectKind::kFlightWear || c.terms[j].free_mask != 0x7u || r.h_max <= 0.0) continue;
+    double h0_lo, h0_hi, typical;
+    bounds(d, r, EffectKind::kFlightWear, 1, &h0_lo, &h0_hi, &typical);
+    const double h0 = std::max(h0_lo, 0.0);
+    const double x0 = (d.h_first - h0) / 1000.0, x1 = (d.h_first + r.h_max - h0) / 1000.0;
+    if (!(x1 > x0)) continue;
+    const std::size_t before = starts.size();
+    for (std::size_t k = 0; k < before; ++k) {
+      Values v = starts[k];
+      const double loss = v[j][2] == 0.0 ? v[j][0] * r.h_max / 1000.0 : 0.1;
+      v[j][0] = loss / (std::sqrt(x1) - std::sqrt(x0));
+      v[j][1] = h0;
+      v[j][2] = -0.5;
+      starts.push_back(v);
     }
   }
   const bool warm = quick;
@@ -764,7 +789,9 @@ bool plausible_range(const FitData& d, EffectKind kind, std::size_t i, double* l
     case EffectKind::kFeedHead:
       if (i == 0) { *lo = 0.0; *hi = 0.5; } else if (i == 1) { *lo = 0.0; *hi = 1.0; } else { *lo = -0.7; *hi = 2.0; }
       return true;
-    case EffectKind::kHopperShear: *lo = 0.0; *hi = 1.0 * P; return true;
+    case EffectKind::kHopperShear:
+      if (i == 0) { *lo = 0.0; *hi = 1.0 * P; } else { *lo = -0.7; *hi = 2.0; }
+      return true;
     case EffectKind::kMaterialChange: if (i != 1) return false; *lo = 0.5; *hi = 2.0; return true;
     // A drive's efficiency lies between 0.5 (a worm gear) and 1; its no-load power below the load.
     case EffectKind::kDriveLosses:

@@ -164,8 +164,10 @@ double size_of(const FitData& d, const FitResult& fit, const FitResult& current,
   return std::isfinite(smallest) ? smallest : effect_size(d, fit.effects, current.effects, active);
 }
 
-// The curved variant of an effect that is a line in the hours or the level.
+// The curved variant of an effect that is a line in the hours or the level (bend, its last
+// parameter, free).
 bool is_bend_variant(const Term& t) {
+  if (t.kind == EffectKind::kHopperShear) return (t.free_mask & 0x2u) != 0;
   return (t.kind == EffectKind::kFlightWear || t.kind == EffectKind::kFeedHead) && (t.free_mask & 0x4u) != 0;
 }
 
@@ -404,7 +406,26 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
     return std::any_of(options.begin(), options.end(),
                        [&](const Option& op) { return kinds_of(op.fit.candidate) == kinds_of(c); });
   };
-  // The two best swaps of each member of `from` not yet among the options, cross-validated.
+  // Of the quick fits in `here`, the two best not yet among the options, refitted and
+  // cross-validated.
+  auto add_best_of = [&](std::vector<FitResult>& here) {
+    std::sort(here.begin(), here.end(), [&](const FitResult& a, const FitResult& b) {
+      return penalised_of(o, a.score(), a.candidate) < penalised_of(o, b.score(), b.candidate);
+    });
+    for (std::size_t r = 0; r < here.size() && r < 2; ++r) {
+      if (penalised_of(o, here[r].score(), here[r].candidate) > fit_bar) break;
+      if (known(here[r].candidate)) continue;  // another variant of the same kinds came first
+      FitResult f = fit_candidate(d, here[r].candidate, active, &here[r].effects, false);
+      // Far worse on the fit itself: no need to cross-validate.
+      if (!f.ok || penalised_of(o, f.score(), f.candidate) > fit_bar) continue;
+      Option op;
+      op.cv = penalised_of(o, cross_validate(d, f.candidate, active, f.effects, o.folds, &op.blocks), f.candidate);
+      op.implausible = implausibility_of(d, f);
+      op.fit = std::move(f);
+      options.push_back(std::move(op));
+    }
+  };
+  // Each member of `from` swapped for another kind (its straight form).
   auto add_swaps_of = [&](const FitResult from) {
     for (std::size_t j = 0; j < from.candidate.terms.size(); ++j) {
       const EffectSet rest = without_kind(from.effects, from.candidate.terms[j].kind);
@@ -422,27 +443,47 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
           here.push_back(std::move(f));
         }
       }
-      std::sort(here.begin(), here.end(), [&](const FitResult& a, const FitResult& b) {
-        return penalised_of(o, a.score(), a.candidate) < penalised_of(o, b.score(), b.candidate);
-      });
-      for (std::size_t r = 0; r < here.size() && r < 2; ++r) {
-        if (penalised_of(o, here[r].score(), here[r].candidate) > fit_bar) break;
-        if (known(here[r].candidate)) continue;  // another variant of the same kinds came first
-        FitResult f = fit_candidate(d, here[r].candidate, active, &here[r].effects, false);
-        // Far worse on the fit itself: no need to cross-validate.
-        if (!f.ok || penalised_of(o, f.score(), f.candidate) > fit_bar) continue;
-        Option op;
-        op.cv = penalised_of(o, cross_validate(d, f.candidate, active, f.effects, o.folds, &op.blocks), f.candidate);
-        op.implausible = implausibility_of(d, f);
-        op.fit = std::move(f);
-        options.push_back(std::move(op));
-      }
+      add_best_of(here);
     }
+  };
+  // Two members of `from` taken together by one effect, of another kind or the flexible
+  // variant of one of them: a constant beside a straight wear is also a wear curve since hour
+  // zero, a weigher gain with drive losses a fill factor.
+  auto add_contractions_of = [&](const FitResult from) {
+    const std::vector<Term>& terms = from.candidate.terms;
+    for (std::size_t a = 0; a < terms.size(); ++a)
+      for (std::size_t b = a + 1; b < terms.size(); ++b) {
+        const EffectSet rest = without_kind(without_kind(from.effects, terms[a].kind), terms[b].kind);
+        std::vector<FitResult> here;
+        for (std::size_t k = 0; k < static_cast<std::size_t>(EffectKind::kCount); ++k) {
+          const auto kind = static_cast<EffectKind>(k);
+          if (d.fixed.find(kind) != nullptr || rest.find(kind) != nullptr || !applicable(d, kind)) continue;
+          const bool member = kind == terms[a].kind || kind == terms[b].kind;
+          for (const Term& term : terms_of(kind)) {
+            // A member itself only in a richer form (without it, this is the backward pass).
+            if (member && !is_upgrade(kind == terms[a].kind ? terms[a] : terms[b], term)) continue;
+            if (!member && is_bend_variant(term)) continue;
+            Candidate c = from.candidate;
+            c.terms.erase(c.terms.begin() + static_cast<std::ptrdiff_t>(b));
+            c.terms[a] = term;
+            if (known(c)) continue;
+            FitResult f = fit_candidate(d, c, active, member ? &from.effects : &rest, true);
+            if (!f.ok || effect_size(d, f.effects, without_kind(f.effects, kind), active) < o.min_effect) continue;
+            here.push_back(std::move(f));
+          }
+        }
+        add_best_of(here);
+      }
   };
   auto near_of = [&](std::size_t top) {
     std::vector<std::size_t> near;
     for (std::size_t k = 0; k < options.size(); ++k) {
-      const double tol = std::max(o.penalty_per_param, 2.0 * score_difference_error(options[k].blocks, options[top].blocks));
+      // Within the noise; an option with more parameters that predicts the held-out blocks as
+      // well is within it too (its penalty alone sets it apart).
+      const double richer = static_cast<double>(options[k].fit.candidate.param_count()) -
+                            static_cast<double>(options[top].fit.candidate.param_count());
+      const double tol = std::max(o.penalty_per_param, 2.0 * score_difference_error(options[k].blocks, options[top].blocks)) +
+                         o.penalty_per_param * std::max(richer, 0.0);
       if (options[k].cv - options[top].cv <= tol) near.push_back(k);
     }
     return near;
@@ -454,6 +495,7 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
     return top;
   };
   add_swaps_of(current_fit);
+  add_contractions_of(current_fit);
   const std::size_t first_round = options.size();
   for (std::size_t k : near_of(top_of()))
     if (k != 0 && k < first_round) add_swaps_of(options[k].fit);
@@ -461,7 +503,7 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
   std::vector<std::size_t> near = near_of(top);
   double noise = o.penalty_per_param;
   for (std::size_t k : near)
-    if (k != top) noise = std::max(noise, 2.0 * score_difference_error(options[k].blocks, options[top].blocks));
+    if (k != top) noise = std::max(noise, options[k].cv - options[top].cv);
   // The most plausible of the near ones (implausibility below 0.05 counts as none), then the
   // best scored.
   auto rank = [&](std::size_t k) { return options[k].implausible < 0.05 ? 0.0 : options[k].implausible; };

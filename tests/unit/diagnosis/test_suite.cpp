@@ -15,7 +15,7 @@ using namespace auger::diagnosis::test;
 
 TEST_CASE("suite: exact names, false alarms, ambiguity on records off the catalogue's forms") {
   const char* env = std::getenv("AUGER_DIAG_SUITE");
-  const std::size_t records = env != nullptr && std::atoi(env) > 0 ? static_cast<std::size_t>(std::atoi(env)) : 36;
+  const std::size_t records = env != nullptr && std::atoi(env) > 0 ? static_cast<std::size_t>(std::atoi(env)) : 60;
   const Table table = synthetic_table();
   GeneratorConfig g = test_config(1);
   const SpeedCurve curve = SpeedCurve::from_table(table, g.D_mm, g.d_mm, g.s_mm);
@@ -44,9 +44,9 @@ TEST_CASE("suite: exact names, false alarms, ambiguity on records off the catalo
   const double exact = static_cast<double>(s.exact) / static_cast<double>(s.records);
   const double alarms = s.clean ? static_cast<double>(s.false_alarms) / static_cast<double>(s.clean) : 0.0;
   CHECK(s.records == cases.size());
-  // The issue's bars are exact >= 95 % and false alarms <= 2 %; reached (docs/diagnosis.md):
-  // 240 records 91.2 % exact, 0 % false alarms; this subset of 36: 91.7 % (33), 0 %. The floor
-  // holds what was reached less one record, not the bar.
-  CHECK(exact >= 0.88);
+  // The issue's bars: exact >= 95 %, false alarms <= 2 %. Reached (docs/diagnosis.md): 240
+  // records of each of the suite seeds 1, 2, 3 at 96.2, 95.4, 95.0 % exact, 0 % false alarms;
+  // this subset of 60: 96.7 % (58), so one more record may fail before the bar does.
+  CHECK(exact >= 0.95);
   CHECK(alarms <= 0.02);
 }

@@ -103,6 +103,10 @@ TEST_CASE("each catalogue form, at n = 50 rpm where Q_m = 5 t/h and P_m = 0.25 k
     const Out o = run(one(EffectKind::kHopperShear, {0.1}), 50, 0.6);
     CHECK(o.P == doctest::Approx(0.31));
   }
+  SUBCASE("hopper_shear with bend: P = P_m + c level^(1 + bend)") {
+    const Out o = run(one(EffectKind::kHopperShear, {0.1, 1.0}), 50, 0.6);
+    CHECK(o.P == doctest::Approx(0.25 + 0.1 * 0.36));
+  }
   SUBCASE("material_change: P = m P_m from t0 on") {
     const EffectSet s = one(EffectKind::kMaterialChange, {100, 1.4});
     CHECK(run(s, 50, 0, 0, 99).P == doctest::Approx(0.25));
@@ -145,9 +149,10 @@ TEST_CASE("effect lines read and write back") {
   Effect back;
   REQUIRE(parse_effect(text, std::strlen(text), &back) == Status::kOk);
   CHECK(back.params[1] == doctest::Approx(0.3).epsilon(1e-15));
-  // feed_head and flight_wear's optional h0 and bend: written only when not neutral.
+  // feed_head's, flight_wear's and hopper_shear's optional h0 and bend: written only when not neutral.
   const char* lines[] = {"feed_head h_q=0.15 h_p=0.4", "feed_head h_q=0.15 h_p=0.4 bend=-0.3", "flight_wear w_per_kh=0.05", "flight_wear w_per_kh=0.05 h0=1300",
-                         "flight_wear w_per_kh=0.05 h0=1300 bend=-0.5"};
+                         "flight_wear w_per_kh=0.05 h0=1300 bend=-0.5", "hopper_shear c_kW=0.1",
+                         "hopper_shear c_kW=0.1 bend=0.6"};
   for (const char* l : lines) {
     CAPTURE(l);
     Effect x;
@@ -161,6 +166,8 @@ TEST_CASE("effect lines read and write back") {
   CHECK(parse_effect("feed_head h_q=-1.5 h_p=0.2", 26, &e) == Status::kBadEffect);
   const char* bad_bend = "feed_head h_q=0.1 h_p=0.2 bend=-1";
   CHECK(parse_effect(bad_bend, std::strlen(bad_bend), &e) == Status::kBadEffect);
+  const char* bad_shear = "hopper_shear c_kW=0.1 bend=-1.2";
+  CHECK(parse_effect(bad_shear, std::strlen(bad_shear), &e) == Status::kBadEffect);
   const char* bad[] = {"inlet_limit n_c_rpm=52", "nosuch f=1", "fill_level f=x", "fill_level g=1",
                        "fill_level f=1e"};
   for (const char* b : bad) CHECK(parse_effect(b, std::strlen(b), &e) == Status::kBadEffect);
