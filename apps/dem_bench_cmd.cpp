@@ -62,7 +62,8 @@ void bench(const BenchArgs& a) {
 void register_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   auto* sub = app.add_subcommand("bench", "REF-160 speed: particle-steps per second on 1 and 2 threads");
-  sub->add_option("--case-dir", a->case_dir, "REF-160 folder (default: <source root>/../shared/cases/REF-160)");
+  sub->add_option("--case-dir", a->case_dir, "REF-160 folder (default: $AUGER_REF160_DIR, else found from the program's folder: "
+                  "../share/auger/cases/REF-160, or the checkout's shared/cases/REF-160 or ../shared/cases/REF-160)");
   sub->add_option("--steps", a->steps, "timed steps per run")->check(CLI::PositiveNumber);
   sub->add_option("--warmup", a->warmup, "steps before timing");
   sub->add_option("--threads", a->threads, "thread counts, e.g. 1,2")->delimiter(',')

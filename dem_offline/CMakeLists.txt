@@ -61,8 +61,8 @@ auger_set_warnings(auger_dem)
 # The engine never reads errno after sqrt: without it every sqrt of the contact laws carries a
 # test and a branch to the libm call that would set errno. Results are unchanged (bit for bit).
 target_compile_options(auger_dem PRIVATE -fno-math-errno)
-# Lets the library find the shared REF-160 case next to the checkout by default.
-target_compile_definitions(auger_dem PRIVATE AUGER_DEM_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/..")
+# No source path is compiled in: the shared REF-160 case is found at run time (find_ref160_dir,
+# ref160.hpp: AUGER_REF160_DIR, else next to the program).
 
 install(TARGETS auger_dem EXPORT augerTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,6 +1,17 @@
 # doctest suites, one folder per part; each folder's CMakeLists uses auger_add_test().
 find_package(doctest REQUIRED)
 
+# The shared REF-160 case for the test programs: the programs find it at run time
+# (find_ref160_dir: AUGER_REF160_DIR, else next to the program), and a test program's folder is
+# not the apps' one, so ctest names it. The checkout's shared/ first (a copy that carries it),
+# else the one next to the checkout.
+set(AUGER_TEST_REF160_DIR "")
+foreach(dir ${PROJECT_SOURCE_DIR}/shared/cases/REF-160 ${PROJECT_SOURCE_DIR}/../shared/cases/REF-160)
+  if(NOT AUGER_TEST_REF160_DIR AND EXISTS ${dir}/screw.stl.gz)
+    get_filename_component(AUGER_TEST_REF160_DIR ${dir} ABSOLUTE)
+  endif()
+endforeach()
+
 add_library(auger_doctest_main OBJECT doctest_main.cpp)
 target_link_libraries(auger_doctest_main PUBLIC doctest::doctest)
 
@@ -30,6 +41,12 @@ function(auger_add_test name)
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
   if(T_MAY_SKIP)
     set_tests_properties(${name}_may_skip PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} SKIP_RETURN_CODE 77)
+  endif()
+  if(AUGER_TEST_REF160_DIR)
+    set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "AUGER_REF160_DIR=${AUGER_TEST_REF160_DIR}")
+    if(T_MAY_SKIP)
+      set_property(TEST ${name}_may_skip APPEND PROPERTY ENVIRONMENT "AUGER_REF160_DIR=${AUGER_TEST_REF160_DIR}")
+    endif()
   endif()
 endfunction()
 

@@ -1,9 +1,12 @@
-// The REF-160 case built from its shared folder (ref160.hpp): the folder found, the screw STL and
-// the settled start state read (its sphere count checked), and the paper's cement materials set.
+// The REF-160 case built from its shared folder (ref160.hpp): the folder found at run time
+// (AUGER_REF160_DIR, else next to the program), the screw STL and the settled start state read
+// (its sphere count checked), and the paper's cement materials set.
 #include "auger/dem/ref160.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -42,20 +45,50 @@ std::vector<Vec3> read_xyz(const std::string& path) {
   return out;
 }
 
+namespace {
+
+bool holds_ref160(const std::string& dir) {
+  std::ifstream f(dir + "/screw.stl.gz", std::ios::binary);
+  return static_cast<bool>(f);
+}
+
+// The folder of the running program (Linux: /proc/self/exe); empty where it cannot be read.
+std::filesystem::path executable_dir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path() : exe.parent_path();
+}
+
+}  // namespace
+
 std::string find_ref160_dir(const std::vector<std::string>& candidates) {
-  std::vector<std::string> tries = candidates;
-#ifdef AUGER_DEM_SOURCE_ROOT
-  tries.push_back(std::string(AUGER_DEM_SOURCE_ROOT) + "/../shared/cases/REF-160");
-#endif
-  tries.push_back("../shared/cases/REF-160");
-  tries.push_back("shared/cases/REF-160");
   std::string looked;
-  for (const auto& d : tries) {
-    std::ifstream f(d + "/screw.stl.gz", std::ios::binary);
-    if (f) return d;
+  for (const auto& d : candidates) {
+    if (holds_ref160(d)) return d;
     looked += "\n  " + d;
   }
-  throw std::runtime_error("REF-160 case folder not found (no screw.stl.gz); looked in:" + looked);
+  // Set on purpose, it is the answer: a wrong one is an error, not a reason to take another copy.
+  if (const char* env = std::getenv(kRef160DirEnv); env != nullptr && *env != '\0') {
+    if (holds_ref160(env)) return env;
+    throw std::runtime_error(std::string("REF-160 case folder not found: ") + kRef160DirEnv + "=" + env +
+                             " holds no screw.stl.gz" + (looked.empty() ? "" : "; looked also in:" + looked));
+  }
+  std::vector<std::string> tries;
+  const std::filesystem::path exe = executable_dir();
+  if (!exe.empty()) {
+    tries.push_back((exe / "../share/auger/cases/REF-160").lexically_normal().string());  // installed: PREFIX/bin
+    const std::filesystem::path root = (exe / "../..").lexically_normal();                 // build tree: ROOT/build/apps
+    tries.push_back((root / "shared/cases/REF-160").string());
+    tries.push_back((root / "../shared/cases/REF-160").lexically_normal().string());
+  }
+  tries.push_back("../shared/cases/REF-160");
+  tries.push_back("shared/cases/REF-160");
+  for (const auto& d : tries) {
+    if (holds_ref160(d)) return d;
+    looked += "\n  " + d;
+  }
+  throw std::runtime_error(std::string("REF-160 case folder not found (no screw.stl.gz); set ") + kRef160DirEnv +
+                           " to it (or give case_dir / --case-dir); looked in:" + looked);
 }
 
 Ref160System make_ref160(const Ref160Options& o) {

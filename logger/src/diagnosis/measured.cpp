@@ -2,6 +2,7 @@
 // in its errors, the logger's SQLite tables read read-only, and the CSV writer.
 #include "auger/diagnosis/measured.hpp"
 #include "auger/logger/sqlite_read_only.hpp"
+#include "auger/logger/store_schema.hpp"
 
 #include <sqlite3.h>
 
@@ -157,6 +158,10 @@ MeasuredRecord parse_measured_csv(std::string_view text, const std::string& sour
 
 namespace {
 
+namespace schema = auger::logger::schema;
+namespace samples = schema::samples;
+namespace plant = schema::plant;
+
 struct Db {
   sqlite3* db = nullptr;
   ~Db() { sqlite3_close(db); }
@@ -171,12 +176,12 @@ struct Stmt {
   throw MeasuredError(path + ": " + what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
 }
 
-bool column_exists(sqlite3* db, const char* column) {
+// Whether the samples table has the column (a database of another program may lack the optional ones).
+bool column_exists(sqlite3* db, const schema::Column& column) {
   Stmt st;
-  if (sqlite3_prepare_v2(db, "SELECT name FROM pragma_table_info('samples') WHERE name = ?1", -1,
-                         &st.stmt, nullptr) != SQLITE_OK)
-    return false;
-  sqlite3_bind_text(st.stmt, 1, column, -1, SQLITE_STATIC);
+  const std::string query = schema::sql("SELECT name FROM pragma_table_info('", samples::kTable, "') WHERE name = ?1");
+  if (sqlite3_prepare_v2(db, query.c_str(), -1, &st.stmt, nullptr) != SQLITE_OK) return false;
+  sqlite3_bind_text(st.stmt, 1, column.name, -1, SQLITE_STATIC);
   return sqlite3_step(st.stmt) == SQLITE_ROW;
 }
 
@@ -190,7 +195,8 @@ MeasuredRecord read_measured_sqlite(const std::string& path) {
     sql_fail(path, db.db, "cannot open the database");
   {
     Stmt st;
-    if (sqlite3_prepare_v2(db.db, "SELECT key, value FROM plant", -1, &st.stmt, nullptr) == SQLITE_OK) {
+    const std::string query = schema::sql("SELECT ", plant::kKey, ", ", plant::kValue, " FROM ", plant::kTable);
+    if (sqlite3_prepare_v2(db.db, query.c_str(), -1, &st.stmt, nullptr) == SQLITE_OK) {
       double geometry[3] = {0.0, 0.0, 0.0};
       int found = 0;
       int rc = SQLITE_ROW;
@@ -198,17 +204,17 @@ MeasuredRecord read_measured_sqlite(const std::string& path) {
         const auto* key = reinterpret_cast<const char*>(sqlite3_column_text(st.stmt, 0));
         const auto* value = reinterpret_cast<const char*>(sqlite3_column_text(st.stmt, 1));
         if (key == nullptr || value == nullptr) continue;
-        static const char* const kKeys[3] = {"D_mm", "d_mm", "s_mm"};
+        static const char* const kKeys[3] = {plant::kOuterDiameter, plant::kShaftDiameter, plant::kPitch};
         for (int g = 0; g < 3; ++g) {
           if (std::strcmp(key, kKeys[g]) != 0) continue;
           if (!to_double(trim(value), &geometry[g]))
-            throw MeasuredError(path + ": table plant, key '" + key + "' = '" + value +
+            throw MeasuredError(path + ": table " + plant::kTable.name + ", key '" + key + "' = '" + value +
                                 "' is not a number");
           ++found;
         }
-        if (std::strcmp(key, "table") == 0) r.model_hint = value;
+        if (std::strcmp(key, plant::kModelTable) == 0) r.model_hint = value;
       }
-      if (rc != SQLITE_DONE) sql_fail(path, db.db, "reading table plant");
+      if (rc != SQLITE_DONE) sql_fail(path, db.db, std::string("reading table ") + plant::kTable.name);
       if (found == 3) {
         r.has_geometry = true;
         r.D_mm = geometry[0];
@@ -217,22 +223,30 @@ MeasuredRecord read_measured_sqlite(const std::string& path) {
       }
     }
   }
-  r.has_hopper_level = column_exists(db.db, "hopper_level");
-  r.has_hours = column_exists(db.db, "hours");
-  std::string sql = "SELECT t_s, n_rpm, P_kW, Q_tph, ";
-  sql += r.has_hopper_level ? "hopper_level, " : "NULL, ";
-  sql += r.has_hours ? "hours " : "NULL ";
-  sql += "FROM samples WHERE n_rpm IS NOT NULL AND P_kW IS NOT NULL AND Q_tph IS NOT NULL ORDER BY t_s";
+  r.has_hopper_level = column_exists(db.db, samples::kHopperLevel);
+  r.has_hours = column_exists(db.db, samples::kHours);
+  // The columns read, in the order of v[] below; an optional column the table lacks reads as NULL.
+  static constexpr schema::Column kRead[6] = {samples::kT, samples::kN,           samples::kP,
+                                              samples::kQ, samples::kHopperLevel, samples::kHours};
+  const std::string table = samples::kTable.name;
+  std::string sql = "SELECT ";
+  for (int c = 0; c < 6; ++c) {
+    const bool present = c < 4 || (c == 4 ? r.has_hopper_level : r.has_hours);
+    sql += std::string(c > 0 ? ", " : "") + (present ? kRead[c].name : "NULL");
+  }
+  sql += schema::sql(" FROM ", samples::kTable, " WHERE ", samples::kN, " IS NOT NULL AND ", samples::kP, " IS NOT NULL AND ",
+                     samples::kQ, " IS NOT NULL ORDER BY ", samples::kT);
   Stmt st;
   if (sqlite3_prepare_v2(db.db, sql.c_str(), -1, &st.stmt, nullptr) != SQLITE_OK)
-    sql_fail(path, db.db, "table samples (t_s, n_rpm, P_kW, Q_tph, ...) cannot be read");
+    sql_fail(path, db.db,
+             schema::sql("table ", samples::kTable, " (", samples::kT, ", ", samples::kN, ", ", samples::kP, ", ", samples::kQ,
+                         ", ...) cannot be read"));
   int rc = SQLITE_ROW;
   std::size_t row = 0;
   bool any_level = false;  // a logger without a level signal writes NULL in every row
   while ((rc = sqlite3_step(st.stmt)) == SQLITE_ROW) {
     ++row;
     double v[6];
-    static const char* const kNames[6] = {"t_s", "n_rpm", "P_kW", "Q_tph", "hopper_level", "hours"};
     for (int c = 0; c < 6; ++c) {
       // Only numbers: sqlite3_column_double would read TEXT ('fast', 'nan') and a NULL time as 0.
       // A NULL hopper level or hours is a missing signal and reads as 0 (as the logger writes it).
@@ -244,14 +258,14 @@ MeasuredRecord read_measured_sqlite(const std::string& path) {
       }
       if (type != SQLITE_INTEGER && type != SQLITE_FLOAT) {
         const char* text = reinterpret_cast<const char*>(sqlite3_column_text(st.stmt, c));
-        throw MeasuredError(path + ": table samples, row " + std::to_string(row) + ", column '" + kNames[c] + "': " +
+        throw MeasuredError(path + ": table " + table + ", row " + std::to_string(row) + ", column '" + kRead[c].name + "': " +
                             (type == SQLITE_NULL ? std::string("NULL") : "'" + std::string(text ? text : "") + "'") +
                             " is not a number");
       }
       v[c] = sqlite3_column_double(st.stmt, c);
       any_level = any_level || c == 4;
       if (!std::isfinite(v[c])) {
-        throw MeasuredError(path + ": table samples, row " + std::to_string(row) + ", column '" + kNames[c] +
+        throw MeasuredError(path + ": table " + table + ", row " + std::to_string(row) + ", column '" + kRead[c].name +
                             "' is not finite");
       }
     }
@@ -262,10 +276,10 @@ MeasuredRecord read_measured_sqlite(const std::string& path) {
       continue;
     }
     r.push(v[0], v[1], v[2], v[3], v[4], v[5]);
-    check_sample(r, path + ": table samples, row " + std::to_string(row));
+    check_sample(r, path + ": table " + table + ", row " + std::to_string(row));
   }
-  if (rc != SQLITE_DONE) sql_fail(path, db.db, "reading table samples");
-  if (r.size() == 0) throw MeasuredError(path + ": table samples holds no complete sample");
+  if (rc != SQLITE_DONE) sql_fail(path, db.db, "reading table " + table);
+  if (r.size() == 0) throw MeasuredError(path + ": table " + table + " holds no complete sample");
   // No level in any row: a plant without a level sensor (auger::set_hopper_level's rule).
   r.has_hopper_level = r.has_hopper_level && any_level;
   return r;

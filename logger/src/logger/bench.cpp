@@ -18,6 +18,7 @@
 #include "auger/logger/candump.hpp"
 #include "auger/logger/replay.hpp"
 #include "auger/logger/store.hpp"
+#include "auger/logger/store_schema.hpp"
 
 namespace auger::logger {
 
@@ -62,7 +63,8 @@ std::uint64_t count_rows(const std::string& path) {
   std::uint64_t n = 0;
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
     sqlite3_stmt* s = nullptr;
-    if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM messages", -1, &s, nullptr) == SQLITE_OK &&
+    const std::string count = schema::sql("SELECT COUNT(*) FROM ", schema::messages::kTable);
+    if (sqlite3_prepare_v2(db, count.c_str(), -1, &s, nullptr) == SQLITE_OK &&
         sqlite3_step(s) == SQLITE_ROW) {
       n = static_cast<std::uint64_t>(sqlite3_column_int64(s, 0));
     }
@@ -80,7 +82,10 @@ bool bench_may_replace(const std::string& path) {
   bool ours = false;
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
     sqlite3_stmt* s = nullptr;
-    if (sqlite3_prepare_v2(db, "SELECT value FROM plant WHERE key = 'written_by'", -1, &s, nullptr) == SQLITE_OK &&
+    namespace plant = schema::plant;
+    const std::string writer =
+        schema::sql("SELECT ", plant::kValue, " FROM ", plant::kTable, " WHERE ", plant::kKey, " = '", plant::kWrittenBy, "'");
+    if (sqlite3_prepare_v2(db, writer.c_str(), -1, &s, nullptr) == SQLITE_OK &&
         sqlite3_step(s) == SQLITE_ROW) {
       const unsigned char* v = sqlite3_column_text(s, 0);
       ours = v != nullptr && std::strcmp(reinterpret_cast<const char*>(v), "logger-bench") == 0;
@@ -142,7 +147,7 @@ BenchResult run_logger_bench(std::size_t frames, const std::string& db_path, boo
   remove_db(db_path);
   {
     Store store(db_path);
-    store.set_plant("written_by", "logger-bench");
+    store.set_plant(schema::plant::kWrittenBy, "logger-bench");
     const auto t0 = Clock::now();
     for (std::size_t i = 0; i < frames; ++i) {
       store.add_frame(bench_frame(i));
@@ -170,7 +175,7 @@ BenchResult run_logger_bench(std::size_t frames, const std::string& db_path, boo
     setsockopt(sv[1], SOL_SOCKET, SO_RCVBUF, &big, sizeof big);
     {
       Store store(live_path);
-      store.set_plant("written_by", "logger-bench");
+      store.set_plant(schema::plant::kWrittenBy, "logger-bench");
       PipelineOptions po;
       Pipeline pipeline(&store, nullptr, po);
       LiveOptions lo;

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "auger/estimator/table.hpp"
+#include "auger/logger/store_schema.hpp"
 #include "auger/units.hpp"
 
 namespace auger::logger {
@@ -48,11 +49,11 @@ PlantRuntime::PlantRuntime(const PlantConfig& plant) : plant_(plant) {
 
 void PlantRuntime::write_plant_keys(Store* store) const {
   store->set_plant("name", plant_.name);
-  store->set_plant("D_mm", number_text(m_to_mm(plant_.outer_diameter_m)));
-  store->set_plant("d_mm", number_text(m_to_mm(plant_.shaft_diameter_m)));
-  store->set_plant("s_mm", number_text(m_to_mm(plant_.pitch_m)));
+  store->set_plant(schema::plant::kOuterDiameter, number_text(m_to_mm(plant_.outer_diameter_m)));
+  store->set_plant(schema::plant::kShaftDiameter, number_text(m_to_mm(plant_.shaft_diameter_m)));
+  store->set_plant(schema::plant::kPitch, number_text(m_to_mm(plant_.pitch_m)));
   store->set_plant("L_m", number_text(plant_.length_m));
-  store->set_plant("table", plant_.table_path);
+  store->set_plant(schema::plant::kModelTable, plant_.table_path);
   store->set_plant("dbc", plant_.dbc_path);
   store->set_plant("plant_file", plant_.path);
   store->set_plant("required_flow_tph", number_text(kg_s_to_tph(plant_.required_flow_kg_s)));
@@ -60,8 +61,8 @@ void PlantRuntime::write_plant_keys(Store* store) const {
   store->set_plant("max_speed_rpm", number_text(rad_s_to_rpm(plant_.max_speed_rad_s)));
   store->set_plant("flow_delay_s", number_text(plant_.flow_delay_s));
   store->set_plant("sample_period_s", number_text(plant_.sample_period_s));
-  store->set_plant("Q_band_tph", number_text(kg_s_to_tph(plant_.flow_band_kg_s)));
-  store->set_plant("P_band_kW", number_text(plant_.power_band_W / 1000.0));
+  store->set_plant(schema::plant::kFlowBand, number_text(kg_s_to_tph(plant_.flow_band_kg_s)));
+  store->set_plant(schema::plant::kPowerBand, number_text(plant_.power_band_W / 1000.0));
 }
 
 Pipeline::Pipeline(Store* store, PlantRuntime* plant, const PipelineOptions& options)

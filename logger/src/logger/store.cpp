@@ -2,6 +2,7 @@
 // version, batched inserts, commits, retention, and the read-only readers of what was stored.
 #include "auger/logger/store.hpp"
 #include "auger/logger/sqlite_read_only.hpp"
+#include "auger/logger/store_schema.hpp"
 
 #include <sqlite3.h>
 #include <unistd.h>
@@ -14,16 +15,31 @@
 
 namespace auger::logger {
 
+// The tables and columns (store_schema.hpp).
+namespace messages = schema::messages;
+namespace samples = schema::samples;
+namespace events = schema::events;
+namespace plant = schema::plant;
+using schema::all_columns;
+using schema::column_at;
+using schema::sql;
+
 namespace {
 
-const char* kSchema =
-    "CREATE TABLE IF NOT EXISTS messages (ts REAL, arbitration_id INTEGER, extended INTEGER, "
-    "remote INTEGER, error INTEGER, dlc INTEGER, data BLOB);"
-    "CREATE TABLE IF NOT EXISTS samples (t_s REAL NOT NULL, n_rpm REAL, P_kW REAL, Q_tph REAL, "
-    "hopper_level REAL, hours REAL, Q_pred_tph REAL, P_pred_kW REAL, Q_resid_tph REAL, "
-    "P_resid_kW REAL, n_suggested_rpm REAL);"
-    "CREATE TABLE IF NOT EXISTS events (t_s REAL, kind TEXT, detail TEXT);"
-    "CREATE TABLE IF NOT EXISTS plant (key TEXT PRIMARY KEY, value TEXT);";
+// The position of a column in its table (a SELECT of all_columns), checked at compile time.
+template <const schema::Column& C>
+constexpr int sample_col() { return column_at<samples::kTable, C>(); }
+template <const schema::Column& C>
+constexpr int frame_col() { return column_at<messages::kTable, C>(); }
+template <const schema::Column& C>
+constexpr int event_col() { return column_at<events::kTable, C>(); }
+
+// "INSERT INTO t VALUES (?1, ?2, ...)" over every column of the table.
+std::string insert_sql(const schema::Table& t, const char* verb = "INSERT INTO ") {
+  std::string out = sql(verb, t, " VALUES (");
+  for (std::size_t i = 1; i <= t.count; ++i) out += (i > 1 ? ", ?" : "?") + std::to_string(i);
+  return out + ")";
+}
 
 std::string rc_text(sqlite3* db, int rc) {
   std::string text = sqlite3_errstr(rc);
@@ -83,20 +99,21 @@ struct ReadOnlyDb {
     }
     return stmt;
   }
+  sqlite3_stmt* prepare(const std::string& sql) { return prepare(sql.c_str()); }
   // Finalizes a statement stepped to its end: anything but SQLITE_DONE (a malformed file, an
   // I/O error) is an error, not a short answer.
   void finish(sqlite3_stmt* stmt, int rc) {
     sqlite3_finalize(stmt);
     if (rc != SQLITE_DONE) throw StoreError(path + ": " + rc_text(db, rc));
   }
-  bool has_table(const char* name) {
+  bool has_table(const schema::Table& table) {
     sqlite3_stmt* stmt = prepare("SELECT 1 FROM sqlite_master WHERE type='table' AND name=?1");
-    sqlite3_bind_text(stmt, 1, name, -1, SQLITE_STATIC);
+    sqlite3_bind_text(stmt, 1, table.name, -1, SQLITE_STATIC);
     const bool found = sqlite3_step(stmt) == SQLITE_ROW;
     sqlite3_finalize(stmt);
     return found;
   }
-  double scalar(const char* sql) {
+  double scalar(const std::string& sql) {
     sqlite3_stmt* stmt = prepare(sql);
     double v = kNaN;
     const int rc = sqlite3_step(stmt);
@@ -168,22 +185,24 @@ Store::Store(const std::string& path, const StoreOptions& options) : path_(path)
                        ", this logger writes version " + std::to_string(kStoreSchemaVersion));
     }
     exec("BEGIN IMMEDIATE");
-    exec(kSchema);
-    exec("PRAGMA user_version=1");
+    exec(schema::create_all().c_str());
+    exec(("PRAGMA user_version=" + std::to_string(kStoreSchemaVersion)).c_str());
     exec("COMMIT");
-    auto prepare = [this](const char* sql, sqlite3_stmt** out) {
-      const int r = sqlite3_prepare_v3(db_, sql, -1, SQLITE_PREPARE_PERSISTENT, out, nullptr);
-      if (r != SQLITE_OK) fail(r, std::string("cannot prepare ") + sql);
+    auto prepare = [this](const std::string& sql, sqlite3_stmt** out) {
+      const int r = sqlite3_prepare_v3(db_, sql.c_str(), -1, SQLITE_PREPARE_PERSISTENT, out, nullptr);
+      if (r != SQLITE_OK) fail(r, "cannot prepare " + sql);
     };
-    prepare("INSERT INTO messages VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)", &insert_frame_);
+    prepare(insert_sql(messages::kTable), &insert_frame_);
     // Frames go in kFrameBatch rows per statement: a fraction of the per-statement cost each.
-    std::string batch_sql = "INSERT INTO messages VALUES ";
-    for (std::size_t r = 0; r < kFrameBatch; ++r) batch_sql += r == 0 ? "(?,?,?,?,?,?,?)" : ",(?,?,?,?,?,?,?)";
-    prepare(batch_sql.c_str(), &insert_frames_);
-    prepare("INSERT INTO samples VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)",
-            &insert_sample_);
-    prepare("INSERT INTO events VALUES (?1, ?2, ?3)", &insert_event_);
-    prepare("INSERT OR REPLACE INTO plant VALUES (?1, ?2)", &set_plant_);
+    std::string row = "(?";
+    for (std::size_t c = 1; c < messages::kTable.count; ++c) row += ",?";
+    row += ")";
+    std::string batch_sql = sql("INSERT INTO ", messages::kTable, " VALUES ");
+    for (std::size_t r = 0; r < kFrameBatch; ++r) batch_sql += (r == 0 ? "" : ",") + row;
+    prepare(batch_sql, &insert_frames_);
+    prepare(insert_sql(samples::kTable), &insert_sample_);
+    prepare(insert_sql(events::kTable), &insert_event_);
+    prepare(insert_sql(plant::kTable, "INSERT OR REPLACE INTO "), &set_plant_);
     prepare("BEGIN", &begin_);
     prepare("COMMIT", &commit_);
   } catch (...) {
@@ -225,10 +244,10 @@ void Store::finalize_statements() {
 
 StoredEnd Store::stored_end() {
   commit();
-  auto query = [this](const char* sql, double* a, double* b) {
+  auto query = [this](const std::string& sql, double* a, double* b) {
     sqlite3_stmt* stmt = nullptr;
-    int rc = sqlite3_prepare_v2(db_, sql, -1, &stmt, nullptr);
-    if (rc != SQLITE_OK) fail(rc, std::string("cannot read where the data ends (") + sql + ")");
+    int rc = sqlite3_prepare_v2(db_, sql.c_str(), -1, &stmt, nullptr);
+    if (rc != SQLITE_OK) fail(rc, "cannot read where the data ends (" + sql + ")");
     rc = sqlite3_step(stmt);
     if (rc == SQLITE_ROW) {
       *a = column_real(stmt, 0);
@@ -239,20 +258,21 @@ StoredEnd Store::stored_end() {
   };
   StoredEnd e;
   double n = 0.0, last = kNaN;
-  query("SELECT COUNT(*), MAX(ts) FROM messages", &n, &last);
+  query(sql("SELECT COUNT(*), MAX(", messages::kTs, ") FROM ", messages::kTable), &n, &last);
   e.frames = static_cast<std::uint64_t>(n);
   e.last_frame_s = last;
   if (e.frames > 0 && std::isfinite(last)) {
     sqlite3_stmt* stmt = nullptr;
-    int rc = sqlite3_prepare_v2(db_, "SELECT COUNT(*) FROM messages WHERE ts = ?1", -1, &stmt, nullptr);
+    const std::string at_last = sql("SELECT COUNT(*) FROM ", messages::kTable, " WHERE ", messages::kTs, " = ?1");
+    int rc = sqlite3_prepare_v2(db_, at_last.c_str(), -1, &stmt, nullptr);
     if (rc != SQLITE_OK) fail(rc, "cannot read where the data ends");
     sqlite3_bind_double(stmt, 1, last);
     rc = sqlite3_step(stmt);
     if (rc == SQLITE_ROW) e.frames_at_last = static_cast<std::uint64_t>(sqlite3_column_int64(stmt, 0));
     sqlite3_finalize(stmt);
   }
-  query("SELECT MAX(t_s) FROM samples", &e.last_sample_s, nullptr);
-  query("SELECT MAX(t_s) FROM events", &e.last_event_s, nullptr);
+  query(sql("SELECT MAX(", samples::kT, ") FROM ", samples::kTable), &e.last_sample_s, nullptr);
+  query(sql("SELECT MAX(", events::kT, ") FROM ", events::kTable), &e.last_event_s, nullptr);
   return e;
 }
 
@@ -300,15 +320,16 @@ void Store::step_insert(sqlite3_stmt* stmt, const char* what, bool count_row) {
 
 namespace {
 
+// `first`: the parameter of the row's first column (1, or the start of a row in a batch).
 void bind_frame(sqlite3_stmt* s, int first, const CanFrame& frame) {
-  sqlite3_bind_double(s, first, frame.ts_s);
-  sqlite3_bind_int64(s, first + 1, frame.id);
-  sqlite3_bind_int(s, first + 2, frame.extended() ? 1 : 0);
-  sqlite3_bind_int(s, first + 3, frame.remote() ? 1 : 0);
-  sqlite3_bind_int(s, first + 4, frame.error() ? 1 : 0);
-  sqlite3_bind_int(s, first + 5, frame.len);
+  sqlite3_bind_double(s, first + frame_col<messages::kTs>(), frame.ts_s);
+  sqlite3_bind_int64(s, first + frame_col<messages::kArbitrationId>(), frame.id);
+  sqlite3_bind_int(s, first + frame_col<messages::kExtended>(), frame.extended() ? 1 : 0);
+  sqlite3_bind_int(s, first + frame_col<messages::kRemote>(), frame.remote() ? 1 : 0);
+  sqlite3_bind_int(s, first + frame_col<messages::kError>(), frame.error() ? 1 : 0);
+  sqlite3_bind_int(s, first + frame_col<messages::kDlc>(), frame.len);
   const int bytes = frame.remote() ? 0 : (frame.len > kMaxFramePayload ? 64 : frame.len);
-  sqlite3_bind_blob(s, first + 6, frame.data, bytes, SQLITE_STATIC);
+  sqlite3_bind_blob(s, first + frame_col<messages::kData>(), frame.data, bytes, SQLITE_STATIC);
 }
 
 }  // namespace
@@ -327,7 +348,8 @@ void Store::flush_frames() {
   buffered_ = 0;
   // add_frame counted these rows as pending already.
   if (n == kFrameBatch) {
-    for (std::size_t i = 0; i < n; ++i) bind_frame(insert_frames_, static_cast<int>(7 * i + 1), frame_buffer_[i]);
+    for (std::size_t i = 0; i < n; ++i)
+      bind_frame(insert_frames_, static_cast<int>(messages::kTable.count * i + 1), frame_buffer_[i]);
     step_insert(insert_frames_, "frames", false);
   } else {
     for (std::size_t i = 0; i < n; ++i) {
@@ -341,17 +363,18 @@ void Store::flush_frames() {
 void Store::add_sample(const Sample& x) {
   begin_if_needed();
   sqlite3_stmt* s = insert_sample_;
-  sqlite3_bind_double(s, 1, x.t_s);
-  bind_real_or_null(s, 2, x.n_rpm);
-  bind_real_or_null(s, 3, x.P_kW);
-  bind_real_or_null(s, 4, x.Q_tph);
-  bind_real_or_null(s, 5, x.hopper_level);
-  bind_real_or_null(s, 6, x.hours);
-  bind_real_or_null(s, 7, x.Q_pred_tph);
-  bind_real_or_null(s, 8, x.P_pred_kW);
-  bind_real_or_null(s, 9, x.Q_resid_tph);
-  bind_real_or_null(s, 10, x.P_resid_kW);
-  bind_real_or_null(s, 11, x.n_suggested_rpm);
+  // Parameters are one more than the column's index.
+  sqlite3_bind_double(s, 1 + sample_col<samples::kT>(), x.t_s);
+  bind_real_or_null(s, 1 + sample_col<samples::kN>(), x.n_rpm);
+  bind_real_or_null(s, 1 + sample_col<samples::kP>(), x.P_kW);
+  bind_real_or_null(s, 1 + sample_col<samples::kQ>(), x.Q_tph);
+  bind_real_or_null(s, 1 + sample_col<samples::kHopperLevel>(), x.hopper_level);
+  bind_real_or_null(s, 1 + sample_col<samples::kHours>(), x.hours);
+  bind_real_or_null(s, 1 + sample_col<samples::kQPred>(), x.Q_pred_tph);
+  bind_real_or_null(s, 1 + sample_col<samples::kPPred>(), x.P_pred_kW);
+  bind_real_or_null(s, 1 + sample_col<samples::kQResid>(), x.Q_resid_tph);
+  bind_real_or_null(s, 1 + sample_col<samples::kPResid>(), x.P_resid_kW);
+  bind_real_or_null(s, 1 + sample_col<samples::kNSuggested>(), x.n_suggested_rpm);
   step_insert(s, "a sample", true);
   ++pending_samples_;
   if (x.t_s > newest_t_s_) newest_t_s_ = x.t_s;
@@ -360,9 +383,9 @@ void Store::add_sample(const Sample& x) {
 void Store::add_event(double t_s, std::string_view kind, std::string_view detail) {
   begin_if_needed();
   sqlite3_stmt* s = insert_event_;
-  sqlite3_bind_double(s, 1, t_s);
-  sqlite3_bind_text(s, 2, kind.data(), static_cast<int>(kind.size()), SQLITE_TRANSIENT);
-  sqlite3_bind_text(s, 3, detail.data(), static_cast<int>(detail.size()), SQLITE_TRANSIENT);
+  sqlite3_bind_double(s, 1 + event_col<events::kT>(), t_s);
+  sqlite3_bind_text(s, 1 + event_col<events::kKind>(), kind.data(), static_cast<int>(kind.size()), SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 1 + event_col<events::kDetail>(), detail.data(), static_cast<int>(detail.size()), SQLITE_TRANSIENT);
   step_insert(s, "an event", true);
   ++pending_events_;
 }
@@ -370,8 +393,9 @@ void Store::add_event(double t_s, std::string_view kind, std::string_view detail
 void Store::set_plant(std::string_view key, std::string_view value) {
   begin_if_needed();
   sqlite3_stmt* s = set_plant_;
-  sqlite3_bind_text(s, 1, key.data(), static_cast<int>(key.size()), SQLITE_TRANSIENT);
-  sqlite3_bind_text(s, 2, value.data(), static_cast<int>(value.size()), SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 1 + column_at<plant::kTable, plant::kKey>(), key.data(), static_cast<int>(key.size()), SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 1 + column_at<plant::kTable, plant::kValue>(), value.data(), static_cast<int>(value.size()),
+                    SQLITE_TRANSIENT);
   step_insert(s, "a plant key", true);
 }
 
@@ -434,9 +458,9 @@ std::int64_t Store::data_bytes() {
 void Store::apply_retention() {
   if (in_transaction_) commit();
   constexpr int kChunk = 20000;
-  auto run = [this](const char* sql, double cutoff, int limit) -> int {
+  auto run = [this](const std::string& sql, double cutoff, int limit) -> int {
     sqlite3_stmt* stmt = nullptr;
-    int rc = sqlite3_prepare_v2(db_, sql, -1, &stmt, nullptr);
+    int rc = sqlite3_prepare_v2(db_, sql.c_str(), -1, &stmt, nullptr);
     if (rc != SQLITE_OK) fail(rc, sql);
     sqlite3_bind_double(stmt, 1, cutoff);
     sqlite3_bind_int(stmt, 2, limit);
@@ -445,33 +469,29 @@ void Store::apply_retention() {
     if (rc != SQLITE_DONE) fail(rc, "retention");
     return sqlite3_changes(db_);
   };
-  // Oldest rows first (rowid order = arrival order), in chunks, each in its own transaction.
-  static const char* kByAge[] = {
-      "DELETE FROM messages WHERE rowid IN (SELECT rowid FROM messages ORDER BY rowid LIMIT ?2) "
-      "AND ts < ?1",
-      "DELETE FROM samples WHERE rowid IN (SELECT rowid FROM samples ORDER BY rowid LIMIT ?2) "
-      "AND t_s < ?1",
-      "DELETE FROM events WHERE rowid IN (SELECT rowid FROM events ORDER BY rowid LIMIT ?2) "
-      "AND t_s < ?1"};
+  // Oldest rows first (rowid order = arrival order), in chunks, each in its own transaction:
+  // ?2 rows at most, those with `condition` (?1 the cutoff).
+  auto oldest = [](const schema::Table& t, const std::string& condition) {
+    return sql("DELETE FROM ", t, " WHERE rowid IN (SELECT rowid FROM ", t, " ORDER BY rowid LIMIT ?2) AND ", condition);
+  };
+  static const std::string kByAge[] = {oldest(messages::kTable, sql(messages::kTs, " < ?1")),
+                                       oldest(samples::kTable, sql(samples::kT, " < ?1")),
+                                       oldest(events::kTable, sql(events::kT, " < ?1"))};
   if (options_.retention_age_s > 0.0 && std::isfinite(newest_t_s_)) {
     const double cutoff = newest_t_s_ - options_.retention_age_s;
-    for (const char* sql : kByAge) {
+    for (const std::string& by_age : kByAge) {
       for (;;) {
-        const int n = run(sql, cutoff, kChunk);
+        const int n = run(by_age, cutoff, kChunk);
         counters_.rows_deleted += static_cast<std::uint64_t>(n);
         if (n < kChunk) break;
       }
     }
   }
   if (options_.retention_bytes > 0) {
-    static const char* kOldest[] = {
-        "DELETE FROM messages WHERE rowid IN (SELECT rowid FROM messages ORDER BY rowid LIMIT ?2) "
-        "AND ?1 = ?1",
-        "DELETE FROM samples WHERE rowid IN (SELECT rowid FROM samples ORDER BY rowid LIMIT ?2) "
-        "AND ?1 = ?1"};
+    static const std::string kOldest[] = {oldest(messages::kTable, "?1 = ?1"), oldest(samples::kTable, "?1 = ?1")};
     for (int pass = 0; pass < 1000 && data_bytes() > options_.retention_bytes; ++pass) {
       int deleted = 0;
-      for (const char* sql : kOldest) deleted += run(sql, 0.0, kChunk / 4);
+      for (const std::string& by_size : kOldest) deleted += run(by_size, 0.0, kChunk / 4);
       counters_.rows_deleted += static_cast<std::uint64_t>(deleted);
       if (deleted == 0) break;
     }
@@ -484,10 +504,8 @@ MessagesReader::MessagesReader(const std::string& path) : path_(path) {
   }
   int rc = open_sqlite_read_only(path, &db_);
   if (rc == SQLITE_OK) {
-    rc = sqlite3_prepare_v2(db_,
-                            "SELECT ts, arbitration_id, extended, remote, error, dlc, data FROM "
-                            "messages ORDER BY rowid",
-                            -1, &select_, nullptr);
+    const std::string select = sql("SELECT ", all_columns(messages::kTable), " FROM ", messages::kTable, " ORDER BY rowid");
+    rc = sqlite3_prepare_v2(db_, select.c_str(), -1, &select_, nullptr);
   }
   if (rc != SQLITE_OK) {
     const std::string why = rc_text(db_, rc);
@@ -510,19 +528,19 @@ bool MessagesReader::next(CanFrame* out) {
     CanFrame f;
     // A time stamp that is not a finite number (NULL, TEXT such as 'nan', inf) would read as 0
     // or as infinity: an unreadable row, counted.
-    const int ts_type = sqlite3_column_type(select_, 0);
-    f.ts_s = sqlite3_column_double(select_, 0);
+    const int ts_type = sqlite3_column_type(select_, frame_col<messages::kTs>());
+    f.ts_s = sqlite3_column_double(select_, frame_col<messages::kTs>());
     if ((ts_type != SQLITE_FLOAT && ts_type != SQLITE_INTEGER) || !std::isfinite(f.ts_s)) {
       ++bad_rows_;
       continue;
     }
-    const std::int64_t id = sqlite3_column_int64(select_, 1);
-    const bool ext = sqlite3_column_int(select_, 2) != 0;
-    const bool remote = sqlite3_column_int(select_, 3) != 0;
-    const bool error = sqlite3_column_int(select_, 4) != 0;
-    const std::int64_t dlc = sqlite3_column_int64(select_, 5);
-    const void* blob = sqlite3_column_blob(select_, 6);
-    const int bytes = sqlite3_column_bytes(select_, 6);
+    const std::int64_t id = sqlite3_column_int64(select_, frame_col<messages::kArbitrationId>());
+    const bool ext = sqlite3_column_int(select_, frame_col<messages::kExtended>()) != 0;
+    const bool remote = sqlite3_column_int(select_, frame_col<messages::kRemote>()) != 0;
+    const bool error = sqlite3_column_int(select_, frame_col<messages::kError>()) != 0;
+    const std::int64_t dlc = sqlite3_column_int64(select_, frame_col<messages::kDlc>());
+    const void* blob = sqlite3_column_blob(select_, frame_col<messages::kData>());
+    const int bytes = sqlite3_column_bytes(select_, frame_col<messages::kData>());
     if (id < 0 || id > 0x1FFFFFFF || (!ext && !error && id > 0x7FF) || dlc < 0 || dlc > 64 ||
         bytes > 64 || (!remote && bytes < dlc)) {
       ++bad_rows_;
@@ -551,25 +569,28 @@ bool is_sqlite_file(const std::string& path) {
 
 namespace {
 
+// One row of a SELECT of all_columns(samples::kTable).
 Sample read_sample_row(sqlite3_stmt* stmt) {
   Sample s;
-  s.t_s = sqlite3_column_double(stmt, 0);
-  s.n_rpm = column_real(stmt, 1);
-  s.P_kW = column_real(stmt, 2);
-  s.Q_tph = column_real(stmt, 3);
-  s.hopper_level = column_real(stmt, 4);
-  s.hours = column_real(stmt, 5);
-  s.Q_pred_tph = column_real(stmt, 6);
-  s.P_pred_kW = column_real(stmt, 7);
-  s.Q_resid_tph = column_real(stmt, 8);
-  s.P_resid_kW = column_real(stmt, 9);
-  s.n_suggested_rpm = column_real(stmt, 10);
+  s.t_s = sqlite3_column_double(stmt, sample_col<samples::kT>());
+  s.n_rpm = column_real(stmt, sample_col<samples::kN>());
+  s.P_kW = column_real(stmt, sample_col<samples::kP>());
+  s.Q_tph = column_real(stmt, sample_col<samples::kQ>());
+  s.hopper_level = column_real(stmt, sample_col<samples::kHopperLevel>());
+  s.hours = column_real(stmt, sample_col<samples::kHours>());
+  s.Q_pred_tph = column_real(stmt, sample_col<samples::kQPred>());
+  s.P_pred_kW = column_real(stmt, sample_col<samples::kPPred>());
+  s.Q_resid_tph = column_real(stmt, sample_col<samples::kQResid>());
+  s.P_resid_kW = column_real(stmt, sample_col<samples::kPResid>());
+  s.n_suggested_rpm = column_real(stmt, sample_col<samples::kNSuggested>());
   return s;
 }
 
-constexpr const char* kSampleColumns =
-    "t_s, n_rpm, P_kW, Q_tph, hopper_level, hours, Q_pred_tph, P_pred_kW, Q_resid_tph, "
-    "P_resid_kW, n_suggested_rpm";
+// One row of a SELECT of all_columns(events::kTable).
+Event read_event_row(sqlite3_stmt* stmt) {
+  return Event{column_real(stmt, event_col<events::kT>()), column_text(stmt, event_col<events::kKind>()),
+               column_text(stmt, event_col<events::kDetail>())};
+}
 
 }  // namespace
 
@@ -578,7 +599,8 @@ StoreSummary summarize_store(const std::string& path, std::size_t latest_samples
   ReadOnlyDb db(path);
   StoreSummary out;
   out.user_version = static_cast<int>(db.scalar("PRAGMA user_version"));
-  if (!db.has_table("messages")) throw StoreError(path + ": no messages table: not a logger database");
+  if (!db.has_table(messages::kTable))
+    throw StoreError(path + ": no " + messages::kTable.name + " table: not a logger database");
   {
     // A damaged file must not read as a short, healthy one.
     sqlite3_stmt* check = db.prepare("PRAGMA quick_check(1)");
@@ -587,39 +609,37 @@ StoreSummary summarize_store(const std::string& path, std::size_t latest_samples
     sqlite3_finalize(check);
     if (verdict != "ok") throw StoreError(path + ": the database is damaged (" + verdict + ")");
   }
-  if (db.has_table("plant")) {
-    sqlite3_stmt* stmt = db.prepare("SELECT key, value FROM plant ORDER BY key");
+  if (db.has_table(plant::kTable)) {
+    sqlite3_stmt* stmt = db.prepare(sql("SELECT ", plant::kKey, ", ", plant::kValue, " FROM ", plant::kTable, " ORDER BY ", plant::kKey));
     int rc;
     while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) out.plant.emplace_back(column_text(stmt, 0), column_text(stmt, 1));
     db.finish(stmt, rc);
   }
-  out.frames = static_cast<std::uint64_t>(db.scalar("SELECT COUNT(*) FROM messages"));
-  out.error_frames = static_cast<std::uint64_t>(db.scalar("SELECT COUNT(*) FROM messages WHERE error != 0"));
-  out.first_t_s = db.scalar("SELECT MIN(ts) FROM messages");
-  out.last_t_s = db.scalar("SELECT MAX(ts) FROM messages");
-  if (db.has_table("samples")) {
-    out.samples = static_cast<std::uint64_t>(db.scalar("SELECT COUNT(*) FROM samples"));
-    out.Q_resid_rms_tph = std::sqrt(db.scalar("SELECT AVG(Q_resid_tph*Q_resid_tph) FROM samples"));
-    out.P_resid_rms_kW = std::sqrt(db.scalar("SELECT AVG(P_resid_kW*P_resid_kW) FROM samples"));
-    out.Q_resid_mean_tph = db.scalar("SELECT AVG(Q_resid_tph) FROM samples");
-    out.P_resid_mean_kW = db.scalar("SELECT AVG(P_resid_kW) FROM samples");
-    const std::string sql = std::string("SELECT ") + kSampleColumns +
-                            " FROM samples ORDER BY rowid DESC LIMIT ?1";
-    sqlite3_stmt* stmt = db.prepare(sql.c_str());
+  out.frames = static_cast<std::uint64_t>(db.scalar(sql("SELECT COUNT(*) FROM ", messages::kTable)));
+  out.error_frames =
+      static_cast<std::uint64_t>(db.scalar(sql("SELECT COUNT(*) FROM ", messages::kTable, " WHERE ", messages::kError, " != 0")));
+  out.first_t_s = db.scalar(sql("SELECT MIN(", messages::kTs, ") FROM ", messages::kTable));
+  out.last_t_s = db.scalar(sql("SELECT MAX(", messages::kTs, ") FROM ", messages::kTable));
+  if (db.has_table(samples::kTable)) {
+    out.samples = static_cast<std::uint64_t>(db.scalar(sql("SELECT COUNT(*) FROM ", samples::kTable)));
+    out.Q_resid_rms_tph = std::sqrt(db.scalar(sql("SELECT AVG(", samples::kQResid, "*", samples::kQResid, ") FROM ", samples::kTable)));
+    out.P_resid_rms_kW = std::sqrt(db.scalar(sql("SELECT AVG(", samples::kPResid, "*", samples::kPResid, ") FROM ", samples::kTable)));
+    out.Q_resid_mean_tph = db.scalar(sql("SELECT AVG(", samples::kQResid, ") FROM ", samples::kTable));
+    out.P_resid_mean_kW = db.scalar(sql("SELECT AVG(", samples::kPResid, ") FROM ", samples::kTable));
+    sqlite3_stmt* stmt =
+        db.prepare(sql("SELECT ", all_columns(samples::kTable), " FROM ", samples::kTable, " ORDER BY rowid DESC LIMIT ?1"));
     sqlite3_bind_int64(stmt, 1, static_cast<sqlite3_int64>(latest_samples));
     int rc;
     while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) out.latest_samples.insert(out.latest_samples.begin(), read_sample_row(stmt));
     db.finish(stmt, rc);
   }
-  if (db.has_table("events")) {
-    out.events = static_cast<std::uint64_t>(db.scalar("SELECT COUNT(*) FROM events"));
-    sqlite3_stmt* stmt = db.prepare("SELECT t_s, kind, detail FROM events ORDER BY rowid DESC LIMIT ?1");
+  if (db.has_table(events::kTable)) {
+    out.events = static_cast<std::uint64_t>(db.scalar(sql("SELECT COUNT(*) FROM ", events::kTable)));
+    sqlite3_stmt* stmt =
+        db.prepare(sql("SELECT ", all_columns(events::kTable), " FROM ", events::kTable, " ORDER BY rowid DESC LIMIT ?1"));
     sqlite3_bind_int64(stmt, 1, static_cast<sqlite3_int64>(latest_events));
     int rc;
-    while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) {
-      out.latest_events.insert(out.latest_events.begin(),
-                               Event{column_real(stmt, 0), column_text(stmt, 1), column_text(stmt, 2)});
-    }
+    while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) out.latest_events.insert(out.latest_events.begin(), read_event_row(stmt));
     db.finish(stmt, rc);
   }
   return out;
@@ -627,8 +647,8 @@ StoreSummary summarize_store(const std::string& path, std::size_t latest_samples
 
 std::vector<Sample> read_samples(const std::string& path) {
   ReadOnlyDb db(path);
-  const std::string sql = std::string("SELECT ") + kSampleColumns + " FROM samples ORDER BY t_s, rowid";
-  sqlite3_stmt* stmt = db.prepare(sql.c_str());
+  sqlite3_stmt* stmt =
+      db.prepare(sql("SELECT ", all_columns(samples::kTable), " FROM ", samples::kTable, " ORDER BY ", samples::kT, ", rowid"));
   std::vector<Sample> out;
   int rc;
   while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) out.push_back(read_sample_row(stmt));
@@ -638,12 +658,10 @@ std::vector<Sample> read_samples(const std::string& path) {
 
 std::vector<Event> read_events(const std::string& path) {
   ReadOnlyDb db(path);
-  sqlite3_stmt* stmt = db.prepare("SELECT t_s, kind, detail FROM events ORDER BY rowid");
+  sqlite3_stmt* stmt = db.prepare(sql("SELECT ", all_columns(events::kTable), " FROM ", events::kTable, " ORDER BY rowid"));
   std::vector<Event> out;
   int rc;
-  while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) {
-    out.push_back(Event{column_real(stmt, 0), column_text(stmt, 1), column_text(stmt, 2)});
-  }
+  while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) out.push_back(read_event_row(stmt));
   db.finish(stmt, rc);
   return out;
 }

@@ -19,12 +19,23 @@
 
 #include "auger/estimator/table.hpp"
 #include "auger/logger/store.hpp"
+#include "auger/logger/store_schema.hpp"
 #include "auger/logger/web/downsample.hpp"
 
 namespace auger::logger::web {
 
-const char* const kServedSeries[] = {"n_rpm",       "n_suggested_rpm", "Q_tph",      "Q_pred_tph", "P_kW",
-                                     "P_pred_kW",   "Q_resid_tph",     "P_resid_kW", "hopper_level"};
+// The tables and columns (store_schema.hpp).
+namespace messages = schema::messages;
+namespace samples = schema::samples;
+namespace events = schema::events;
+namespace plant = schema::plant;
+using schema::all_columns;
+using schema::column_at;
+using schema::sql;
+
+const char* const kServedSeries[] = {samples::kN.name,      samples::kNSuggested.name, samples::kQ.name,
+                                     samples::kQPred.name,  samples::kP.name,          samples::kPPred.name,
+                                     samples::kQResid.name, samples::kPResid.name,     samples::kHopperLevel.name};
 const std::size_t kServedSeriesCount = sizeof kServedSeries / sizeof kServedSeries[0];
 
 namespace {
@@ -61,6 +72,10 @@ struct Statement {
   ~Statement() { sqlite3_finalize(stmt); }
 };
 
+// The position of an events column in a SELECT of all_columns(events::kTable), checked at compile time.
+template <const schema::Column& C>
+constexpr int event_col() { return column_at<events::kTable, C>(); }
+
 double steady_now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -95,18 +110,18 @@ struct PlantData::Impl {
     throw StoreError(path + ": " + what + ": " + sqlite3_errmsg(db));
   }
 
-  void prepare(const char* sql, Statement* s) {
-    if (sqlite3_prepare_v2(db, sql, -1, &s->stmt, nullptr) != SQLITE_OK) fail(std::string("cannot prepare ") + sql);
+  void prepare(const std::string& sql, Statement* s) {
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s->stmt, nullptr) != SQLITE_OK) fail("cannot prepare " + sql);
   }
 
-  bool has_table(const char* name) {
+  bool has_table(const schema::Table& table) {
     Statement s;
     prepare("SELECT 1 FROM sqlite_master WHERE type='table' AND name=?1", &s);
-    sqlite3_bind_text(s.stmt, 1, name, -1, SQLITE_STATIC);
+    sqlite3_bind_text(s.stmt, 1, table.name, -1, SQLITE_STATIC);
     return sqlite3_step(s.stmt) == SQLITE_ROW;
   }
 
-  double scalar(const char* sql) {
+  double scalar(const std::string& sql) {
     Statement s;
     prepare(sql, &s);
     const int rc = sqlite3_step(s.stmt);
@@ -117,9 +132,9 @@ struct PlantData::Impl {
 
   std::map<std::string, std::string> plant_keys() {
     std::map<std::string, std::string> out;
-    if (!has_table("plant")) return out;
+    if (!has_table(plant::kTable)) return out;
     Statement s;
-    prepare("SELECT key, value FROM plant ORDER BY key", &s);
+    prepare(sql("SELECT ", plant::kKey, ", ", plant::kValue, " FROM ", plant::kTable, " ORDER BY ", plant::kKey), &s);
     while (sqlite3_step(s.stmt) == SQLITE_ROW) out[column_text(s.stmt, 0)] = column_text(s.stmt, 1);
     return out;
   }
@@ -127,14 +142,14 @@ struct PlantData::Impl {
   // The earliest and latest sample time, kept up to date over the rows added since the last
   // call (a full scan only when retention has removed rows, i.e. the smallest rowid moved).
   void sample_span(double* first, double* last) {
-    const auto min_rowid = static_cast<std::int64_t>(scalar("SELECT COALESCE(MIN(rowid), 0) FROM samples"));
+    const auto min_rowid = static_cast<std::int64_t>(scalar(sql("SELECT COALESCE(MIN(rowid), 0) FROM ", samples::kTable)));
     if (min_rowid != span_min_rowid) {
       span_min_rowid = min_rowid;
       span_rowid = 0;
       span_first = span_last = std::nan("");
     }
     Statement s;
-    prepare("SELECT MIN(t_s), MAX(t_s), MAX(rowid) FROM samples WHERE rowid > ?1", &s);
+    prepare(sql("SELECT MIN(", samples::kT, "), MAX(", samples::kT, "), MAX(rowid) FROM ", samples::kTable, " WHERE rowid > ?1"), &s);
     sqlite3_bind_int64(s.stmt, 1, span_rowid);
     if (sqlite3_step(s.stmt) == SQLITE_ROW && sqlite3_column_type(s.stmt, 2) != SQLITE_NULL) {
       const double lo = column_real(s.stmt, 0), hi = column_real(s.stmt, 1);
@@ -177,7 +192,7 @@ struct PlantData::Impl {
   Json diagnosis(const std::map<std::string, std::string>& keys) {
     std::string p = options.diagnosis_path;
     if (p.empty()) {
-      const auto it = keys.find("diagnosis");
+      const auto it = keys.find(plant::kDiagnosis);
       if (it != keys.end()) p = it->second;
     }
     if (p.empty()) return nullptr;
@@ -198,10 +213,12 @@ struct PlantData::Impl {
 
   Json bus_statistics() {
     Json bus = Json::object();
-    if (!has_table("messages")) return bus;
+    if (!has_table(messages::kTable)) return bus;
     {
       Statement s;
-      prepare("SELECT COUNT(*), COALESCE(SUM(error != 0), 0), COALESCE(MAX(rowid), ?1) FROM messages WHERE rowid > ?1", &s);
+      prepare(sql("SELECT COUNT(*), COALESCE(SUM(", messages::kError, " != 0), 0), COALESCE(MAX(rowid), ?1) FROM ", messages::kTable,
+                  " WHERE rowid > ?1"),
+              &s);
       sqlite3_bind_int64(s.stmt, 1, counted_rowid);
       if (sqlite3_step(s.stmt) == SQLITE_ROW) {
         frames_counted += static_cast<std::uint64_t>(sqlite3_column_int64(s.stmt, 0));
@@ -215,11 +232,12 @@ struct PlantData::Impl {
     // rowid order is arrival order, and a rowid lookup costs nothing however long the table.
     {
       Statement s;
-      prepare("SELECT ts, rowid FROM messages WHERE rowid >= MAX(?1 - 2000, (SELECT MIN(rowid) FROM messages)) "
-              "ORDER BY rowid LIMIT 1", &s);
+      prepare(sql("SELECT ", messages::kTs, ", rowid FROM ", messages::kTable, " WHERE rowid >= MAX(?1 - 2000, (SELECT MIN(rowid) FROM ",
+                  messages::kTable, ")) ORDER BY rowid LIMIT 1"),
+              &s);
       sqlite3_bind_int64(s.stmt, 1, counted_rowid);
       double rate = std::nan("");
-      const double newest = scalar("SELECT ts FROM messages ORDER BY rowid DESC LIMIT 1");
+      const double newest = scalar(sql("SELECT ", messages::kTs, " FROM ", messages::kTable, " ORDER BY rowid DESC LIMIT 1"));
       if (sqlite3_step(s.stmt) == SQLITE_ROW) {
         const double older = column_real(s.stmt, 0);
         const double frames = static_cast<double>(counted_rowid - sqlite3_column_int64(s.stmt, 1));
@@ -228,31 +246,37 @@ struct PlantData::Impl {
       bus["frames_per_s"] = rate;
       bus["last_frame_t_s"] = newest;
     }
-    if (has_table("events")) {
+    if (has_table(events::kTable)) {
       Json kinds = Json::object();
       std::uint64_t dropped = 0;
       Statement s;
-      prepare("SELECT kind, COUNT(*) FROM events GROUP BY kind ORDER BY kind", &s);
+      prepare(sql("SELECT ", events::kKind, ", COUNT(*) FROM ", events::kTable, " GROUP BY ", events::kKind, " ORDER BY ", events::kKind), &s);
       while (sqlite3_step(s.stmt) == SQLITE_ROW) kinds[column_text(s.stmt, 0)] = sqlite3_column_int64(s.stmt, 1);
       bus["events_by_kind"] = kinds;
       Statement d;
-      prepare("SELECT detail FROM events WHERE kind = 'rx_overflow'", &d);
+      prepare(sql("SELECT ", events::kDetail, " FROM ", events::kTable, " WHERE ", events::kKind, " = 'rx_overflow'"), &d);
       while (sqlite3_step(d.stmt) == SQLITE_ROW) {
         unsigned long long n = 0;
         if (std::sscanf(column_text(d.stmt, 0).c_str(), "the kernel dropped %llu", &n) == 1) dropped += n;
       }
       bus["frames_dropped"] = dropped;
       Statement c;
-      prepare("SELECT t_s, kind, detail FROM events WHERE detail LIKE '%error counters tx=%' ORDER BY rowid DESC LIMIT 1", &c);
+      prepare(sql("SELECT ", all_columns(events::kTable), " FROM ", events::kTable, " WHERE ", events::kDetail,
+                  " LIKE '%error counters tx=%' ORDER BY rowid DESC LIMIT 1"),
+              &c);
       if (sqlite3_step(c.stmt) == SQLITE_ROW) {
         int tx = 0, rx = 0;
-        if (parse_error_counters(column_text(c.stmt, 2), &tx, &rx)) {
-          bus["error_counters"] = {{"tx", tx}, {"rx", rx}, {"t_s", column_real(c.stmt, 0)}, {"kind", column_text(c.stmt, 1)}};
+        if (parse_error_counters(column_text(c.stmt, event_col<events::kDetail>()), &tx, &rx)) {
+          bus["error_counters"] = {{"tx", tx},
+                                   {"rx", rx},
+                                   {"t_s", column_real(c.stmt, event_col<events::kT>())},
+                                   {"kind", column_text(c.stmt, event_col<events::kKind>())}};
         }
       }
       Statement state;
-      prepare("SELECT t_s, kind FROM events WHERE kind IN ('bus_off', 'error_passive', 'error_warning', "
-              "'error_active', 'restart') ORDER BY rowid DESC LIMIT 1", &state);
+      prepare(sql("SELECT ", events::kT, ", ", events::kKind, " FROM ", events::kTable, " WHERE ", events::kKind,
+                  " IN ('bus_off', 'error_passive', 'error_warning', 'error_active', 'restart') ORDER BY rowid DESC LIMIT 1"),
+              &state);
       if (sqlite3_step(state.stmt) == SQLITE_ROW) {
         bus["state"] = {{"t_s", column_real(state.stmt, 0)}, {"kind", column_text(state.stmt, 1)}};
       }
@@ -260,11 +284,10 @@ struct PlantData::Impl {
     return bus;
   }
 
+  // One row of a SELECT of all_columns(samples::kTable), by column name.
   Json sample_row_json(sqlite3_stmt* s) {
-    static const char* kAll[] = {"t_s", "n_rpm", "P_kW", "Q_tph", "hopper_level", "hours", "Q_pred_tph",
-                                 "P_pred_kW", "Q_resid_tph", "P_resid_kW", "n_suggested_rpm"};
     Json row = Json::object();
-    for (int i = 0; i < 11; ++i) row[kAll[i]] = column_real(s, i);
+    for (std::size_t i = 0; i < samples::kTable.count; ++i) row[samples::kColumns[i].name] = column_real(s, static_cast<int>(i));
     return row;
   }
 };
@@ -285,8 +308,8 @@ PlantData::PlantData(const std::string& db_path, const PlantDataOptions& options
   }
   sqlite3_busy_timeout(m.db, 2000);
   try {
-    if (!m.has_table("samples") || !m.has_table("events")) {
-      throw StoreError(db_path + ": no samples or events table: not a logger database");
+    if (!m.has_table(samples::kTable) || !m.has_table(events::kTable)) {
+      throw StoreError(db_path + ": no " + samples::kTable.name + " or " + events::kTable.name + " table: not a logger database");
     }
   } catch (...) {
     sqlite3_close(m.db);
@@ -306,14 +329,14 @@ std::string PlantData::samples_json(const RangeQuery& range) {
   std::vector<double> t;
   std::vector<std::vector<double>> cols(kServedSeriesCount);
   if (std::isfinite(from) && std::isfinite(to)) {
-    std::string sql = "SELECT t_s";
-    for (std::size_t c = 0; c < kServedSeriesCount; ++c) sql += std::string(", ") + kServedSeries[c];
+    std::string query = sql("SELECT ", samples::kT);
+    for (std::size_t c = 0; c < kServedSeriesCount; ++c) query += std::string(", ") + kServedSeries[c];
     // Rowid order, not ORDER BY t_s: the table has no index on t_s and sorting a day of rows in
     // SQLite costs seconds; the monitor appends in time order, so rowid order is nearly always
     // time order already, and is checked below.
-    sql += " FROM samples WHERE t_s >= ?1 AND t_s <= ?2 ORDER BY rowid";
+    query += sql(" FROM ", samples::kTable, " WHERE ", samples::kT, " >= ?1 AND ", samples::kT, " <= ?2 ORDER BY rowid");
     Statement s;
-    m.prepare(sql.c_str(), &s);
+    m.prepare(query, &s);
     sqlite3_bind_double(s.stmt, 1, from);
     sqlite3_bind_double(s.stmt, 2, to);
     int rc;
@@ -377,7 +400,9 @@ std::string PlantData::samples_json(const RangeQuery& range) {
 std::string PlantData::events_json(const RangeQuery& range) {
   Impl& m = *impl_;
   Statement s;
-  m.prepare("SELECT t_s, kind, detail FROM events WHERE t_s >= ?1 AND t_s <= ?2 ORDER BY rowid DESC LIMIT ?3", &s);
+  m.prepare(sql("SELECT ", all_columns(events::kTable), " FROM ", events::kTable, " WHERE ", events::kT, " >= ?1 AND ", events::kT,
+                " <= ?2 ORDER BY rowid DESC LIMIT ?3"),
+            &s);
   sqlite3_bind_double(s.stmt, 1, std::isfinite(range.from_s) ? range.from_s : -1e300);
   sqlite3_bind_double(s.stmt, 2, std::isfinite(range.to_s) ? range.to_s : 1e300);
   sqlite3_bind_int64(s.stmt, 3, static_cast<sqlite3_int64>(range.limit) + 1);
@@ -385,8 +410,9 @@ std::string PlantData::events_json(const RangeQuery& range) {
   int rc;
   while ((rc = sqlite3_step(s.stmt)) == SQLITE_ROW) {
     std::string e = "{\"t_s\":";
-    append_number(&e, column_real(s.stmt, 0), "%.3f");
-    e += ",\"kind\":" + json_string(column_text(s.stmt, 1)) + ",\"detail\":" + json_string(column_text(s.stmt, 2)) + "}";
+    append_number(&e, column_real(s.stmt, event_col<events::kT>()), "%.3f");
+    e += ",\"kind\":" + json_string(column_text(s.stmt, event_col<events::kKind>())) +
+         ",\"detail\":" + json_string(column_text(s.stmt, event_col<events::kDetail>())) + "}";
     rows.push_back(std::move(e));
   }
   if (rc != SQLITE_DONE) m.fail("cannot read events");
@@ -421,28 +447,32 @@ std::string PlantData::status_json(const std::string& live_json) {
     const double v = std::strtod(it->second.c_str(), &end);
     return end != it->second.c_str() && std::isfinite(v) ? Json(v) : Json(nullptr);
   };
-  st["bands"] = {{"Q_band_tph", key_number("Q_band_tph")}, {"P_band_kW", key_number("P_band_kW")}};
-  const auto table_it = keys.find("table");
+  st["bands"] = {{plant::kFlowBand, key_number(plant::kFlowBand)}, {plant::kPowerBand, key_number(plant::kPowerBand)}};
+  const auto table_it = keys.find(plant::kModelTable);
   st["table"] = m.table_provenance(!m.options.table_path.empty() ? m.options.table_path
                                                                   : (table_it == keys.end() ? std::string() : table_it->second));
   double first = 0.0, last = 0.0;
   m.sample_span(&first, &last);
   st["span"] = {{"first_t_s", first}, {"last_t_s", last},
-                {"samples", m.scalar("SELECT COALESCE(MAX(rowid), 0) - COALESCE(MIN(rowid), 1) + 1 FROM samples")}};
+                {"samples", m.scalar(sql("SELECT COALESCE(MAX(rowid), 0) - COALESCE(MIN(rowid), 1) + 1 FROM ", samples::kTable))}};
   {
     Statement s;
-    m.prepare("SELECT t_s, n_rpm, P_kW, Q_tph, hopper_level, hours, Q_pred_tph, P_pred_kW, Q_resid_tph, "
-              "P_resid_kW, n_suggested_rpm FROM samples ORDER BY rowid DESC LIMIT 1", &s);
+    m.prepare(sql("SELECT ", all_columns(samples::kTable), " FROM ", samples::kTable, " ORDER BY rowid DESC LIMIT 1"), &s);
     st["latest_sample"] = sqlite3_step(s.stmt) == SQLITE_ROW ? m.sample_row_json(s.stmt) : Json(nullptr);
     Statement g;
-    m.prepare("SELECT t_s, n_suggested_rpm FROM samples WHERE n_suggested_rpm IS NOT NULL ORDER BY rowid DESC LIMIT 1", &g);
+    m.prepare(sql("SELECT ", samples::kT, ", ", samples::kNSuggested, " FROM ", samples::kTable, " WHERE ", samples::kNSuggested,
+                  " IS NOT NULL ORDER BY rowid DESC LIMIT 1"),
+              &g);
+    // The page's JSON names (t_s, n_rpm), not the columns'.
     st["suggested_speed"] = sqlite3_step(g.stmt) == SQLITE_ROW
                                 ? Json{{"t_s", column_real(g.stmt, 0)}, {"n_rpm", column_real(g.stmt, 1)}}
                                 : Json(nullptr);
     Statement e;
-    m.prepare("SELECT t_s, kind, detail FROM events ORDER BY rowid DESC LIMIT 1", &e);
+    m.prepare(sql("SELECT ", all_columns(events::kTable), " FROM ", events::kTable, " ORDER BY rowid DESC LIMIT 1"), &e);
     st["latest_event"] = sqlite3_step(e.stmt) == SQLITE_ROW
-                             ? Json{{"t_s", column_real(e.stmt, 0)}, {"kind", column_text(e.stmt, 1)}, {"detail", column_text(e.stmt, 2)}}
+                             ? Json{{"t_s", column_real(e.stmt, event_col<events::kT>())},
+                                    {"kind", column_text(e.stmt, event_col<events::kKind>())},
+                                    {"detail", column_text(e.stmt, event_col<events::kDetail>())}}
                              : Json(nullptr);
   }
   st["diagnosis"] = m.diagnosis(keys);
@@ -461,16 +491,16 @@ PlantUpdate PlantData::poll() {
   Impl& m = *impl_;
   PlantUpdate u;
   if (m.last_sample_rowid < 0) {
-    m.last_sample_rowid = static_cast<std::int64_t>(m.scalar("SELECT COALESCE(MAX(rowid), 0) FROM samples"));
-    m.last_event_rowid = static_cast<std::int64_t>(m.scalar("SELECT COALESCE(MAX(rowid), 0) FROM events"));
+    m.last_sample_rowid = static_cast<std::int64_t>(m.scalar(sql("SELECT COALESCE(MAX(rowid), 0) FROM ", samples::kTable)));
+    m.last_event_rowid = static_cast<std::int64_t>(m.scalar(sql("SELECT COALESCE(MAX(rowid), 0) FROM ", events::kTable)));
     return u;
   }
   {
-    std::string sql = "SELECT rowid, t_s";
-    for (std::size_t c = 0; c < kServedSeriesCount; ++c) sql += std::string(", ") + kServedSeries[c];
-    sql += " FROM samples WHERE rowid > ?1 ORDER BY rowid LIMIT ?2";
+    std::string query = sql("SELECT rowid, ", samples::kT);
+    for (std::size_t c = 0; c < kServedSeriesCount; ++c) query += std::string(", ") + kServedSeries[c];
+    query += sql(" FROM ", samples::kTable, " WHERE rowid > ?1 ORDER BY rowid LIMIT ?2");
     Statement s;
-    m.prepare(sql.c_str(), &s);
+    m.prepare(query, &s);
     sqlite3_bind_int64(s.stmt, 1, m.last_sample_rowid);
     sqlite3_bind_int64(s.stmt, 2, static_cast<sqlite3_int64>(kPollRowLimit));
     std::string rows;
@@ -492,7 +522,7 @@ PlantUpdate PlantData::poll() {
   }
   {
     Statement s;
-    m.prepare("SELECT rowid, t_s, kind, detail FROM events WHERE rowid > ?1 ORDER BY rowid LIMIT ?2", &s);
+    m.prepare(sql("SELECT rowid, ", all_columns(events::kTable), " FROM ", events::kTable, " WHERE rowid > ?1 ORDER BY rowid LIMIT ?2"), &s);
     sqlite3_bind_int64(s.stmt, 1, m.last_event_rowid);
     sqlite3_bind_int64(s.stmt, 2, static_cast<sqlite3_int64>(kPollRowLimit));
     std::string rows;
@@ -500,8 +530,9 @@ PlantUpdate PlantData::poll() {
       m.last_event_rowid = sqlite3_column_int64(s.stmt, 0);
       if (!rows.empty()) rows += ',';
       rows += "{\"t_s\":";
-      append_number(&rows, column_real(s.stmt, 1), "%.3f");
-      rows += ",\"kind\":" + json_string(column_text(s.stmt, 2)) + ",\"detail\":" + json_string(column_text(s.stmt, 3)) + "}";
+      append_number(&rows, column_real(s.stmt, 1 + event_col<events::kT>()), "%.3f");
+      rows += ",\"kind\":" + json_string(column_text(s.stmt, 1 + event_col<events::kKind>())) +
+              ",\"detail\":" + json_string(column_text(s.stmt, 1 + event_col<events::kDetail>())) + "}";
     }
     if (!rows.empty()) u.events_json = "{\"events\":[" + rows + "]}";
   }

@@ -24,6 +24,7 @@
 #include "auger/logger/can_source.hpp"
 #include "auger/logger/replay.hpp"
 #include "auger/logger/store.hpp"
+#include "auger/logger/store_schema.hpp"
 #include "auger/logger/web/server.hpp"
 
 namespace auger::logger::web {
@@ -43,7 +44,8 @@ std::uint64_t count_frames(const std::string& path) {
   std::uint64_t n = 0;
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
     sqlite3_stmt* s = nullptr;
-    if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM messages", -1, &s, nullptr) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW) {
+    const std::string count = schema::sql("SELECT COUNT(*) FROM ", schema::messages::kTable);
+    if (sqlite3_prepare_v2(db, count.c_str(), -1, &s, nullptr) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW) {
       n = static_cast<std::uint64_t>(sqlite3_column_int64(s, 0));
     }
     sqlite3_finalize(s);

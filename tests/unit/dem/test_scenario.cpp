@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -102,6 +103,38 @@ TEST_CASE("the shipped REF-160 scenario parses and the case loads") {
   CHECK(c.system->mesh(c.screw_wall).mesh.triangle_count() == 18376);  // README
   CHECK(read_xyz(o.case_dir + "/settled_xyz.txt.gz").size() == 19076);
   CHECK_THROWS_AS(read_xyz(write_scratch("dem_bad.xyz", "1 0.1 0.2\n")), std::runtime_error);
+}
+
+TEST_CASE("the REF-160 folder is found at run time: a candidate, then AUGER_REF160_DIR alone, else a list of where") {
+  const std::string shared = std::string(AUGER_SOURCE_DIR) + "/../shared/cases/REF-160";
+  const char* was = std::getenv(kRef160DirEnv);
+  const std::string saved = was != nullptr ? was : "";
+  const std::string empty = std::string(AUGER_BINARY_DIR) + "/dem_no_ref160";
+  std::filesystem::create_directories(empty);
+  setenv(kRef160DirEnv, empty.c_str(), 1);
+  CHECK(find_ref160_dir({empty + "/missing", shared}) == shared);
+  // A variable set to a folder without the case is an error that names it, not a fallback.
+  const std::string named = std::string(kRef160DirEnv) + "=" + empty + " holds no screw.stl.gz";
+  CHECK_THROWS_WITH_AS(find_ref160_dir(), doctest::Contains(named.c_str()), std::runtime_error);
+  setenv(kRef160DirEnv, shared.c_str(), 1);
+  CHECK(find_ref160_dir() == shared);
+  // Unset: found from the program's folder or the current one, else an error listing them all
+  // (a test program sits in build/tests/..., where nothing is found unless a copy is at hand).
+  unsetenv(kRef160DirEnv);
+  std::string found, what;
+  try {
+    found = find_ref160_dir();
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  if (what.empty()) {
+    CHECK(std::filesystem::exists(found + "/screw.stl.gz"));
+  } else {
+    CHECK(what.find("set AUGER_REF160_DIR") != std::string::npos);
+    CHECK(what.find("share/auger/cases/REF-160") != std::string::npos);
+    CHECK(what.find("\n  shared/cases/REF-160") != std::string::npos);
+  }
+  if (was != nullptr) setenv(kRef160DirEnv, saved.c_str(), 1);
 }
 
 #include "auger/dem/vtk.hpp"

@@ -88,6 +88,18 @@ TEST_CASE("the schema is the contract") {
   CHECK(columns("events") == C{{"t_s", "REAL"}, {"kind", "TEXT"}, {"detail", "TEXT"}});
   CHECK(columns("plant") == C{{"key", "TEXT"}, {"value", "TEXT"}});
   CHECK(db.one("SELECT \"notnull\" FROM pragma_table_info('samples') WHERE name='t_s'") == "1");
+  // The CREATE text itself (what `sqlite3 F .schema` prints and docs/logger.md shows), byte for
+  // byte: the statements are built from store_schema.hpp, and this holds them to the file format.
+  auto create = [&](const char* table) { return db.one(std::string("SELECT sql FROM sqlite_master WHERE name='") + table + "'"); };
+  CHECK(create("messages") == "CREATE TABLE messages (ts REAL, arbitration_id INTEGER, extended INTEGER, remote INTEGER, "
+                              "error INTEGER, dlc INTEGER, data BLOB)");
+  CHECK(create("samples") == "CREATE TABLE samples (t_s REAL NOT NULL, n_rpm REAL, P_kW REAL, Q_tph REAL, hopper_level REAL, "
+                             "hours REAL, Q_pred_tph REAL, P_pred_kW REAL, Q_resid_tph REAL, P_resid_kW REAL, "
+                             "n_suggested_rpm REAL)");
+  CHECK(create("events") == "CREATE TABLE events (t_s REAL, kind TEXT, detail TEXT)");
+  CHECK(create("plant") == "CREATE TABLE plant (key TEXT PRIMARY KEY, value TEXT)");
+  CHECK(db.one("SELECT group_concat(name, ',') FROM (SELECT name FROM sqlite_master WHERE type='table' ORDER BY rowid)") ==
+        "messages,samples,events,plant");
 }
 
 TEST_CASE("frames, samples, events and plant keys read back") {

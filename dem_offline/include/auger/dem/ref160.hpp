@@ -57,9 +57,15 @@ Ref160System make_ref160(const Ref160Options& options);
 /// a coordinate that is not finite and for an id given twice.
 std::vector<Vec3> read_xyz(const std::string& path);
 
-/// The REF-160 folder: the first of `candidates`, then <source root>/../shared/cases/REF-160,
-/// then ../shared/cases/REF-160 and shared/cases/REF-160 from the current directory, that holds
-/// screw.stl.gz. Throws std::runtime_error listing where it looked.
+/// The environment variable that names the REF-160 folder (the one holding screw.stl.gz).
+inline constexpr const char* kRef160DirEnv = "AUGER_REF160_DIR";
+
+/// The REF-160 folder, found at run time (no path is built into the program): the first of
+/// `candidates` that holds screw.stl.gz; else $AUGER_REF160_DIR when set (then it alone: a folder
+/// without screw.stl.gz is an error); else, from the program's folder EXE, an installed layout
+/// EXE/../share/auger/cases/REF-160, the build tree (EXE/../.. is the checkout: ROOT/shared/cases/
+/// REF-160 or ROOT/../shared/cases/REF-160), then ../shared/cases/REF-160 and shared/cases/REF-160
+/// from the current directory. Throws std::runtime_error listing where it looked.
 std::string find_ref160_dir(const std::vector<std::string>& candidates = {});
 
 }  // namespace auger::dem
