@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "auger/dem/calibrate.hpp"
+#include "auger/dem/errors.hpp"
 #include "auger/estimator/plot.hpp"
 #include "cli_util.hpp"
 
@@ -16,7 +17,7 @@ namespace auger::dem_cli {
 namespace {
 
 void require(bool ok, const std::string& option, double value, const std::string& rule) {
-  if (!ok) throw std::invalid_argument(option + ": " + cli::format_value(value) + " " + rule);
+  if (!ok) throw dem::BadInput<std::invalid_argument>(option + ": " + cli::format_value(value) + " " + rule);
 }
 
 std::string fixed(double v, int decimals) {
@@ -80,13 +81,14 @@ void CalibrateCommand::run(std::ostream& out, std::ostream& progress) const {
   require(threads_ >= 1, "--threads", threads_, "must be >= 1");
   require(threads_ <= 1024, "--threads", threads_, "must be at most 1024");
   if (angle_measure_ != "cone" && angle_measure_ != "line")
-    throw std::invalid_argument("--angle: '" + angle_measure_ + "' is not cone or line");
-  if (floor_ != "bed" && floor_ != "wall") throw std::invalid_argument("--floor: '" + floor_ + "' is not bed or wall");
+    throw dem::BadInput<std::invalid_argument>("--angle: '" + angle_measure_ + "' is not cone or line");
+  if (floor_ != "bed" && floor_ != "wall")
+    throw dem::BadInput<std::invalid_argument>("--floor: '" + floor_ + "' is not bed or wall");
   // Fail on an unwritable output before minutes of simulation, not after.
   for (const auto& [opt, path] : {std::pair{"--json", json_}, std::pair{"--report", report_}}) {
     if (path.empty()) continue;
     std::ofstream probe(path, std::ios::app);
-    if (!probe) throw std::invalid_argument(std::string(opt) + ": cannot write '" + path + "'");
+    if (!probe) throw dem::IoFailure(std::string(opt) + ": cannot write '" + path + "'");
   }
 
   dem::CalibrationConfig c;
@@ -149,7 +151,7 @@ void CalibrateCommand::run(std::ostream& out, std::ostream& progress) const {
   if (!json_.empty()) {
     std::ofstream f(json_);
     dem::write_calibration_json(r, f);
-    if (!f) throw std::runtime_error("--json: cannot write '" + json_ + "'");
+    if (!f) throw dem::IoFailure("--json: cannot write '" + json_ + "'");
     out << "json: " << json_ << "\n";
   }
   if (!report_.empty()) {
@@ -168,7 +170,7 @@ void CalibrateCommand::run(std::ostream& out, std::ostream& progress) const {
     }
     std::ofstream f(report_);
     dem::write_calibration_markdown(r, f, link);
-    if (!f) throw std::runtime_error("--report: cannot write '" + report_ + "'");
+    if (!f) throw dem::IoFailure("--report: cannot write '" + report_ + "'");
     out << "report: " << report_ << "\n";
   }
 }

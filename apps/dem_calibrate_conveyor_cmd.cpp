@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "auger/dem/calibrate_conveyor.hpp"
+#include "auger/dem/errors.hpp"
 #include "cli_util.hpp"
 
 namespace auger::dem_cli {
@@ -161,7 +162,7 @@ void CalibrateConveyorCommand::run(std::ostream& out, std::ostream& progress) co
     j["check_misfit"] = r.check_misfit;
     j["conflicts"] = r.conflicts;
     std::ofstream f(json_);
-    if (!(f << j.dump(2) << "\n")) throw std::runtime_error(json_ + ": cannot write");
+    if (!(f << j.dump(2) << "\n")) throw dem::IoFailure(json_ + ": cannot write");
     progress << "wrote " << json_ << "\n";
   }
 }

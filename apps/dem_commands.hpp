@@ -1,7 +1,8 @@
 #pragma once
 // The `auger-dem` subcommands without options of their own class: each registers itself on the
 // CLI11 app with a callback that parses, calls auger::dem and prints. A command that must end
-// with another status throws auger::cli::CommandExit; a stopped run throws RunStopped (status 3).
+// with another status throws auger::cli::CommandExit; a stopped run throws RunStopped (status 3);
+// the library's typed errors give their statuses in main (dem_exit.hpp).
 #include <CLI/CLI.hpp>
 
 #include "command_exit.hpp"

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "auger/dem/contact_census.hpp"
+#include "auger/dem/errors.hpp"
 
 namespace auger::dem_cli {
 
@@ -17,27 +18,28 @@ namespace {
 
 nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  if (!in) throw dem::IoFailure(path + ": cannot open");
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw dem::BadInput<std::runtime_error>(path + ": " + e.what());
   }
 }
 
 template <class T>
 T field(const nlohmann::json& j, const std::string& path, const char* key) {
-  if (!j.contains(key)) throw std::runtime_error(path + ": no key '" + key + "' (written by auger-dem export liggghts)");
+  if (!j.contains(key))
+    throw dem::BadInput<std::runtime_error>(path + ": no key '" + key + "' (written by auger-dem export liggghts)");
   try {
     return j.at(key).get<T>();
   } catch (const nlohmann::json::exception&) {
-    throw std::runtime_error(path + ": key '" + key + "' has the wrong type");
+    throw dem::BadInput<std::runtime_error>(path + ": key '" + key + "' has the wrong type");
   }
 }
 
 dem::Vec3 vec(const nlohmann::json& j, const std::string& path, const char* key) {
   const auto v = field<std::vector<double>>(j, path, key);
-  if (v.size() != 3) throw std::runtime_error(path + ": key '" + key + "' needs 3 numbers");
+  if (v.size() != 3) throw dem::BadInput<std::runtime_error>(path + ": key '" + key + "' needs 3 numbers");
   return {v[0], v[1], v[2]};
 }
 
@@ -60,7 +62,8 @@ ContactsCommand::ContactsCommand(CLI::App& app) {
 
 void ContactsCommand::run(std::ostream& out) const {
   const nlohmann::json c = read_json(case_json_);
-  if (!c.contains("census")) throw std::runtime_error(case_json_ + ": no key 'census' (export again with this auger-dem)");
+  if (!c.contains("census"))
+    throw dem::BadInput<std::runtime_error>(case_json_ + ": no key 'census' (export again with this auger-dem)");
   const nlohmann::json& g = c.at("census");
   dem::CensusGeometry geo;
   geo.axis_point = vec(g, case_json_, "axis_point");

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/scenario_file.hpp"
 #include "auger_dem_version.h"
 #include "dem_commands.hpp"
@@ -51,7 +52,7 @@ void run_export(const ExportArgs& a) {
                                         {"screw_mesh_index", ex.deck.screw_mesh_index}}}};
   const std::string info = a.dir + "/case.json";
   std::ofstream f(info);
-  if (!(f << j.dump(2) << "\n")) throw std::runtime_error(info + ": cannot write");
+  if (!(f << j.dump(2) << "\n")) throw dem::IoFailure(info + ": cannot write");
   for (const auto& file : ex.deck.files) std::printf("wrote %s\n", file.c_str());
   std::printf("wrote %s\n", info.c_str());
   for (const auto& d : ex.deck.differences) std::printf("differs: %s\n", d.c_str());

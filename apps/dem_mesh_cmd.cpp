@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/mesh.hpp"
 #include "auger/dem/mesh_properties.hpp"
 #include "auger/dem/screw_geometry.hpp"
@@ -31,21 +32,21 @@ std::vector<std::string> split(const std::string& text, char sep) {
 // A count given on the command line as a number: whole and within int.
 int whole(double v, const std::string& option) {
   if (!(v >= -1e9 && v <= 1e9) || v != std::floor(v))
-    throw std::invalid_argument(option + ": " + cli::format_value(v) + " is not a whole number");
+    throw dem::BadInput<std::invalid_argument>(option + ": " + cli::format_value(v) + " is not a whole number");
   return static_cast<int>(v);
 }
 
 dem::Hand parse_hand(const std::string& text, const std::string& option) {
   if (text == "right" || text == "r") return dem::Hand::kRight;
   if (text == "left" || text == "l") return dem::Hand::kLeft;
-  throw std::invalid_argument(option + ": '" + text + "' is not a hand (right or left)");
+  throw dem::BadInput<std::invalid_argument>(option + ": '" + text + "' is not a hand (right or left)");
 }
 
 // "X,Y" or "X,Y,Z" in mm, to m.
 std::vector<double> mm_list(const std::string& text, std::size_t n, const std::string& option) {
   const std::vector<std::string> items = split(text, ',');
   if (items.size() != n)
-    throw std::invalid_argument(option + ": '" + text + "' needs " + std::to_string(n) + " comma-separated values");
+    throw dem::BadInput<std::invalid_argument>(option + ": '" + text + "' needs " + std::to_string(n) + " comma-separated values");
   std::vector<double> out;
   for (const auto& s : items) out.push_back(mm_to_m(cli::parse_number(s, option)));
   return out;
@@ -58,10 +59,11 @@ std::vector<dem::ScrewSegment> parse_segments(const std::string& text) {
   for (const std::string& item : split(text, ',')) {
     const std::vector<std::string> f = split(item, ':');
     if (f.size() < 3 || f.size() > 4)
-      throw std::invalid_argument(opt + ": '" + item + "' is not PITCH_MM[/PITCH_END_MM]:TURNS:HAND[:GAP_MM]");
+      throw dem::BadInput<std::invalid_argument>(opt + ": '" + item + "' is not PITCH_MM[/PITCH_END_MM]:TURNS:HAND[:GAP_MM]");
     dem::ScrewSegment s;
     const std::vector<std::string> p = split(f[0], '/');
-    if (p.empty() || p.size() > 2) throw std::invalid_argument(opt + ": '" + f[0] + "' is not PITCH_MM[/PITCH_END_MM]");
+    if (p.empty() || p.size() > 2)
+      throw dem::BadInput<std::invalid_argument>(opt + ": '" + f[0] + "' is not PITCH_MM[/PITCH_END_MM]");
     s.pitch_m = mm_to_m(cli::parse_number(p[0], opt));
     if (p.size() == 2) s.pitch_end_m = mm_to_m(cli::parse_number(p[1], opt));
     s.turns = cli::parse_number(f[1], opt);
@@ -69,7 +71,7 @@ std::vector<dem::ScrewSegment> parse_segments(const std::string& text) {
     if (f.size() == 4) s.gap_before_m = mm_to_m(cli::parse_number(f[3], opt));
     out.push_back(s);
   }
-  if (out.empty()) throw std::invalid_argument(opt + ": empty");
+  if (out.empty()) throw dem::BadInput<std::invalid_argument>(opt + ": empty");
   return out;
 }
 
@@ -138,11 +140,11 @@ MeshCommand::MeshCommand(CLI::App& app) {
 void MeshCommand::run(std::ostream& out) const {
   for (const auto& [name, entry] : options_)
     if (entry.first->count() > 0 && entry.second.find(kind_) == std::string::npos)
-      throw std::invalid_argument("--" + name + " does not apply to " + kind_ + " (only to " + entry.second + ")");
+      throw dem::BadInput<std::invalid_argument>("--" + name + " does not apply to " + kind_ + " (only to " + entry.second + ")");
   const bool stl = output_.size() > 4 && output_.compare(output_.size() - 4, 4, ".stl") == 0;
   const bool vtp = output_.size() > 4 && output_.compare(output_.size() - 4, 4, ".vtp") == 0;
-  if (!stl && !vtp) throw std::invalid_argument("-o: '" + output_ + "' must end in .stl or .vtp");
-  if (ascii_ && !stl) throw std::invalid_argument("--ascii: only for an .stl output");
+  if (!stl && !vtp) throw dem::BadInput<std::invalid_argument>("-o: '" + output_ + "' must end in .stl or .vtp");
+  if (ascii_ && !stl) throw dem::BadInput<std::invalid_argument>("--ascii: only for an .stl output");
 
   dem::TriangleMesh mesh;
   int open_axis = -1;  // how the volume is measured for a mesh open on planes normal to an axis
@@ -155,7 +157,8 @@ void MeshCommand::run(std::ostream& out) const {
     p.thickness_m = mm_to_m(thickness_mm_);
     if (given("segments")) {
       for (const char* o : {"pitch-mm", "pitch-end-mm", "turns", "hand", "length-mm"})
-        if (given(o)) throw std::invalid_argument(std::string("--") + o + " and --segments: give one of them");
+        if (given(o))
+          throw dem::BadInput<std::invalid_argument>(std::string("--") + o + " and --segments: give one of them");
       p.segments = parse_segments(segments_);
     } else {
       dem::ScrewSegment seg;
@@ -164,8 +167,9 @@ void MeshCommand::run(std::ostream& out) const {
       seg.turns = turns_;
       seg.hand = parse_hand(hand_, "--hand");
       if (given("length-mm")) {
-        if (given("turns")) throw std::invalid_argument("--turns and --length-mm: give one of them");
-        if (!(length_mm_ > 0)) throw std::invalid_argument("--length-mm: " + cli::format_value(length_mm_) + " must be > 0");
+        if (given("turns")) throw dem::BadInput<std::invalid_argument>("--turns and --length-mm: give one of them");
+        if (!(length_mm_ > 0))
+          throw dem::BadInput<std::invalid_argument>("--length-mm: " + cli::format_value(length_mm_) + " must be > 0");
         seg.length_m = mm_to_m(length_mm_);
       }
       p.segments = {seg};

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/regions.hpp"
 #include "auger/dem/run_limits.hpp"
 #include "auger/dem/system.hpp"
@@ -75,13 +76,13 @@ std::string jstr(const std::string& s) {
 // ---------------------------------------------------------------------------------------------
 
 ContainerFillResult run_container_fill(const ContainerFillConfig& c) {
-  if (c.particles < 10) throw std::invalid_argument("container fill: at least 10 particles");
-  if (!(c.radius_m > 0.0)) throw std::invalid_argument("container fill: radius must be > 0");
-  if (!(c.aspect > 0.0)) throw std::invalid_argument("container fill: aspect must be > 0");
-  if (c.layers < 1) throw std::invalid_argument("container fill: at least one layer");
+  if (c.particles < 10) throw BadInput<std::invalid_argument>("container fill: at least 10 particles");
+  if (!(c.radius_m > 0.0)) throw BadInput<std::invalid_argument>("container fill: radius must be > 0");
+  if (!(c.aspect > 0.0)) throw BadInput<std::invalid_argument>("container fill: aspect must be > 0");
+  if (c.layers < 1) throw BadInput<std::invalid_argument>("container fill: at least one layer");
   if (!(c.layer_packing > 0.0 && c.layer_packing <= 0.4))
-    throw std::invalid_argument("container fill: layer_packing must be in (0, 0.4]");
-  if (!(c.clearance_diameters >= 0.0)) throw std::invalid_argument("container fill: clearance must be >= 0");
+    throw BadInput<std::invalid_argument>("container fill: layer_packing must be in (0, 0.4]");
+  if (!(c.clearance_diameters >= 0.0)) throw BadInput<std::invalid_argument>("container fill: clearance must be >= 0");
   auto log = [&](const std::string& s) {
     if (c.log) c.log(s);
   };
@@ -95,7 +96,7 @@ ContainerFillResult run_container_fill(const ContainerFillConfig& c) {
     os << "container fill: " << c.particles << " spheres of radius " << r << " m leave no core "
        << c.clearance_diameters << " diameters from the walls (container radius " << rc << " m, fill about "
        << h_expected << " m): use more particles or a smaller clearance";
-    throw std::invalid_argument(os.str());
+    throw BadInput<std::invalid_argument>(os.str());
   }
 
   MaterialTable mt;
@@ -129,7 +130,7 @@ ContainerFillResult run_container_fill(const ContainerFillConfig& c) {
       std::ostringstream os;
       os << "container fill: no room for layer " << k + 1 << " (" << n << " spheres in " << len << " m above z = " << z0
          << " m)";
-      throw std::runtime_error(os.str());
+      throw BadInput<std::runtime_error>(os.str());
     }
     placed += ir.inserted;
     settle(sys, c.settle_speed_m_s, 0.05, 0.4);
@@ -171,8 +172,8 @@ ContainerFillResult run_container_fill(const ContainerFillConfig& c) {
   res.core_z_lo_m = c.clearance_diameters * d;
   res.core_z_hi_m = res.fill_height_m - c.clearance_diameters * d;
   if (res.core_z_hi_m <= res.core_z_lo_m + d)
-    throw std::runtime_error("container fill: the settled bed is too low for a core " +
-                             fmt(c.clearance_diameters) + " diameters from floor and surface");
+    throw BadInput<std::runtime_error>("container fill: the settled bed is too low for a core " +
+                                       fmt(c.clearance_diameters) + " diameters from floor and surface");
   res.slab_m = d;
   res.slab_mass_kg.assign(static_cast<std::size_t>(std::ceil(top_of(p) / d)) + 1, 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -200,15 +201,15 @@ ContainerFillResult run_container_fill(const ContainerFillConfig& c) {
 SearchResult search_angle(const SearchOptions& o, const HeapEvaluator& eval,
                           const std::function<void(const HeapEvaluation&, std::size_t)>& progress) {
   if (!(o.rolling_min >= 0.0 && o.rolling_min < o.rolling_max))
-    throw std::invalid_argument("calibration: rolling friction bounds need 0 <= min < max");
+    throw BadInput<std::invalid_argument>("calibration: rolling friction bounds need 0 <= min < max");
   if (!(o.friction_min >= 0.0 && o.friction_min <= o.friction_max))
-    throw std::invalid_argument("calibration: friction bounds need 0 <= min <= max");
+    throw BadInput<std::invalid_argument>("calibration: friction bounds need 0 <= min <= max");
   if (!(o.friction_start >= o.friction_min && o.friction_start <= o.friction_max))
-    throw std::invalid_argument("calibration: start friction " + fmt(o.friction_start) + " outside [" +
-                                fmt(o.friction_min) + ", " + fmt(o.friction_max) + "]");
-  if (o.grid < 2) throw std::invalid_argument("calibration: the grid needs at least 2 points");
-  if (o.max_evaluations < 1) throw std::invalid_argument("calibration: the budget allows no evaluation");
-  if (!(o.tolerance_deg > 0.0)) throw std::invalid_argument("calibration: tolerance must be > 0");
+    throw BadInput<std::invalid_argument>("calibration: start friction " + fmt(o.friction_start) + " outside [" +
+                                          fmt(o.friction_min) + ", " + fmt(o.friction_max) + "]");
+  if (o.grid < 2) throw BadInput<std::invalid_argument>("calibration: the grid needs at least 2 points");
+  if (o.max_evaluations < 1) throw BadInput<std::invalid_argument>("calibration: the budget allows no evaluation");
+  if (!(o.tolerance_deg > 0.0)) throw BadInput<std::invalid_argument>("calibration: tolerance must be > 0");
   if (!eval) throw std::invalid_argument("calibration: no evaluator");
 
   SearchResult res;
@@ -300,7 +301,7 @@ SearchResult search_angle(const SearchOptions& o, const HeapEvaluator& eval,
 // ---------------------------------------------------------------------------------------------
 
 HeapEvaluation evaluate_heap(const CalibrationConfig& cfg, double friction, double rolling_friction) {
-  if (cfg.seeds < 1) throw std::invalid_argument("calibration: at least one seed");
+  if (cfg.seeds < 1) throw BadInput<std::invalid_argument>("calibration: at least one seed");
   const auto t0 = std::chrono::steady_clock::now();
   HeapEvaluation e;
   e.friction = friction;
@@ -348,15 +349,16 @@ std::string describe(const HeapEvaluation& e) {
 }  // namespace
 
 CalibrationReport run_calibration(const CalibrationConfig& cfg) {
-  if (cfg.seeds < 1) throw std::invalid_argument("calibration: --seeds must be >= 1");
+  if (cfg.seeds < 1) throw BadInput<std::invalid_argument>("calibration: --seeds must be >= 1");
   if (cfg.budget < cfg.seeds)
-    throw std::invalid_argument("calibration: a budget of " + std::to_string(cfg.budget) + " heap runs is less than " +
-                                std::to_string(cfg.seeds) + " seeds (one evaluation)");
+    throw BadInput<std::invalid_argument>("calibration: a budget of " + std::to_string(cfg.budget) + " heap runs is less than " +
+                                          std::to_string(cfg.seeds) + " seeds (one evaluation)");
   if (!(cfg.target_angle_deg > 0.0 && cfg.target_angle_deg < 90.0))
-    throw std::invalid_argument("calibration: the target angle must be in (0, 90) deg");
-  if (!(cfg.target_bulk_density_kg_m3 > 0.0)) throw std::invalid_argument("calibration: the bulk density must be > 0");
+    throw BadInput<std::invalid_argument>("calibration: the target angle must be in (0, 90) deg");
+  if (!(cfg.target_bulk_density_kg_m3 > 0.0))
+    throw BadInput<std::invalid_argument>("calibration: the bulk density must be > 0");
   if (!(cfg.wall_friction >= 0.0 && cfg.wall_rolling_friction >= 0.0))
-    throw std::invalid_argument("calibration: wall friction values must be >= 0");
+    throw BadInput<std::invalid_argument>("calibration: wall friction values must be >= 0");
   const auto t0 = std::chrono::steady_clock::now();
   auto log = [&](const std::string& s) {
     if (cfg.log) cfg.log(s);

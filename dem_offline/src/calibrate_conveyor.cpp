@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "auger/dem/conveyor_scenario.hpp"
+#include "auger/dem/errors.hpp"
 #include "auger/dem/heap_test.hpp"
 #include "auger/dem/section_run.hpp"
 #include "auger/estimator/table.hpp"
@@ -177,7 +178,7 @@ ConveyorCalibrationSpec load_conveyor_calibration(const std::string& path) {
   const Keys top(root, path, "top level");
   top.allow({"calibration", "parameter", "target", "bulk_target", "check"});
   const toml::table* c = top.table("calibration");
-  if (c == nullptr) throw std::runtime_error(path + ": missing [calibration] (scenario, L_m, ...)");
+  if (c == nullptr) throw BadInput<std::runtime_error>(path + ": missing [calibration] (scenario, L_m, ...)");
   const Keys k(*c, path, "[calibration]");
   k.allow({"scenario", "L_m", "tolerance", "budget", "start_step", "min_step", "threads"});
   ConveyorCalibrationSpec s;
@@ -193,7 +194,8 @@ ConveyorCalibrationSpec load_conveyor_calibration(const std::string& path) {
   if (s.start_step > 1.0) k.fail("start_step", "must be at most 1 (a fraction of each parameter's range)");
   s.threads = k.threads("threads");
   const auto params = top.tables("parameter");
-  if (params.empty() || params.size() > 4) throw std::runtime_error(path + ": give one to four [[parameter]] tables");
+  if (params.empty() || params.size() > 4)
+    throw BadInput<std::runtime_error>(path + ": give one to four [[parameter]] tables");
   for (std::size_t i = 0; i < params.size(); ++i) {
     const Keys p(*params[i], path, "[[parameter]] #" + std::to_string(i + 1));
     p.allow({"key", "min", "max", "start"});
@@ -206,7 +208,8 @@ ConveyorCalibrationSpec load_conveyor_calibration(const std::string& path) {
     s.parameters.push_back(cp);
   }
   const auto targets = top.tables("target");
-  if (targets.empty()) throw std::runtime_error(path + ": give at least one [[target]] (speed_rpm, Q_tph, P_kW)");
+  if (targets.empty())
+    throw BadInput<std::runtime_error>(path + ": give at least one [[target]] (speed_rpm, Q_tph, P_kW)");
   for (std::size_t i = 0; i < targets.size(); ++i)
     s.targets.push_back(read_target(*targets[i], path, "[[target]] #" + std::to_string(i + 1)));
   const auto bulk = top.tables("bulk_target");
@@ -218,7 +221,7 @@ ConveyorCalibrationSpec load_conveyor_calibration(const std::string& path) {
   // The scenario must read, with every parameter as one of its [material] keys.
   const toml::table scenario = tomlkeys::parse_file(s.scenario);
   if (tomlkeys::case_kind(scenario, s.scenario) != "periodic_section")
-    throw std::runtime_error(s.scenario + ": the calibration runs a periodic_section scenario");
+    throw BadInput<std::runtime_error>(s.scenario + ": the calibration runs a periodic_section scenario");
   std::vector<double> starts;
   for (const CalibrationParameter& p : s.parameters) starts.push_back(p.start);
   periodic_section_from_file(with_values(scenario, s, starts), s.scenario);
@@ -254,14 +257,15 @@ ConveyorCalibrationResult calibrate_conveyor(const ConveyorCalibrationSpec& spec
                                              const BulkEvaluator& bulk_eval,
                                              const std::function<void(const CalibrationPoint&)>& progress) {
   if (spec.parameters.empty() || spec.targets.empty() || spec.budget < 1)
-    throw std::invalid_argument("calibration: needs at least one parameter, one target and a budget of one point");
+    throw BadInput<std::invalid_argument>("calibration: needs at least one parameter, one target and a budget of one point");
   if (!spec.bulk_targets.empty() && !bulk_eval)
     throw std::invalid_argument("calibration: bulk targets need a bulk evaluator");
   for (const BulkTarget& b : spec.bulk_targets)
-    if (!(b.tolerance > 0.0)) throw std::invalid_argument("calibration: a bulk target needs a positive tolerance");
+    if (!(b.tolerance > 0.0))
+      throw BadInput<std::invalid_argument>("calibration: a bulk target needs a positive tolerance");
   for (const CalibrationParameter& p : spec.parameters)
     if (!(p.max > p.min) || p.start < p.min || p.start > p.max)
-      throw std::invalid_argument("calibration: parameter " + p.key + " needs min < max and start within them");
+      throw BadInput<std::invalid_argument>("calibration: parameter " + p.key + " needs min < max and start within them");
   ConveyorCalibrationResult r;
   std::map<std::vector<double>, std::size_t> seen;  // u -> index into r.points
   // Evaluates u (cached); false when the budget is spent before it could be.
@@ -335,8 +339,8 @@ SectionEvaluator section_evaluator(const ConveyorCalibrationSpec& spec, const st
       ++n;
       if (n == 1) {
         if (line != header)
-          throw std::runtime_error(journal + ":1: the journal of another calibration (columns " + line +
-                                   "); move it away to start over");
+          throw BadInput<std::runtime_error>(journal + ":1: the journal of another calibration (columns " + line +
+                                             "); move it away to start over");
         continue;
       }
       std::vector<double> v;
@@ -355,7 +359,7 @@ SectionEvaluator section_evaluator(const ConveyorCalibrationSpec& spec, const st
   }
   if (n == 0) {  // no journal yet, or an empty one
     std::ofstream out(journal);
-    if (!(out << header << "\n")) throw std::runtime_error(journal + ": cannot write the calibration journal");
+    if (!(out << header << "\n")) throw IoFailure(journal + ": cannot write the calibration journal");
   }
   const toml::table scenario = tomlkeys::parse_file(spec.scenario);
   return [spec, journal, cache, scenario, &progress](const std::vector<double>& values, const ConveyorTarget& t) {
@@ -381,7 +385,7 @@ SectionEvaluator section_evaluator(const ConveyorCalibrationSpec& spec, const st
     for (double v : key) j << format_number(v) << ",";
     j << format_number(out.Q_tph) << "," << format_number(out.Q_se_tph) << "," << format_number(out.P_kW) << ","
       << format_number(out.P_se_kW) << "\n";
-    if (!j.flush()) throw std::runtime_error(journal + ": cannot write the calibration journal (disk full?)");
+    if (!j.flush()) throw IoFailure(journal + ": cannot write the calibration journal (disk full?)");
     (*cache)[key] = out;
     return out;
   };
@@ -411,7 +415,7 @@ void heap_radius(const SizeDistribution& sizes, const std::string& file, double*
     *radius = 0.5 * (sizes.min_m + sizes.max_m);
     *spread = (sizes.max_m - sizes.min_m) / (sizes.max_m + sizes.min_m);
   } else {
-    throw std::runtime_error(file + ": bulk targets run one radius or a uniform spread, not size classes");
+    throw BadInput<std::runtime_error>(file + ": bulk targets run one radius or a uniform spread, not size classes");
   }
 }
 
@@ -424,7 +428,8 @@ BulkEvaluator bulk_evaluator(const ConveyorCalibrationSpec& spec, const std::str
   if (std::ifstream in(journal); in) {
     for (std::string line; std::getline(in, line);) {
       if (++n == 1) {
-        if (line != header) throw std::runtime_error(journal + ":1: not a bulk-test journal (columns " + line + ")");
+        if (line != header)
+          throw BadInput<std::runtime_error>(journal + ":1: not a bulk-test journal (columns " + line + ")");
         continue;
       }
       const std::size_t b = line.rfind(','), a = b == std::string::npos || b == 0 ? std::string::npos : line.rfind(',', b - 1);
@@ -439,7 +444,7 @@ BulkEvaluator bulk_evaluator(const ConveyorCalibrationSpec& spec, const std::str
   }
   if (n == 0) {
     std::ofstream out(journal);
-    if (!(out << header << "\n")) throw std::runtime_error(journal + ": cannot write the bulk-test journal");
+    if (!(out << header << "\n")) throw IoFailure(journal + ": cannot write the bulk-test journal");
   }
   const toml::table scenario = tomlkeys::parse_file(spec.scenario);
   return [spec, journal, cache, scenario, &progress](const std::vector<double>& values, const BulkTarget& t) {
@@ -451,7 +456,7 @@ BulkEvaluator bulk_evaluator(const ConveyorCalibrationSpec& spec, const std::str
     heap_radius(m.sizes, spec.scenario, &radius, &spread);
     const bool heap = t.test == BulkTarget::Test::kAngleOfRepose;
     if (!heap && spread > 0.0)
-      throw std::runtime_error(spec.scenario + ": the bulk density target runs one radius, not a spread");
+      throw BadInput<std::runtime_error>(spec.scenario + ": the bulk density target runs one radius, not a spread");
     std::string key = std::string(heap ? (t.measure == AngleMeasure::kCone ? "heap_cone" : "heap_line") : "container") +
                       ";particle " + material_text(m.particle) + ";r " + format_number(radius) + "/" +
                       format_number(spread) + ";pp " + pair_text(m.particle_particle) + ";wall " +
@@ -497,7 +502,7 @@ BulkEvaluator bulk_evaluator(const ConveyorCalibrationSpec& spec, const std::str
     }
     std::ofstream j(journal, std::ios::app);
     j << key << "," << format_number(out.value) << "," << format_number(out.se) << "\n";
-    if (!j.flush()) throw std::runtime_error(journal + ": cannot write the bulk-test journal (disk full?)");
+    if (!j.flush()) throw IoFailure(journal + ": cannot write the bulk-test journal (disk full?)");
     (*cache)[key] = out;
     return out;
   };

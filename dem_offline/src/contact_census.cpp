@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/system.hpp"
 
 namespace auger::dem {
@@ -17,8 +18,8 @@ namespace auger::dem {
 WallContactDump::WallContactDump(const std::string& path, std::size_t wall, std::uint64_t every_steps,
                                  const System& sys)
     : path_(path), out_(path), wall_(wall), every_(every_steps) {
-  if (every_ == 0) throw std::invalid_argument(path + ": contacts every 0 steps");
-  if (!out_) throw std::runtime_error(path + ": cannot open for writing");
+  if (every_ == 0) throw BadInput<std::invalid_argument>(path + ": contacts every 0 steps");
+  if (!out_) throw IoFailure(path + ": cannot open for writing");
   out_ << "# auger-dem wall contacts of '" << sys.wall_name(wall) << "' every " << every_
        << " steps; each sample opens with '# sample t_s'; force: the wall's on the particle\n"
        << "t_s,particle,radius_m,cx,cy,cz,px,py,pz,fx,fy,fz\n"
@@ -42,7 +43,7 @@ void WallContactDump::after_step(System& sys) {
          << c.point.z << "," << x.x << "," << x.y << "," << x.z << "," << f.x << "," << f.y << "," << f.z << "\n";
   }
   sys.record_wall_contacts(-1);
-  if (!out_) throw std::runtime_error(path_ + ": write failed");
+  if (!out_) throw IoFailure(path_ + ": write failed");
 }
 
 namespace {
@@ -130,7 +131,7 @@ class Classifier {
 };
 
 [[noreturn]] void bad(const std::string& path, std::size_t line, const std::string& what) {
-  throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
+  throw BadInput<std::runtime_error>(path + ":" + std::to_string(line) + ": " + what);
 }
 
 std::vector<double> numbers(const std::string& s, char sep) {
@@ -152,9 +153,9 @@ std::vector<double> numbers(const std::string& s, char sep) {
 ContactCensus census_of_contacts(const std::string& path, const CensusGeometry& g, double from_s, double dt_s,
                                  int mesh_index, double t0_s) {
   if (!(g.rim_radius_m > g.shaft_radius_m && g.shaft_radius_m >= 0 && g.trough_radius_m > 0))
-    throw std::invalid_argument(path + ": contact census: the screw's radii and the trough radius are not valid");
+    throw BadInput<std::invalid_argument>(path + ": contact census: the screw's radii and the trough radius are not valid");
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  if (!in) throw IoFailure(path + ": cannot open");
   const Classifier cls(g);
   Sums flight, rim, shaft, all, pinched;
   ContactCensus out;
@@ -173,7 +174,7 @@ ContactCensus census_of_contacts(const std::string& path, const CensusGeometry& 
   ++ln;
   if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
     // LIGGGHTS dump local: blocks of TIMESTEP, NUMBER OF ENTRIES, BOX BOUNDS (3 lines), ENTRIES.
-    if (!(dt_s > 0)) throw std::invalid_argument(path + ": a LIGGGHTS dump needs the timestep (dt_s)");
+    if (!(dt_s > 0)) throw BadInput<std::invalid_argument>(path + ": a LIGGGHTS dump needs the timestep (dt_s)");
     do {
       if (line.rfind("ITEM: TIMESTEP", 0) != 0) bad(path, ln, "expected 'ITEM: TIMESTEP'");
       std::getline(in, line), ++ln;
@@ -214,7 +215,8 @@ ContactCensus census_of_contacts(const std::string& path, const CensusGeometry& 
     } while (std::getline(in, line) && ++ln);
   }
   for (Sums* s : {&flight, &rim, &shaft, &all, &pinched}) s->end_sample();
-  if (out.samples == 0) throw std::runtime_error(path + ": no sample at t >= " + std::to_string(from_s) + " s");
+  if (out.samples == 0)
+    throw BadInput<std::runtime_error>(path + ": no sample at t >= " + std::to_string(from_s) + " s");
   out.flight = flight.mean(out.samples);
   out.rim = rim.mean(out.samples);
   out.shaft = shaft.mean(out.samples);

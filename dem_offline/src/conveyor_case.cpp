@@ -3,6 +3,7 @@
 // scaled to the table's length, fill, eta_v, energy per tonne and their standard errors).
 #include "auger/dem/conveyor_case.hpp"
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/run_limits.hpp"
 
 #include <cmath>
@@ -30,7 +31,7 @@ std::string key_error(const SweepSpec& spec, const std::string& key, const std::
 double number(const SweepSpec& spec, const toml::table& t, const char* key, double fallback) {
   const toml::node* n = t.get(key);
   if (n == nullptr) return fallback;
-  if (!n->is_number()) throw std::runtime_error(key_error(spec, key, "must be a number"));
+  if (!n->is_number()) throw BadInput<std::runtime_error>(key_error(spec, key, "must be a number"));
   return *n->value<double>();
 }
 
@@ -39,7 +40,7 @@ void check_ref160_grid(const SweepSpec& spec, const SweepCase& c) {
     std::ostringstream os;
     os << spec.source << ": [case] kind \"ref160\" has one geometry (D 160, d 70, s 75 mm); the grid asks for D "
        << c.D_mm << ", d " << c.d_mm << ", s " << c.s_mm;
-    throw std::runtime_error(os.str());
+    throw BadInput<std::runtime_error>(os.str());
   }
 }
 
@@ -50,7 +51,7 @@ ConveyorCase read_conveyor_case(const SweepSpec& spec) {
   try {
     t = toml::parse(spec.case_toml, spec.source);
   } catch (const toml::parse_error& e) {
-    throw std::runtime_error(spec.source + ": [case]: " + std::string(e.description()));
+    throw BadInput<std::runtime_error>(spec.source + ": [case]: " + std::string(e.description()));
   }
   ConveyorCase c;
   c.kind = spec.case_kind;
@@ -65,8 +66,8 @@ ConveyorCase read_conveyor_case(const SweepSpec& spec) {
       c.steady = s.steady;
     } else {
       if (!spec.fill_set.empty())
-        throw std::runtime_error(spec.source + ": [grid] fill_set does not apply to hopper_conveyor (its fill follows "
-                                               "from the loop mass)");
+        throw BadInput<std::runtime_error>(spec.source + ": [grid] fill_set does not apply to hopper_conveyor (its fill follows "
+                                                         "from the loop mass)");
       const HopperConveyorSpec s = hopper_conveyor_from_case(k);
       c.threads = s.threads;
       c.bulk_density_kg_m3 = s.material.bulk_density_kg_m3;
@@ -79,13 +80,13 @@ ConveyorCase read_conveyor_case(const SweepSpec& spec) {
                                               "min_warmup_s", "min_measure_s", "max_s", "batches"};
   for (const auto& [k, v] : t)
     if (!known.count(std::string(k.str())))
-      throw std::runtime_error(key_error(spec, std::string(k.str()), "is not a known key"));
+      throw BadInput<std::runtime_error>(key_error(spec, std::string(k.str()), "is not a known key"));
   if (c.kind != "ref160")
-    throw std::runtime_error(key_error(spec, "kind", "'" + c.kind +
-                                                         "' is not a known case kind (ref160, periodic_section, "
-                                                         "hopper_conveyor)"));
+    throw BadInput<std::runtime_error>(key_error(spec, "kind", "'" + c.kind +
+                                                                   "' is not a known case kind (ref160, periodic_section, "
+                                                                   "hopper_conveyor)"));
   if (const toml::node* n = t.get("case_dir")) {
-    if (!n->is_string()) throw std::runtime_error(key_error(spec, "case_dir", "must be a string"));
+    if (!n->is_string()) throw BadInput<std::runtime_error>(key_error(spec, "case_dir", "must be a string"));
     c.case_dir = *n->value<std::string>();
   }
   c.threads = static_cast<int>(number(spec, t, "threads", 0));
@@ -108,7 +109,7 @@ ConveyorCase read_conveyor_case(const SweepSpec& spec) {
   try {
     validate(s, kSectionChannels);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(spec.source + ": [case] " + e.what());
+    rethrow_as_input(e, spec.source + ": [case] " + e.what());
   }
   return c;
 }
@@ -160,7 +161,7 @@ toml::table case_table(const SweepSpec& spec) {
   try {
     return toml::parse(spec.case_toml, spec.source);
   } catch (const toml::parse_error& e) {
-    throw std::runtime_error(spec.source + ": [case]: " + std::string(e.description()));
+    throw BadInput<std::runtime_error>(spec.source + ": [case]: " + std::string(e.description()));
   }
 }
 

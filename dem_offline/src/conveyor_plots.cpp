@@ -8,13 +8,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "auger/dem/errors.hpp"
 #include "auger/estimator/plot.hpp"
 
 namespace auger::dem {
 
 void write_fill_csv(const FillProfile& fill, double area, const std::string& path, const std::string& comment) {
   std::ofstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  if (!f) throw IoFailure(path + ": cannot open for writing");
   const std::vector<double> m = fill.mass_kg();
   const std::vector<double> ff = fill.fill_fraction(area);
   f << "# " << comment << "; " << fill.samples() << " samples; free cross-section " << area

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "auger/dem/checkpoint.hpp"
+#include "auger/dem/errors.hpp"
 #include "auger/dem/fill_profile.hpp"
 #include "auger/dem/mesh_properties.hpp"
 #include "auger/dem/run_limits.hpp"
@@ -69,9 +70,10 @@ SystemConfig config_of(const ConveyorGeometry& g, const ConveyorMaterial& m, int
 }
 
 void check_geometry(const ConveyorGeometry& g) {
-  if (!(g.D_m > g.d_m && g.d_m > 0)) throw std::invalid_argument("conveyor: needs D > d > 0");
-  if (!(g.s_m > g.thickness_m && g.thickness_m > 0)) throw std::invalid_argument("conveyor: needs s > thickness > 0");
-  if (!(g.clearance_m >= 0)) throw std::invalid_argument("conveyor: clearance must be >= 0");
+  if (!(g.D_m > g.d_m && g.d_m > 0)) throw BadInput<std::invalid_argument>("conveyor: needs D > d > 0");
+  if (!(g.s_m > g.thickness_m && g.thickness_m > 0))
+    throw BadInput<std::invalid_argument>("conveyor: needs s > thickness > 0");
+  if (!(g.clearance_m >= 0)) throw BadInput<std::invalid_argument>("conveyor: clearance must be >= 0");
 }
 
 ScrewParams screw_params(const ConveyorGeometry& g, double turns) {
@@ -127,7 +129,7 @@ std::string tph(double kg_s) {
 
 double section_free_volume_m3(const ConveyorGeometry& g, int pitches) {
   check_geometry(g);
-  if (pitches < 1) throw std::invalid_argument("periodic section: pitches must be >= 1");
+  if (pitches < 1) throw BadInput<std::invalid_argument>("periodic section: pitches must be >= 1");
   ScrewParams p = screw_params(g, pitches);
   p.periodic = true;
   const double L = pitches * g.s_m;
@@ -137,8 +139,9 @@ double section_free_volume_m3(const ConveyorGeometry& g, int pitches) {
 ConveyorSystem make_periodic_section(const PeriodicSectionSpec& spec) {
   const ConveyorGeometry& g = spec.geometry;
   check_geometry(g);
-  if (spec.pitches < 1) throw std::invalid_argument("periodic section: pitches must be >= 1");
-  if (!(spec.fill > 0 && spec.fill <= 1.2)) throw std::invalid_argument("periodic section: fill must be in (0, 1.2]");
+  if (spec.pitches < 1) throw BadInput<std::invalid_argument>("periodic section: pitches must be >= 1");
+  if (!(spec.fill > 0 && spec.fill <= 1.2))
+    throw BadInput<std::invalid_argument>("periodic section: fill must be in (0, 1.2]");
   Built b = materials_of(spec.material);
   SystemConfig cfg = config_of(g, spec.material, spec.threads, spec.dt_s, spec.rayleigh_fraction,
                                spec.max_overlap_fraction, spec.mesh_contacts);
@@ -237,7 +240,7 @@ ConveyorResult run_periodic_section(const PeriodicSectionSpec& spec, std::ostrea
   ConveyorResult res;
   const bool restart = !spec.restart.empty();
   if (restart && !spec.outputs.contacts.empty())
-    throw std::invalid_argument("periodic section: a restarted run cannot go on with a contacts file; run without it");
+    throw BadInput<std::invalid_argument>("periodic section: a restarted run cannot go on with a contacts file; run without it");
   // A restart builds the same section without pouring: the checkpoint brings the particles.
   ConveyorSystem cs = restart ? make_periodic_section(spec) : prepare_periodic_section(spec, res.pour, progress);
   System& sys = *cs.system;
@@ -338,12 +341,14 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   check_geometry(g);
   const double s0 = spec.geometry.s_m, s1 = spec.pitch_end_m > 0 ? spec.pitch_end_m : s0;
   const double s_mean = 0.5 * (s0 + s1);  // the pitch runs linearly in the flight angle
-  if (!(spec.turns >= 1)) throw std::invalid_argument("hopper conveyor: turns must be >= 1");
-  if (!(spec.scale > 0 && spec.total_mass_kg > 0)) throw std::invalid_argument("hopper conveyor: mass and scale > 0");
+  if (!(spec.turns >= 1)) throw BadInput<std::invalid_argument>("hopper conveyor: turns must be >= 1");
+  if (!(spec.scale > 0 && spec.total_mass_kg > 0))
+    throw BadInput<std::invalid_argument>("hopper conveyor: mass and scale > 0");
   for (const SpeedStep& st : spec.schedule)
-    if (!(st.duration_s > 0)) throw std::invalid_argument("hopper conveyor: every schedule step needs a duration > 0");
+    if (!(st.duration_s > 0))
+      throw BadInput<std::invalid_argument>("hopper conveyor: every schedule step needs a duration > 0");
   if (!spec.schedule.empty() && spec.outputs.prefix.empty())
-    throw std::invalid_argument("hopper conveyor: a speed schedule needs an output prefix (its record is the result)");
+    throw BadInput<std::invalid_argument>("hopper conveyor: a speed schedule needs an output prefix (its record is the result)");
   Built b = materials_of(spec.material);
   System sys(b.table, config_of(g, spec.material, spec.threads, spec.dt_s, spec.rayleigh_fraction,
                                 spec.max_overlap_fraction, spec.mesh_contacts));
@@ -497,7 +502,7 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   std::ofstream csv;
   if (!out.prefix.empty()) {
     csv.open(out.prefix + ".csv");
-    if (!csv) throw std::runtime_error(out.prefix + ".csv: cannot open for writing");
+    if (!csv) throw IoFailure(out.prefix + ".csv: cannot open for writing");
     csv << "# hopper conveyor D " << spec.geometry.D_m << " d " << g.d_m << " s " << s0 << " m, " << spec.turns
         << " turns, speed " << spec.speed_rpm << " rpm, loop mass " << res.loop_mass_kg << " kg; block means\n"
         << "t_s,phase,Q_tph,torque_N_m,power_W,present_kg,in_transit_kg,hopper_level";
@@ -527,7 +532,7 @@ ConveyorResult run_hopper_conveyor(const HopperConveyorSpec& spec, std::ostream&
   std::ofstream record;
   if (scheduled) {
     record.open(out.prefix + "_measured.csv");
-    if (!record) throw std::runtime_error(out.prefix + "_measured.csv: cannot open for writing");
+    if (!record) throw IoFailure(out.prefix + "_measured.csv: cannot open for writing");
     record << "# plant record of a DEM hopper conveyor (auger-dem): D " << spec.geometry.D_m * 1e3 << " d "
            << g.d_m * 1e3 << " s " << s0 * 1e3 << " mm, " << spec.turns << " turns; block means of "
            << so.block_s << " s; Q at the discharge, P the screw's power on the material\n"

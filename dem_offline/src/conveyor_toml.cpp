@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "auger/dem/errors.hpp"
 #include "auger/units.hpp"
 #include "scenario_parts.hpp"
 
@@ -40,8 +41,8 @@ void allow(const Keys& k, std::initializer_list<const Names*> lists, std::initia
   for (const Names* l : lists) known.insert(l->begin(), l->end());
   for (const auto& [name, node] : k.raw())
     if (!known.count(std::string(name.str())))
-      throw std::runtime_error(k.file() + ":" + std::to_string(node.source().begin.line) + ": unknown key '" +
-                               std::string(name.str()) + "' in " + k.section());
+      throw BadInput<std::runtime_error>(k.file() + ":" + std::to_string(node.source().begin.line) + ": unknown key '" +
+                                         std::string(name.str()) + "' in " + k.section());
 }
 
 void read_geometry(const Keys& k, ConveyorGeometry& g, const char* default_trough, bool need_dds) {
@@ -92,7 +93,7 @@ void read_material(const Keys& k, ConveyorMaterial& m) {
     t.set_pair(a, b, m.particle_wall);
     if (m.particle_trough) t.set_pair(a, b, *m.particle_trough);
   } catch (const std::invalid_argument& e) {
-    k.fail("friction", std::string(": ") + e.what());
+    k.fail("friction", std::string(": ") + e.what(), e);
   }
 }
 

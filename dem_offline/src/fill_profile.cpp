@@ -7,6 +7,7 @@
 #include <string>
 #include <stdexcept>
 
+#include "auger/dem/errors.hpp"
 #include "auger/units.hpp"
 
 namespace auger::dem {
@@ -14,9 +15,9 @@ namespace auger::dem {
 FillProfile::FillProfile(const Vec3& origin, const Vec3& axis, double length_m, std::size_t bins, double period_m)
     : origin_(origin), length_(length_m), period_(period_m) {
   const double l = norm(axis);
-  if (!(l > 0.0)) throw std::invalid_argument("fill profile: axis is zero");
-  if (!(length_m > 0.0)) throw std::invalid_argument("fill profile: length must be > 0");
-  if (bins == 0) throw std::invalid_argument("fill profile: needs at least one bin");
+  if (!(l > 0.0)) throw BadInput<std::invalid_argument>("fill profile: axis is zero");
+  if (!(length_m > 0.0)) throw BadInput<std::invalid_argument>("fill profile: length must be > 0");
+  if (bins == 0) throw BadInput<std::invalid_argument>("fill profile: needs at least one bin");
   axis_ = axis * (1.0 / l);
   width_ = length_m / static_cast<double>(bins);
   mass_.assign(bins, 0.0);
@@ -67,8 +68,8 @@ std::vector<double> FillProfile::fill_fraction(double free_area_m2) const {
 
 void FillProfile::set_sums(std::vector<double> mass, std::vector<double> volume, std::size_t samples) {
   if (mass.size() != mass_.size() || volume.size() != volume_.size())
-    throw std::invalid_argument("fill profile: " + std::to_string(mass.size()) + " bins restored, " +
-                                std::to_string(mass_.size()) + " configured");
+    throw BadInput<std::invalid_argument>("fill profile: " + std::to_string(mass.size()) + " bins restored, " +
+                                          std::to_string(mass_.size()) + " configured");
   mass_ = std::move(mass);
   volume_ = std::move(volume);
   samples_ = samples;

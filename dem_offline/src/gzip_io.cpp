@@ -1,6 +1,7 @@
 // Reads a file whole and inflates it with zlib when it starts with the gzip magic, so that STL
 // meshes and the REF-160 state files may be stored compressed or not.
 #include "auger/dem/gzip_io.hpp"
+#include "auger/dem/errors.hpp"
 
 #include <zlib.h>
 
@@ -12,7 +13,7 @@ namespace auger::dem {
 
 std::string read_file_maybe_gzip(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  if (!in) throw IoFailure(path + ": cannot open");
   std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (raw.size() < 2 || static_cast<unsigned char>(raw[0]) != 0x1f || static_cast<unsigned char>(raw[1]) != 0x8b)
     return raw;
@@ -29,12 +30,12 @@ std::string read_file_maybe_gzip(const std::string& path) {
     rc = inflate(&zs, Z_NO_FLUSH);
     if (rc != Z_OK && rc != Z_STREAM_END) {
       inflateEnd(&zs);
-      throw std::runtime_error(path + ": corrupt gzip data (zlib error " + std::to_string(rc) + ")");
+      throw BadInput<std::runtime_error>(path + ": corrupt gzip data (zlib error " + std::to_string(rc) + ")");
     }
     out.append(buf, sizeof(buf) - zs.avail_out);
     if (rc == Z_OK && zs.avail_in == 0 && zs.avail_out != 0) {
       inflateEnd(&zs);
-      throw std::runtime_error(path + ": truncated gzip data");
+      throw BadInput<std::runtime_error>(path + ": truncated gzip data");
     }
   }
   inflateEnd(&zs);

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/run_limits.hpp"
 #include "auger/dem/system.hpp"
 #include "auger/units.hpp"
@@ -37,7 +38,7 @@ void place(std::size_t n, double rc, double h, const HeapTestConfig& c, std::mt1
       std::ostringstream os;
       os << "heap test: placed only " << x.size() << " of " << n << " spheres in the tube (radius " << rc
          << " m, height " << h << " m)";
-      throw std::runtime_error(os.str());
+      throw BadInput<std::runtime_error>(os.str());
     }
     const double r = c.radius_m * (1.0 + c.radius_spread * (2.0 * uniform(rng) - 1.0));
     const double a = 2.0 * kPi * uniform(rng);
@@ -84,7 +85,7 @@ double top_of(const Particles& p) {
 }  // namespace
 
 HeapTestResult measure_heap(const std::vector<Vec3>& centres, const std::vector<double>& radii, double ring_m) {
-  if (!(ring_m > 0.0)) throw std::invalid_argument("heap profile: ring width must be > 0");
+  if (!(ring_m > 0.0)) throw BadInput<std::invalid_argument>("heap profile: ring width must be > 0");
   constexpr int kSectors = 8;
   double rmax = 0.0;
   for (const Vec3& x : centres) rmax = std::max(rmax, std::hypot(x.x, x.y));
@@ -153,11 +154,12 @@ HeapTestResult measure_heap(const std::vector<Vec3>& centres, const std::vector<
 }
 
 HeapTestResult run_heap_test(const HeapTestConfig& c) {
-  if (c.particles < 10) throw std::invalid_argument("heap test: at least 10 particles");
-  if (!(c.radius_m > 0.0)) throw std::invalid_argument("heap test: radius must be > 0");
-  if (!(c.radius_spread >= 0.0 && c.radius_spread < 0.5)) throw std::invalid_argument("heap test: radius_spread must be in [0, 0.5)");
-  if (!(c.column_aspect > 0.0)) throw std::invalid_argument("heap test: column_aspect must be > 0");
-  if (!(c.lift_speed_m_s > 0.0)) throw std::invalid_argument("heap test: lift speed must be > 0");
+  if (c.particles < 10) throw BadInput<std::invalid_argument>("heap test: at least 10 particles");
+  if (!(c.radius_m > 0.0)) throw BadInput<std::invalid_argument>("heap test: radius must be > 0");
+  if (!(c.radius_spread >= 0.0 && c.radius_spread < 0.5))
+    throw BadInput<std::invalid_argument>("heap test: radius_spread must be in [0, 0.5)");
+  if (!(c.column_aspect > 0.0)) throw BadInput<std::invalid_argument>("heap test: column_aspect must be > 0");
+  if (!(c.lift_speed_m_s > 0.0)) throw BadInput<std::invalid_argument>("heap test: lift speed must be > 0");
   auto log = [&](const std::string& s) {
     if (c.log) c.log(s);
   };

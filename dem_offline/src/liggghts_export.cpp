@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "auger/dem/contact/registry.hpp"
+#include "auger/dem/errors.hpp"
 #include "auger/units.hpp"
 
 namespace auger::dem {
@@ -16,7 +17,7 @@ namespace auger::dem {
 namespace {
 
 [[noreturn]] void refuse(const std::string& what) {
-  throw std::invalid_argument("export liggghts: " + what + " cannot be said in LIGGGHTS 3.8; not exported");
+  throw BadInput<std::invalid_argument>("export liggghts: " + what + " cannot be said in LIGGGHTS 3.8; not exported");
 }
 
 // 0, 1, 2 for a unit vector along x, y or z (either sign); -1 otherwise.
@@ -31,7 +32,7 @@ int axis_of(const Vec3& u) {
 
 std::ofstream open_out(const std::string& path) {
   std::ofstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  if (!f) throw IoFailure(path + ": cannot open for writing");
   f << std::setprecision(17);
   return f;
 }
@@ -79,10 +80,12 @@ void write_pair_matrix(std::ostream& d, const MaterialTable& mt, const char* fix
 LiggghtsDeck write_liggghts_deck(System& sys, const LiggghtsDeckOptions& o) {
   if (sys.inlet_count() || sys.outlet_count() || sys.flow_plane_count())
     refuse("an inlet, outlet or flow plane (insertion and removal during the run)");
-  if (!(o.flow_length_m > 0.0)) throw std::invalid_argument("export liggghts: flow length must be > 0");
-  if (!(o.run_s > 0.0)) throw std::invalid_argument("export liggghts: run time must be > 0");
-  if (o.sample_every_steps == 0) throw std::invalid_argument("export liggghts: sample_every_steps must be >= 1");
-  if (!sys.wall_view(o.screw_wall).mesh) throw std::invalid_argument("export liggghts: the screw wall is not a mesh");
+  if (!(o.flow_length_m > 0.0)) throw BadInput<std::invalid_argument>("export liggghts: flow length must be > 0");
+  if (!(o.run_s > 0.0)) throw BadInput<std::invalid_argument>("export liggghts: run time must be > 0");
+  if (o.sample_every_steps == 0)
+    throw BadInput<std::invalid_argument>("export liggghts: sample_every_steps must be >= 1");
+  if (!sys.wall_view(o.screw_wall).mesh)
+    throw BadInput<std::invalid_argument>("export liggghts: the screw wall is not a mesh");
   sys.initialize();
   LiggghtsDeck out;
   const MaterialTable& mt = sys.materials();
@@ -259,7 +262,7 @@ LiggghtsDeck write_liggghts_deck(System& sys, const LiggghtsDeckOptions& o) {
     // runner takes it out below the trough.
     << "thermo_modify lost ignore norm no\n"
     << "run " << out.steps << "\n";
-  if (!d) throw std::runtime_error(out.deck + ": write failed");
+  if (!d) throw IoFailure(out.deck + ": write failed");
   out.files.insert(out.files.begin(), {out.deck, data});
   return out;
 }

@@ -6,12 +6,14 @@
 #include <stdexcept>
 
 #include "auger/dem/contact/registry.hpp"
+#include "auger/dem/errors.hpp"
 #include "auger/units.hpp"
 
 namespace auger::dem {
 
 double damping_ratio_from_restitution(double e) {
-  if (!(e > 0.0 && e <= 1.0)) throw std::invalid_argument("restitution must be in (0, 1], got " + std::to_string(e));
+  if (!(e > 0.0 && e <= 1.0))
+    throw BadInput<std::invalid_argument>("restitution must be in (0, 1], got " + std::to_string(e));
   if (e == 1.0) return 0.0;
   const double l = std::log(e);
   return -l / std::sqrt(l * l + kPi * kPi);
@@ -22,10 +24,12 @@ double rayleigh_time(double radius_m, const Material& m) {
 }
 
 MaterialIndex MaterialTable::add(const Material& m) {
-  if (materials_.size() >= 255) throw std::invalid_argument("too many materials (255 at most)");
-  if (!(m.shear_modulus > 0.0)) throw std::invalid_argument("material '" + m.name + "': shear_modulus must be > 0");
-  if (!(m.poisson >= 0.0 && m.poisson < 0.5)) throw std::invalid_argument("material '" + m.name + "': poisson must be in [0, 0.5)");
-  if (!(m.density_kg_m3 > 0.0)) throw std::invalid_argument("material '" + m.name + "': density must be > 0");
+  if (materials_.size() >= 255) throw OverLimit<std::invalid_argument>("too many materials (255 at most)");
+  if (!(m.shear_modulus > 0.0))
+    throw BadInput<std::invalid_argument>("material '" + m.name + "': shear_modulus must be > 0");
+  if (!(m.poisson >= 0.0 && m.poisson < 0.5))
+    throw BadInput<std::invalid_argument>("material '" + m.name + "': poisson must be in [0, 0.5)");
+  if (!(m.density_kg_m3 > 0.0)) throw BadInput<std::invalid_argument>("material '" + m.name + "': density must be > 0");
   materials_.push_back(m);
   grow();
   return static_cast<MaterialIndex>(materials_.size() - 1);

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/gzip_io.hpp"
 
 namespace auger::dem {
@@ -23,7 +24,7 @@ void TriangleMesh::add_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 void TriangleMesh::weld(double tol_m, int axis, double period_m) {
-  if (!(tol_m > 0.0)) throw std::invalid_argument("weld tolerance must be > 0");
+  if (!(tol_m > 0.0)) throw BadInput<std::invalid_argument>("weld tolerance must be > 0");
   struct Key {
     long long a, b, c;
     bool operator==(const Key& o) const { return a == o.a && b == o.b && c == o.c; }
@@ -120,7 +121,7 @@ void check_stl_coordinates(const TriangleMesh& mesh, const std::string& name) {
       msg << name << ": triangle " << i / 3 + 1 << ", vertex " << i % 3 + 1 << ": coordinate " << "xyz"[k] << " = "
           << v << " m" << (std::isfinite(v) ? "" : " is not finite") << "; coordinates must be finite and within +-"
           << kMaxStlCoordinate_m << " m after scaling";
-      throw std::runtime_error(msg.str());
+      throw BadInput<std::runtime_error>(msg.str());
     }
 }
 
@@ -129,12 +130,12 @@ void check_stl_coordinates(const TriangleMesh& mesh, const std::string& name) {
 TriangleMesh parse_stl(const std::string& bytes, const std::string& name, double scale) {
   TriangleMesh mesh;
   if (!looks_ascii(bytes)) {
-    if (bytes.size() < 84) throw std::runtime_error(name + ": binary STL shorter than its 84-byte header");
+    if (bytes.size() < 84) throw BadInput<std::runtime_error>(name + ": binary STL shorter than its 84-byte header");
     std::uint32_t n = 0;
     std::memcpy(&n, bytes.data() + 80, 4);
     if (bytes.size() < 84ull + 50ull * n)
-      throw std::runtime_error(name + ": binary STL says " + std::to_string(n) + " triangles but holds " +
-                               std::to_string((bytes.size() - 84) / 50));
+      throw BadInput<std::runtime_error>(name + ": binary STL says " + std::to_string(n) + " triangles but holds " +
+                                         std::to_string((bytes.size() - 84) / 50));
     for (std::uint32_t t = 0; t < n; ++t) {
       const char* p = bytes.data() + 84 + 50ull * t + 12;
       Vec3 c[3];
@@ -159,19 +160,21 @@ TriangleMesh parse_stl(const std::string& bytes, const std::string& name, double
       if (word == "vertex") {
         double x, y, z;
         if (!(ls >> x >> y >> z))
-          throw std::runtime_error(name + ":" + std::to_string(line_no) + ": 'vertex' needs three numbers");
-        if (nv >= 3) throw std::runtime_error(name + ":" + std::to_string(line_no) + ": a facet with more than 3 vertices");
+          throw BadInput<std::runtime_error>(name + ":" + std::to_string(line_no) + ": 'vertex' needs three numbers");
+        if (nv >= 3)
+          throw BadInput<std::runtime_error>(name + ":" + std::to_string(line_no) + ": a facet with more than 3 vertices");
         c[nv++] = Vec3{x * scale, y * scale, z * scale};
       } else if (word == "endloop") {
-        if (nv != 3) throw std::runtime_error(name + ":" + std::to_string(line_no) + ": a facet with " + std::to_string(nv) + " vertices");
+        if (nv != 3)
+          throw BadInput<std::runtime_error>(name + ":" + std::to_string(line_no) + ": a facet with " + std::to_string(nv) + " vertices");
         mesh.add_triangle(c[0], c[1], c[2]);
         nv = 0;
       } else if (word != "solid" && word != "facet" && word != "outer" && word != "endfacet" && word != "endsolid") {
-        throw std::runtime_error(name + ":" + std::to_string(line_no) + ": unexpected '" + word + "'");
+        throw BadInput<std::runtime_error>(name + ":" + std::to_string(line_no) + ": unexpected '" + word + "'");
       }
     }
   }
-  if (mesh.triangle_count() == 0) throw std::runtime_error(name + ": no triangles");
+  if (mesh.triangle_count() == 0) throw BadInput<std::runtime_error>(name + ": no triangles");
   check_stl_coordinates(mesh, name);
   Vec3 lo, hi;
   mesh.bounds(lo, hi);
@@ -181,7 +184,7 @@ TriangleMesh parse_stl(const std::string& bytes, const std::string& name, double
 
 void write_stl(const TriangleMesh& mesh, const std::string& path) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  if (!out) throw IoFailure(path + ": cannot open for writing");
   char header[80] = "auger-dem binary STL";
   out.write(header, 80);
   const std::uint32_t n = static_cast<std::uint32_t>(mesh.triangle_count());
@@ -199,12 +202,12 @@ void write_stl(const TriangleMesh& mesh, const std::string& path) {
     const char attr[2] = {0, 0};
     out.write(attr, 2);
   }
-  if (!out) throw std::runtime_error(path + ": write failed");
+  if (!out) throw IoFailure(path + ": write failed");
 }
 
 void write_stl_ascii(const TriangleMesh& mesh, const std::string& path) {
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  if (!out) throw IoFailure(path + ": cannot open for writing");
   out.precision(9);
   out << "solid auger-dem\n";
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
@@ -219,21 +222,22 @@ void write_stl_ascii(const TriangleMesh& mesh, const std::string& path) {
     out << " endloop\nendfacet\n";
   }
   out << "endsolid auger-dem\n";
-  if (!out) throw std::runtime_error(path + ": write failed");
+  if (!out) throw IoFailure(path + ": write failed");
 }
 
 MeshBins::MeshBins(const TriangleMesh& mesh, double margin_m, double cell_m) : margin_(margin_m) {
-  if (!(cell_m > 0.0) || !(margin_m >= 0.0)) throw std::invalid_argument("MeshBins: cell and margin must be > 0");
+  if (!(cell_m > 0.0) || !(margin_m >= 0.0))
+    throw BadInput<std::invalid_argument>("MeshBins: cell and margin must be > 0");
   Vec3 lo, hi;
   mesh.bounds(lo, hi);
   lo -= Vec3{margin_m, margin_m, margin_m};
   hi += Vec3{margin_m, margin_m, margin_m};
   for (int k = 0; k < 3; ++k) {
     if (!std::isfinite(lo[k]) || !std::isfinite(hi[k]))
-      throw std::invalid_argument("MeshBins: the mesh has a coordinate that is not finite");
+      throw BadInput<std::invalid_argument>("MeshBins: the mesh has a coordinate that is not finite");
     // An infinite span would make every cell count infinite, and the coarsening below endless.
     if (!std::isfinite(hi[k] - lo[k]))
-      throw std::invalid_argument("MeshBins: the mesh with its margin spans more than a double holds");
+      throw BadInput<std::invalid_argument>("MeshBins: the mesh with its margin spans more than a double holds");
   }
   // Keep the grid under ~2^24 cells and the bin lists under ~2^25 entries (about 200 MB in
   // all), whatever the triangles' sizes: large triangles make the cells coarser.

@@ -1,6 +1,7 @@
 // Whole-mesh measures for checking generated and imported meshes (mesh_properties.hpp): enclosed
 // volume, surface area and the count of edges that keep a mesh from being closed.
 #include "auger/dem/mesh_properties.hpp"
+#include "auger/dem/errors.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -11,7 +12,8 @@
 namespace auger::dem {
 
 double enclosed_volume(const TriangleMesh& mesh, int open_axis) {
-  if (open_axis < -1 || open_axis > 2) throw std::invalid_argument("enclosed_volume: open_axis must be -1, 0, 1 or 2");
+  if (open_axis < -1 || open_axis > 2)
+    throw BadInput<std::invalid_argument>("enclosed_volume: open_axis must be -1, 0, 1 or 2");
   double v = 0.0;
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
     const Vec3& a = mesh.vertices[mesh.triangles[3 * t]];

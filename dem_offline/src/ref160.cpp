@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/gzip_io.hpp"
 #include "auger/dem/mesh.hpp"
 
@@ -32,16 +33,16 @@ std::vector<Vec3> read_xyz(const std::string& path) {
     long long id;
     Vec3 p;
     if (!(ls >> id >> p.x >> p.y >> p.z))
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected 'id x y z', got '" + line + "'");
+      throw BadInput<std::runtime_error>(path + ":" + std::to_string(line_no) + ": expected 'id x y z', got '" + line + "'");
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": a coordinate that is not finite");
+      throw BadInput<std::runtime_error>(path + ":" + std::to_string(line_no) + ": a coordinate that is not finite");
     const auto [at, fresh] = first_line.emplace(id, line_no);
     if (!fresh)
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": sphere id " + std::to_string(id) +
+      throw BadInput<std::runtime_error>(path + ":" + std::to_string(line_no) + ": sphere id " + std::to_string(id) +
                                " given twice (first on line " + std::to_string(at->second) + ")");
     out.push_back(p);
   }
-  if (out.empty()) throw std::runtime_error(path + ": no particles");
+  if (out.empty()) throw BadInput<std::runtime_error>(path + ": no particles");
   return out;
 }
 
@@ -70,7 +71,7 @@ std::string find_ref160_dir(const std::vector<std::string>& candidates) {
   // Set on purpose, it is the answer: a wrong one is an error, not a reason to take another copy.
   if (const char* env = std::getenv(kRef160DirEnv); env != nullptr && *env != '\0') {
     if (holds_ref160(env)) return env;
-    throw std::runtime_error(std::string("REF-160 case folder not found: ") + kRef160DirEnv + "=" + env +
+    throw IoFailure(std::string("REF-160 case folder not found: ") + kRef160DirEnv + "=" + env +
                              " holds no screw.stl.gz" + (looked.empty() ? "" : "; looked also in:" + looked));
   }
   std::vector<std::string> tries;
@@ -87,7 +88,7 @@ std::string find_ref160_dir(const std::vector<std::string>& candidates) {
     if (holds_ref160(d)) return d;
     looked += "\n  " + d;
   }
-  throw std::runtime_error(std::string("REF-160 case folder not found (no screw.stl.gz); set ") + kRef160DirEnv +
+  throw IoFailure(std::string("REF-160 case folder not found (no screw.stl.gz); set ") + kRef160DirEnv +
                            " to it (or give case_dir / --case-dir); looked in:" + looked);
 }
 
@@ -121,11 +122,11 @@ Ref160System make_ref160(const Ref160Options& o) {
   out.screw_wall = sys.add_mesh(std::move(screw));
   out.tube_wall = sys.add_cylinder({{0, 0, 0}, {1, 0, 0}, Ref160::kTubeRadius_m, true, steel, "tube"});
   if (!(o.keep_fraction > 0.0 && o.keep_fraction <= 1.0))
-    throw std::invalid_argument("REF-160: keep_fraction must be in (0, 1], got " + std::to_string(o.keep_fraction));
+    throw BadInput<std::invalid_argument>("REF-160: keep_fraction must be in (0, 1], got " + std::to_string(o.keep_fraction));
   const std::string settled = o.case_dir + "/settled_xyz.txt.gz";
   const std::vector<Vec3> start = read_xyz(settled);
   if (start.size() != Ref160::kSettledSpheres)
-    throw std::runtime_error(settled + ": holds " + std::to_string(start.size()) + " spheres; the REF-160 start state has " +
+    throw BadInput<std::runtime_error>(settled + ": holds " + std::to_string(start.size()) + " spheres; the REF-160 start state has " +
                              std::to_string(Ref160::kSettledSpheres) + " (its README): truncated, or not that file");
   // The lowest keep_fraction of the spheres: below the z of the first one left out.
   double z_cut = o.keep_below_z_m;

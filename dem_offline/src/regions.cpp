@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "auger/dem/errors.hpp"
 #include "auger/units.hpp"
 
 namespace auger::dem {
@@ -23,7 +24,8 @@ void frame(const Region& g, Vec3& e1, Vec3& e2) {
 }  // namespace
 
 Region Region::box(const Vec3& lo, const Vec3& hi) {
-  if (!(hi.x > lo.x && hi.y > lo.y && hi.z > lo.z)) throw std::invalid_argument("box region: needs hi > lo on every axis");
+  if (!(hi.x > lo.x && hi.y > lo.y && hi.z > lo.z))
+    throw BadInput<std::invalid_argument>("box region: needs hi > lo on every axis");
   Region g;
   g.shape = Shape::kBox;
   g.lo = lo;
@@ -34,12 +36,12 @@ Region Region::box(const Vec3& lo, const Vec3& hi) {
 Region Region::annulus(const Vec3& base, const Vec3& axis, double length_m, double r_inner_m, double r_outer_m,
                        double angle_begin_rad, double angle_end_rad, const Vec3& reference) {
   const double la = norm(axis);
-  if (!(la > 0.0)) throw std::invalid_argument("annulus region: axis is zero");
-  if (!(length_m > 0.0)) throw std::invalid_argument("annulus region: length must be > 0");
+  if (!(la > 0.0)) throw BadInput<std::invalid_argument>("annulus region: axis is zero");
+  if (!(length_m > 0.0)) throw BadInput<std::invalid_argument>("annulus region: length must be > 0");
   if (!(r_inner_m >= 0.0 && r_outer_m > r_inner_m))
-    throw std::invalid_argument("annulus region: needs 0 <= r_inner < r_outer");
+    throw BadInput<std::invalid_argument>("annulus region: needs 0 <= r_inner < r_outer");
   if (!(angle_end_rad > angle_begin_rad && angle_end_rad - angle_begin_rad <= kTwoPi + 1e-12))
-    throw std::invalid_argument("annulus region: needs angle_begin < angle_end <= angle_begin + 2 pi");
+    throw BadInput<std::invalid_argument>("annulus region: needs angle_begin < angle_end <= angle_begin + 2 pi");
   Region g;
   g.shape = Shape::kCylinder;
   g.base = base;
@@ -170,22 +172,24 @@ SizeDistribution SizeDistribution::discrete(std::vector<double> radii_m, std::ve
 void SizeDistribution::validate() const {
   switch (kind) {
     case Kind::kFixed:
-      if (!(radius_m > 0.0)) throw std::invalid_argument("size distribution: radius must be > 0");
+      if (!(radius_m > 0.0)) throw BadInput<std::invalid_argument>("size distribution: radius must be > 0");
       break;
     case Kind::kUniform:
-      if (!(min_m > 0.0 && max_m >= min_m)) throw std::invalid_argument("size distribution: needs 0 < min <= max");
+      if (!(min_m > 0.0 && max_m >= min_m))
+        throw BadInput<std::invalid_argument>("size distribution: needs 0 < min <= max");
       break;
     case Kind::kDiscrete: {
       if (radii_m.empty() || radii_m.size() != mass_fractions.size())
-        throw std::invalid_argument("size distribution: needs as many mass fractions as radii (at least one)");
+        throw BadInput<std::invalid_argument>("size distribution: needs as many mass fractions as radii (at least one)");
       double sum = 0.0;
       for (std::size_t k = 0; k < radii_m.size(); ++k) {
-        if (!(radii_m[k] > 0.0)) throw std::invalid_argument("size distribution: radii must be > 0");
-        if (!(mass_fractions[k] >= 0.0)) throw std::invalid_argument("size distribution: mass fractions must be >= 0");
+        if (!(radii_m[k] > 0.0)) throw BadInput<std::invalid_argument>("size distribution: radii must be > 0");
+        if (!(mass_fractions[k] >= 0.0))
+          throw BadInput<std::invalid_argument>("size distribution: mass fractions must be >= 0");
         sum += mass_fractions[k];
       }
       if (std::abs(sum - 1.0) > 1e-6)
-        throw std::invalid_argument("size distribution: mass fractions sum to " + std::to_string(sum) + ", not 1");
+        throw BadInput<std::invalid_argument>("size distribution: mass fractions sum to " + std::to_string(sum) + ", not 1");
       break;
     }
   }

@@ -2,6 +2,8 @@
 // command line, an automatic timestep).
 #include "auger/dem/run_limits.hpp"
 
+#include "auger/dem/errors.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -12,13 +14,13 @@ void check_dt(double dt_s, const std::string& where) {
   if (dt_s == 0.0 || (dt_s >= kMinDt_s && dt_s <= kMaxDt_s)) return;
   std::ostringstream os;
   os << where << ": dt_s must be 0 (automatic) or within " << kMinDt_s << " .. " << kMaxDt_s << " s (is " << dt_s << ")";
-  throw std::runtime_error(os.str());
+  throw OverLimit<std::runtime_error>(os.str());
 }
 
 void check_threads(long long threads, const std::string& where) {
   if (threads >= 0 && threads <= kMaxThreads) return;
-  throw std::runtime_error(where + ": threads must be within 0 .. " + std::to_string(kMaxThreads) + " (is " +
-                           std::to_string(threads) + ")");
+  throw OverLimit<std::runtime_error>(where + ": threads must be within 0 .. " + std::to_string(kMaxThreads) + " (is " +
+                                      std::to_string(threads) + ")");
 }
 
 std::uint64_t run_steps(double seconds, double dt_s, const std::string& where) {
@@ -26,9 +28,12 @@ std::uint64_t run_steps(double seconds, double dt_s, const std::string& where) {
   if (std::isfinite(steps) && steps >= 0.0 && steps <= kMaxRunSteps) return static_cast<std::uint64_t>(std::llround(steps));
   std::ostringstream os;
   os << where << ": " << seconds << " s at a timestep of " << dt_s << " s is " << steps << " steps";
-  if (steps >= 0.0) os << ", above the limit of " << kMaxRunSteps << " (weeks of CPU): shorten the run or lengthen dt_s";
-  else os << ": a run time must be 0 or more";
-  throw std::runtime_error(os.str());
+  if (!(steps >= 0.0)) {
+    os << ": a run time must be 0 or more";
+    throw BadInput<std::runtime_error>(os.str());
+  }
+  os << ", above the limit of " << kMaxRunSteps << " (weeks of CPU): shorten the run or lengthen dt_s";
+  throw OverLimit<std::runtime_error>(os.str());
 }
 
 }  // namespace auger::dem

@@ -18,6 +18,7 @@
 
 #include "auger/dem/checkpoint.hpp"
 #include "auger/dem/contact_census.hpp"
+#include "auger/dem/errors.hpp"
 #include "auger/dem/fill_profile.hpp"
 #include "auger/dem/ref160.hpp"
 #include "auger/dem/run_limits.hpp"
@@ -41,15 +42,18 @@ void read_key(const toml::table& t, const std::string& file, const std::string& 
   const toml::node* n = t.get(key);
   if (!n) return;
   if constexpr (std::is_same_v<T, std::string>) {
-    if (!n->is_string()) throw std::runtime_error(where(file, *n) + ": [" + section + "] " + key + " must be a string");
+    if (!n->is_string())
+      throw BadInput<std::runtime_error>(where(file, *n) + ": [" + section + "] " + key + " must be a string");
     out = *n->value<std::string>();
   } else if constexpr (std::is_floating_point_v<T>) {
-    if (!n->is_number()) throw std::runtime_error(where(file, *n) + ": [" + section + "] " + key + " must be a number");
+    if (!n->is_number())
+      throw BadInput<std::runtime_error>(where(file, *n) + ": [" + section + "] " + key + " must be a number");
     out = *n->value<double>();
   } else {
-    if (!n->is_integer()) throw std::runtime_error(where(file, *n) + ": [" + section + "] " + key + " must be an integer");
+    if (!n->is_integer())
+      throw BadInput<std::runtime_error>(where(file, *n) + ": [" + section + "] " + key + " must be an integer");
     const auto v = *n->value<long long>();
-    if (v < 0) throw std::runtime_error(where(file, *n) + ": [" + section + "] " + key + " must be >= 0");
+    if (v < 0) throw BadInput<std::runtime_error>(where(file, *n) + ": [" + section + "] " + key + " must be >= 0");
     out = static_cast<T>(v);
   }
 }
@@ -59,11 +63,12 @@ void read_numbers(const toml::table& t, const std::string& file, const std::stri
   const toml::node* n = t.get(key);
   if (!n) return;
   const toml::array* a = n->as_array();
-  if (!a) throw std::runtime_error(where(file, *n) + ": [" + section + "] " + key + " must be an array of numbers");
+  if (!a)
+    throw BadInput<std::runtime_error>(where(file, *n) + ": [" + section + "] " + key + " must be an array of numbers");
   out.clear();
   for (const toml::node& e : *a) {
     if (!e.is_number())
-      throw std::runtime_error(where(file, e) + ": [" + section + "] " + key + " must hold numbers only");
+      throw BadInput<std::runtime_error>(where(file, e) + ": [" + section + "] " + key + " must hold numbers only");
     out.push_back(*e.value<double>());
   }
 }
@@ -133,7 +138,7 @@ void check_keys(const toml::table& t, const std::string& file, const std::string
                 const std::set<std::string>& known) {
   for (const auto& [k, v] : t)
     if (!known.count(std::string(k.str())))
-      throw std::runtime_error(where(file, v) + ": unknown key '" + std::string(k.str()) + "' in [" + section + "]");
+      throw BadInput<std::runtime_error>(where(file, v) + ": unknown key '" + std::string(k.str()) + "' in [" + section + "]");
 }
 
 }  // namespace
@@ -141,7 +146,8 @@ void check_keys(const toml::table& t, const std::string& file, const std::string
 Scenario load_scenario(const std::string& path) {
   const toml::table root = tomlkeys::parse_file(path);
   // An empty file would silently run the default case: say so instead.
-  if (root.empty()) throw std::runtime_error(path + ": no sections or keys; nothing to run (see dem_offline/scenarios/)");
+  if (root.empty())
+    throw BadInput<std::runtime_error>(path + ": no sections or keys; nothing to run (see dem_offline/scenarios/)");
   Scenario sc;
   sc.source = path;
   check_keys(root, path, "top level", {"case", "run", "output", "measure"});
@@ -153,11 +159,11 @@ Scenario load_scenario(const std::string& path) {
     read_key(*c, path, "case", "keep_fraction", sc.keep_fraction);
     read_key(*c, path, "case", "mesh_contacts", sc.mesh_contacts);
     if (sc.mesh_contacts != "nearest" && sc.mesh_contacts != "per_facet")
-      throw std::runtime_error(where(path, *c->get("mesh_contacts")) + ": [case] mesh_contacts must be 'nearest' or 'per_facet'");
+      throw BadInput<std::runtime_error>(where(path, *c->get("mesh_contacts")) + ": [case] mesh_contacts must be 'nearest' or 'per_facet'");
     if (!(sc.keep_fraction > 0.0 && sc.keep_fraction <= 1.0))
-      throw std::runtime_error(where(path, *c->get("keep_fraction")) + ": [case] keep_fraction must be in (0, 1]");
+      throw BadInput<std::runtime_error>(where(path, *c->get("keep_fraction")) + ": [case] keep_fraction must be in (0, 1]");
     if (sc.kind != "ref160")
-      throw std::runtime_error(where(path, *c->get("kind")) + ": [case] kind '" + sc.kind + "' is not known (ref160)");
+      throw BadInput<std::runtime_error>(where(path, *c->get("kind")) + ": [case] kind '" + sc.kind + "' is not known (ref160)");
   }
   if (const toml::table* r = root["run"].as_table()) {
     check_keys(*r, path, "run", {"speed_rpm", "warmup_s", "measure_s", "dt_s", "threads", "batches", "sample_every_steps"});
@@ -169,20 +175,22 @@ Scenario load_scenario(const std::string& path) {
     read_key(*r, path, "run", "batches", sc.batches);
     read_key(*r, path, "run", "sample_every_steps", sc.sample_every_steps);
     if (sc.warmup_s < 0.0 || !(sc.measure_s > 0.0))
-      throw std::runtime_error(path + ": [run] needs warmup_s >= 0 and measure_s > 0");
-    if (sc.sample_every_steps == 0) throw std::runtime_error(path + ": [run] sample_every_steps must be >= 1");
+      throw BadInput<std::runtime_error>(path + ": [run] needs warmup_s >= 0 and measure_s > 0");
+    if (sc.sample_every_steps == 0)
+      throw BadInput<std::runtime_error>(path + ": [run] sample_every_steps must be >= 1");
     if (const toml::node* n = r->get("dt_s")) check_dt(sc.dt_s, where(path, *n) + ": [run]");
     if (const toml::node* n = r->get("threads")) check_threads(static_cast<long long>(sc.threads), where(path, *n) + ": [run]");
     for (const char* k : {"speed_rpm", "warmup_s", "measure_s"})
       if (const toml::node* n = r->get(k); n && n->is_number() && !std::isfinite(*n->value<double>()))
-        throw std::runtime_error(where(path, *n) + ": [run] " + k + " must be a finite number");
+        throw BadInput<std::runtime_error>(where(path, *n) + ": [run] " + k + " must be a finite number");
   }
   if (const toml::table* o = root["output"].as_table()) {
     check_keys(*o, path, "output",
                {"csv", "progress_every_s", "vtk_every_s", "vtk_prefix", "checkpoint", "checkpoint_every_s"});
     read_key(*o, path, "output", "checkpoint", sc.checkpoint);
     read_key(*o, path, "output", "checkpoint_every_s", sc.checkpoint_every_s);
-    if (sc.checkpoint_every_s < 0.0) throw std::runtime_error(path + ": [output] checkpoint_every_s must be >= 0");
+    if (sc.checkpoint_every_s < 0.0)
+      throw BadInput<std::runtime_error>(path + ": [output] checkpoint_every_s must be >= 0");
     read_key(*o, path, "output", "vtk_every_s", sc.vtk_every_s);
     read_key(*o, path, "output", "vtk_prefix", sc.vtk_prefix);
     read_key(*o, path, "output", "csv", sc.csv);
@@ -193,7 +201,8 @@ Scenario load_scenario(const std::string& path) {
     read_numbers(*m, path, "measure", "planes_x_m", sc.planes_x_m);
     read_key(*m, path, "measure", "fill_bins", sc.fill_bins);
     read_key(*m, path, "measure", "fill_every_steps", sc.fill_every_steps);
-    if (sc.fill_every_steps == 0) throw std::runtime_error(path + ": [measure] fill_every_steps must be >= 1");
+    if (sc.fill_every_steps == 0)
+      throw BadInput<std::runtime_error>(path + ": [measure] fill_every_steps must be >= 1");
   }
   return sc;
 }
@@ -371,7 +380,7 @@ RunSummary run_scenario(const Scenario& sc, std::ostream& progress) {
     if (!sc.csv.empty()) {
       s.fill_csv = sibling_csv(sc.csv, "fill");
       std::ofstream f(s.fill_csv);
-      if (!f) throw std::runtime_error(s.fill_csv + ": cannot open for writing");
+      if (!f) throw IoFailure(s.fill_csv + ": cannot open for writing");
       const std::vector<double> m = fill.mass_kg();
       f << "# scenario: " << sc.source << "\n# fill along x over the measurement: " << fill.samples()
         << " samples every " << sc.fill_every_steps << " steps; free cross-section " << area
@@ -390,7 +399,7 @@ std::vector<BenchResult> run_bench(const BenchOptions& o, std::ostream& progress
   std::vector<BenchResult> out;
   const std::string dir = o.case_dir.empty() ? find_ref160_dir() : o.case_dir;
   for (int th : o.threads) {
-    if (th < 1) throw std::invalid_argument("bench: thread counts must be >= 1");
+    if (th < 1) throw BadInput<std::invalid_argument>("bench: thread counts must be >= 1");
     BenchResult r;
     std::vector<double> cpu_rates;
     r.threads = th;

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "auger/dem/conveyor_scenario.hpp"
+#include "auger/dem/errors.hpp"
 #include "auger/dem/scenario.hpp"
 #include "auger/units.hpp"
 #include "conveyor_toml.hpp"
@@ -28,7 +29,7 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double 
 SystemConfig::MeshContacts mesh_contacts_rule(const std::string& name) {
   if (name == "nearest") return SystemConfig::MeshContacts::kNearest;
   if (name == "per_facet") return SystemConfig::MeshContacts::kPerFacet;
-  throw std::invalid_argument("mesh contacts '" + name + "': must be nearest or per_facet");
+  throw BadInput<std::invalid_argument>("mesh contacts '" + name + "': must be nearest or per_facet");
 }
 
 template <class Spec>
@@ -60,7 +61,7 @@ void apply(const ScenarioOverrides& o, Spec& s) {
   if constexpr (std::is_same_v<Spec, PeriodicSectionSpec>) {
     s.restart = o.restart;
   } else if (!o.restart.empty() || !s.outputs.checkpoint.empty() || o.stop_at_s >= 0.0) {
-    throw std::invalid_argument("checkpoint, restart and stop-at are not available for a hopper conveyor yet");
+    throw BadInput<std::invalid_argument>("checkpoint, restart and stop-at are not available for a hopper conveyor yet");
   }
 }
 
@@ -146,8 +147,8 @@ std::vector<std::string> run_scenario_file(const std::string& path, const Scenar
   } else if (kind == "ref160") {
     throw std::invalid_argument(path + ": kind ref160 runs through run_scenario (scenario.hpp)");
   } else {
-    throw std::runtime_error(path + ": [case] kind '" + kind +
-                             "' is not known (ref160, general, periodic_section, hopper_conveyor)");
+    throw BadInput<std::runtime_error>(path + ": [case] kind '" + kind +
+                                       "' is not known (ref160, general, periodic_section, hopper_conveyor)");
   }
   return out;
 }
@@ -164,8 +165,8 @@ std::string check_scenario_file(const std::string& path) {
   } else if (kind == "ref160") {
     load_scenario(path);
   } else {
-    throw std::runtime_error(path + ": [case] kind '" + kind +
-                             "' is not known (ref160, general, periodic_section, hopper_conveyor)");
+    throw BadInput<std::runtime_error>(path + ": [case] kind '" + kind +
+                                       "' is not known (ref160, general, periodic_section, hopper_conveyor)");
   }
   return kind;
 }
@@ -216,11 +217,11 @@ ExportedCase export_scenario_liggghts(const std::string& path, const ScenarioOve
     ex.warmup_s = s.steady.min_warmup_s;
     ex.run_s = s.steady.max_s;
   } else if (ex.kind == "hopper_conveyor") {
-    throw std::invalid_argument(path + ": export liggghts: a hopper conveyor's closed loop (an outlet whose mass an inlet "
-                                       "inserts again) cannot be said in LIGGGHTS 3.8; not exported");
+    throw BadInput<std::invalid_argument>(path + ": export liggghts: a hopper conveyor's closed loop (an outlet whose mass an inlet "
+                                                 "inserts again) cannot be said in LIGGGHTS 3.8; not exported");
   } else {
-    throw std::invalid_argument(path + ": export liggghts: kind '" + ex.kind +
-                                "' is not exported (ref160, periodic_section)");
+    throw BadInput<std::invalid_argument>(path + ": export liggghts: kind '" + ex.kind +
+                                          "' is not exported (ref160, periodic_section)");
   }
   d.run_s = ex.run_s;
   if (!o.contacts.empty()) d.contacts_every_steps = o.contacts_every_steps;

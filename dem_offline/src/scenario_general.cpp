@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/fill_profile.hpp"
 #include "auger/dem/run_limits.hpp"
 #include "auger/dem/vtk.hpp"
@@ -93,7 +94,8 @@ GeneralScenario load_general_scenario(const std::string& path) {
     }
   }
   const auto materials = top.tables("material");
-  if (materials.empty()) throw std::runtime_error(path + ": a general scenario needs at least one [[material]]");
+  if (materials.empty())
+    throw BadInput<std::runtime_error>(path + ": a general scenario needs at least one [[material]]");
   for (std::size_t i = 0; i < materials.size(); ++i) {
     const Keys k(*materials[i], path, nth("material", i));
     const Material m = material_from_toml(k);
@@ -115,7 +117,7 @@ GeneralScenario load_general_scenario(const std::string& path) {
     try {
       sc.materials.set_pair(a, b, p);
     } catch (const std::invalid_argument& e) {
-      k.fail("a", std::string(": ") + e.what());
+      k.fail("a", std::string(": ") + e.what(), e);
     }
   }
   const auto planes = top.tables("plane");
@@ -158,8 +160,8 @@ GeneralScenario load_general_scenario(const std::string& path) {
     known.insert(more.begin(), more.end());
     for (const auto& [name, node] : k.raw())
       if (!known.count(std::string(name.str())))
-        throw std::runtime_error(k.file() + ":" + std::to_string(node.source().begin.line) + ": unknown key '" +
-                                 std::string(name.str()) + "' in " + k.section());
+        throw BadInput<std::runtime_error>(k.file() + ":" + std::to_string(node.source().begin.line) + ": unknown key '" +
+                                           std::string(name.str()) + "' in " + k.section());
   };
   const auto inserts = top.tables("insert");
   for (std::size_t i = 0; i < inserts.size(); ++i) {
@@ -269,9 +271,9 @@ GeneralScenario load_general_scenario(const std::string& path) {
   for (const auto* list : {&sc.torque_walls, &sc.force_walls})
     for (const std::string& tw : *list)
       if (std::find(names.begin(), names.end(), tw) == names.end())
-        throw std::runtime_error(Keys(*top.table("measure"), path, "[measure]")
-                                     .at(list == &sc.torque_walls ? "torque_walls" : "force_walls") +
-                                 " '" + tw + "' is not the name of a wall or mesh");
+        throw BadInput<std::runtime_error>(Keys(*top.table("measure"), path, "[measure]")
+                                               .at(list == &sc.torque_walls ? "torque_walls" : "force_walls") +
+                                           " '" + tw + "' is not the name of a wall or mesh");
   return sc;
 }
 
@@ -305,7 +307,7 @@ GeneralSystem build_general_system(const GeneralScenario& sc) {
       if (s.mass_kg > 0.0) os << "mass " << s.mass_kg << " kg ";
       if (s.packing_fraction > 0.0) os << "packing fraction " << s.packing_fraction << " ";
       os << ") does not fit: random placement fills a region to about 0.3 .. 0.4; lower the target or enlarge the region";
-      throw std::runtime_error(os.str());
+      throw BadInput<std::runtime_error>(os.str());
     }
   }
   return g;
@@ -320,7 +322,7 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
   if (!o.checkpoint.empty()) sc.checkpoint = o.checkpoint;
   if (o.checkpoint_every_s >= 0) sc.checkpoint_every_s = o.checkpoint_every_s;
   if (o.stop_at_s >= 0)
-    throw std::invalid_argument(sc.source + ": --stop-at-s is not available for a general scenario");
+    throw BadInput<std::invalid_argument>(sc.source + ": --stop-at-s is not available for a general scenario");
   GeneralSystem g = build_general_system(sc);
   System& sys = *g.system;
   if (!o.restart.empty()) (void)sys.restore_checkpoint(o.restart);
@@ -334,7 +336,7 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
   std::ofstream csv;
   if (!sc.csv.empty()) {
     csv.open(sc.csv);
-    if (!csv) throw std::runtime_error(sc.csv + ": cannot open for writing");
+    if (!csv) throw IoFailure(sc.csv + ": cannot open for writing");
     csv << "# scenario: " << sc.source << " (general), dt_s: " << dt << "\n# values are means over each sample interval"
         << "\nt_s,phase,particles,kinetic_J,rms_speed_m_s,contacts";
     for (std::size_t w = 0; w < nw; ++w) {
@@ -481,7 +483,7 @@ GeneralRunSummary run_general_scenario(const GeneralScenario& sc_in, const Scena
       if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".csv") == 0) stem.resize(stem.size() - 4);
       const std::string path = stem + "_fill.csv";
       std::ofstream f(path);
-      if (!f) throw std::runtime_error(path + ": cannot open for writing");
+      if (!f) throw IoFailure(path + ": cannot open for writing");
       const auto m = fill.mass_kg();
       f << "# fill along the axis over the measurement, " << fill.samples() << " samples\ns_m,mass_kg,fill_fraction\n"
         << std::setprecision(8);

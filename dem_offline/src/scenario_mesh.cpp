@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/screw_geometry.hpp"
 #include "auger/units.hpp"
 
@@ -26,7 +27,7 @@ TriangleMesh generate(const tomlkeys::Keys& k, F&& make) {
   try {
     return make();
   } catch (const std::invalid_argument& e) {
-    k.fail("generator", std::string(": ") + e.what());
+    k.fail("generator", std::string(": ") + e.what(), e);
   }
 }
 
@@ -168,8 +169,8 @@ RotatingMesh mesh_from_toml(const tomlkeys::Keys& k, const std::string& dir, Mat
     const std::set<std::string> allowed(known.begin(), known.end());
     for (const auto& [name, node] : k.raw())
       if (!allowed.count(std::string(name.str())))
-        throw std::runtime_error(k.file() + ":" + std::to_string(node.source().begin.line) + ": unknown key '" +
-                                 std::string(name.str()) + "' in " + k.section() + " (generator " + g + ")");
+        throw BadInput<std::runtime_error>(k.file() + ":" + std::to_string(node.source().begin.line) + ": unknown key '" +
+                                           std::string(name.str()) + "' in " + k.section() + " (generator " + g + ")");
     if (g == "screw") rm.mesh = screw_from(k);
     else if (g == "trough") rm.mesh = trough_from(k);
     else if (g == "tube") rm.mesh = tube_from(k);

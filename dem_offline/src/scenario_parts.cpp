@@ -25,7 +25,7 @@ Region region_from_toml(const tomlkeys::Keys& k) {
                            k.number("r_inner_m", 0.0), k.positive("r_outer_m"), k.number("angle_begin_deg", 0.0) * kDeg,
                            k.number("angle_end_deg", 360.0) * kDeg, k.vec3("reference", Vec3{0, 1, 0}));
   } catch (const std::invalid_argument& e) {
-    k.fail("shape", std::string(": ") + e.what());
+    k.fail("shape", std::string(": ") + e.what(), e);
   }
 }
 
@@ -42,7 +42,7 @@ SizeDistribution sizes_from_toml(const tomlkeys::Keys& k, double fallback_radius
       return SizeDistribution::discrete(k.numbers("radii_m"), k.numbers("mass_fractions"));
     }
   } catch (const std::invalid_argument& e) {
-    k.fail("radius_m", std::string(": ") + e.what());
+    k.fail("radius_m", std::string(": ") + e.what(), e);
   }
   if (!(fallback_radius_m > 0.0)) k.fail("radius_m", "(or radius_min_m/radius_max_m, or radii_m/mass_fractions) is needed");
   return SizeDistribution::fixed(fallback_radius_m);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "auger/dem/errors.hpp"
 #include "auger/units.hpp"
 
 namespace auger::dem {
@@ -17,11 +18,13 @@ namespace {
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kAngleTol = 1e-9;  // rad: angles closer than this are one column
 
+// E: bad input, or a count beyond its limit (OverLimit).
+template <class E = BadInput<std::invalid_argument>>
 [[noreturn]] void bad(const std::string& what, const std::string& name, double value, const std::string& rule) {
   std::ostringstream m;
   m.precision(9);
   m << what << ": " << name << " = " << value << " " << rule;
-  throw std::invalid_argument(m.str());
+  throw E(m.str());
 }
 
 std::string num(double v) {
@@ -38,7 +41,8 @@ void require_positive(const std::string& what, const std::string& name, double v
 void require_at_least(const std::string& what, const std::string& name, int v, int least) {
   if (v < least) bad(what, name, v, "must be >= " + std::to_string(least));
   // Counts size the mesh: a bound keeps a typo (1e9 segments) from taking the machine's memory.
-  if (v > kMaxMeshDivisions) bad(what, name, v, "must be at most " + std::to_string(kMaxMeshDivisions));
+  if (v > kMaxMeshDivisions)
+    bad<OverLimit<std::invalid_argument>>(what, name, v, "must be at most " + std::to_string(kMaxMeshDivisions));
 }
 
 // Collects triangles, each turned so that its normal has a positive component along a wanted
@@ -50,8 +54,8 @@ class Builder {
     const Vec3 n = cross(b - a, c - a);
     if (norm2(n) == 0.0) return;  // a degenerate corner of a clipped strip: no surface there
     if (mesh_.triangle_count() >= kMaxMeshTriangles)
-      throw std::invalid_argument("mesh: more than " + std::to_string(kMaxMeshTriangles) +
-                                  " triangles; use fewer segments or divisions, or a larger spacing");
+      throw OverLimit<std::invalid_argument>("mesh: more than " + std::to_string(kMaxMeshTriangles) +
+                                             " triangles; use fewer segments or divisions, or a larger spacing");
     if (dot(n, want((a + b + c) * (1.0 / 3.0))) >= 0.0)
       mesh_.add_triangle(a, b, c);
     else
@@ -98,9 +102,9 @@ std::vector<double> divide(double a, double b, long n) {
 long divisions(double length, double spacing) {
   const double n = length / spacing;
   if (!(n <= static_cast<double>(kMaxMeshDivisions)))
-    throw std::invalid_argument("mesh: " + num(n) + " elements along one edge (length " + num(length) + " m, spacing " +
-                                num(spacing) + " m); at most " + std::to_string(kMaxMeshDivisions) +
-                                ": use a larger spacing");
+    throw OverLimit<std::invalid_argument>("mesh: " + num(n) + " elements along one edge (length " + num(length) + " m, spacing " +
+                                           num(spacing) + " m); at most " + std::to_string(kMaxMeshDivisions) +
+                                           ": use a larger spacing");
   return std::max(1L, std::lround(n));
 }
 
@@ -163,7 +167,7 @@ std::vector<Flight> plan_flights(const ScrewParams& p) {
   if (!std::isfinite(p.x_start_m)) bad(w, "x_start_m", p.x_start_m, "must be finite");
   if (p.shaft_overhang_m == 0.0 || !std::isfinite(p.shaft_overhang_m))
     bad(w, "shaft_overhang_m", p.shaft_overhang_m, "must be > 0 (< 0: thickness_m)");
-  if (p.segments.empty()) throw std::invalid_argument("screw: segments is empty (needs at least one)");
+  if (p.segments.empty()) throw BadInput<std::invalid_argument>("screw: segments is empty (needs at least one)");
 
   std::vector<Flight> flights;
   double theta = p.start_angle_rad, x = p.x_start_m;
@@ -218,7 +222,8 @@ std::vector<Flight> plan_flights(const ScrewParams& p) {
     theta = f.theta0 + f.hand * f.phi_end;
   }
   if (p.periodic) {
-    if (flights.size() != 1) throw std::invalid_argument("screw: periodic needs one flight (no segment with gap_before_m > 0)");
+    if (flights.size() != 1)
+      throw BadInput<std::invalid_argument>("screw: periodic needs one flight (no segment with gap_before_m > 0)");
     const Flight& f = flights.front();
     for (std::size_t i = 0; i < f.pieces.size(); ++i)
       if (f.pieces[i].p0 != f.pieces[0].p0 || f.pieces[i].p1 != f.pieces[0].p0)
@@ -232,9 +237,9 @@ std::vector<Flight> plan_flights(const ScrewParams& p) {
   // Both faces and the rim, per angular step: a bound on the triangles before any row is made.
   const double estimate = all_turns * p.segments_per_turn * (4.0 * p.radial_divisions + 2.0 * p.rim_divisions);
   if (estimate > static_cast<double>(kMaxMeshTriangles))
-    throw std::invalid_argument("screw: about " + num(estimate) + " triangles, more than " +
-                                std::to_string(kMaxMeshTriangles) +
-                                "; use fewer segments_per_turn, radial_divisions or rim_divisions");
+    throw OverLimit<std::invalid_argument>("screw: about " + num(estimate) + " triangles, more than " +
+                                           std::to_string(kMaxMeshTriangles) +
+                                           "; use fewer segments_per_turn, radial_divisions or rim_divisions");
   return flights;
 }
 
@@ -332,7 +337,7 @@ TriangleMesh make_screw(const ScrewParams& p) {
       }
       r.r_out = x_last > x_first ? r0 + (r1 - r0) * (r.xm - x_first) / (x_last - x_first) : r0;
     }
-    if (f.rows.size() < 2) throw std::invalid_argument("screw: a flight shorter than one angular step");
+    if (f.rows.size() < 2) throw BadInput<std::invalid_argument>("screw: a flight shorter than one angular step");
   }
 
   Builder b;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "auger/dem/checkpoint.hpp"
+#include "auger/dem/errors.hpp"
 #include "auger/dem/run_limits.hpp"
 #include "auger/dem/run_stop.hpp"
 #include "auger/units.hpp"
@@ -42,8 +43,8 @@ void SectionRunLog::load(ByteReader& r, std::size_t channels) {
 }
 
 SectionRunResult run_section_to_steady_state(System& sys, const SectionRunOptions& o, std::ostream& progress) {
-  if (!(o.section_length_m > 0)) throw std::invalid_argument("section run: section_length_m must be > 0");
-  if (o.sample_every_steps == 0) throw std::invalid_argument("section run: sample_every_steps must be >= 1");
+  if (!(o.section_length_m > 0)) throw BadInput<std::invalid_argument>("section run: section_length_m must be > 0");
+  if (o.sample_every_steps == 0) throw BadInput<std::invalid_argument>("section run: sample_every_steps must be >= 1");
   sys.initialize();
   SteadyStateDetector det(o.steady, kSectionChannels);
   const double dt = sys.dt_s();

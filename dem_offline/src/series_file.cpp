@@ -1,5 +1,6 @@
 // Block means and batch-mean statistics of a time-series CSV written by either DEM code.
 #include "auger/dem/series_file.hpp"
+#include "auger/dem/errors.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -36,9 +37,9 @@ const SeriesColumnStats& SeriesFileStats::column(const std::string& name) const 
 }
 
 SeriesFileStats analyse_series_csv(const std::string& path, double from_s, double block_s, std::size_t batches) {
-  if (!(block_s > 0.0)) throw std::invalid_argument("series: block length must be > 0");
+  if (!(block_s > 0.0)) throw BadInput<std::invalid_argument>("series: block length must be > 0");
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  if (!in) throw IoFailure(path + ": cannot open");
   std::string line;
   int line_no = 0;
   std::vector<std::string> header;
@@ -67,12 +68,12 @@ SeriesFileStats analyse_series_csv(const std::string& path, double from_s, doubl
       bool found = false;
       for (std::size_t c = 0; c < header.size(); ++c)
         if (header[c] == "t_s") { t_col = c; found = true; }
-      if (!found) throw std::runtime_error(where + ": no t_s column in the header");
+      if (!found) throw BadInput<std::runtime_error>(where + ": no t_s column in the header");
       continue;
     }
     if (cells.size() != header.size())
-      throw std::runtime_error(where + ": " + std::to_string(cells.size()) + " fields, the header has " +
-                               std::to_string(header.size()));
+      throw BadInput<std::runtime_error>(where + ": " + std::to_string(cells.size()) + " fields, the header has " +
+                                         std::to_string(header.size()));
     if (numeric.empty() && blocks.empty()) {
       double v;
       for (std::size_t c = 0; c < cells.size(); ++c)
@@ -82,7 +83,8 @@ SeriesFileStats analyse_series_csv(const std::string& path, double from_s, doubl
       for (std::size_t c : numeric) st.columns.push_back({header[c], {}, 0.0});
     }
     double t;
-    if (!parse_number(cells[t_col], t) || !std::isfinite(t)) throw std::runtime_error(where + ": t_s is not a number");
+    if (!parse_number(cells[t_col], t) || !std::isfinite(t))
+      throw BadInput<std::runtime_error>(where + ": t_s is not a number");
     if (t < from_s) continue;
     // A row at a block's end belongs to it.
     const auto b = static_cast<long long>(std::ceil((t - from_s) / block_s - 1e-9)) - 1;
@@ -93,7 +95,7 @@ SeriesFileStats analyse_series_csv(const std::string& path, double from_s, doubl
     for (std::size_t k = 0; k < numeric.size(); ++k) {
       double v;
       if (!parse_number(cells[numeric[k]], v) || !std::isfinite(v))
-        throw std::runtime_error(where + ": '" + header[numeric[k]] + "' is not a finite number");
+        throw BadInput<std::runtime_error>(where + ": '" + header[numeric[k]] + "' is not a finite number");
       sum[k] += v;
     }
     if (st.rows == 0) st.from_s = t;
@@ -104,9 +106,9 @@ SeriesFileStats analyse_series_csv(const std::string& path, double from_s, doubl
   close_block();
   st.blocks = blocks.empty() ? 0 : blocks[0].size();
   if (st.blocks < 2 * std::max<std::size_t>(batches, 1))
-    throw std::runtime_error(path + ": " + std::to_string(st.blocks) + " blocks of " + std::to_string(block_s) +
-                             " s after t = " + std::to_string(from_s) + " s, fewer than 2 x " +
-                             std::to_string(batches) + " batches");
+    throw BadInput<std::runtime_error>(path + ": " + std::to_string(st.blocks) + " blocks of " + std::to_string(block_s) +
+                                       " s after t = " + std::to_string(from_s) + " s, fewer than 2 x " +
+                                       std::to_string(batches) + " batches");
   for (std::size_t k = 0; k < numeric.size(); ++k) {
     const std::vector<double>& x = blocks[k];
     st.columns[k].stats = batch_means(x, batches);

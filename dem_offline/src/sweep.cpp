@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
+#include "auger/dem/errors.hpp"
 #include "auger/estimator/table.hpp"
 #include "auger/estimator/table_view.hpp"
 
@@ -36,12 +37,12 @@ std::vector<double> parse_grid_range(const std::string& text, const std::string&
   double a = 0, b = 0, step = 0;
   char extra = 0;
   if (std::sscanf(text.c_str(), "%lf:%lf:%lf%c", &a, &b, &step, &extra) != 3 || !(step > 0) || b < a)
-    throw std::runtime_error(where + ": '" + text + "' is not a range start:stop:step with stop >= start and step > 0");
+    throw BadInput<std::runtime_error>(where + ": '" + text + "' is not a range start:stop:step with stop >= start and step > 0");
   std::vector<double> v;
   for (long k = 0;; ++k) {
     const double x = a + static_cast<double>(k) * step;
     if (x > b + 1e-9 * std::max(1.0, std::abs(b))) break;
-    if (k >= 100000) throw std::runtime_error(where + ": '" + text + "' makes more than 100000 values");
+    if (k >= 100000) throw OverLimit<std::runtime_error>(where + ": '" + text + "' makes more than 100000 values");
     v.push_back(std::abs(x - b) < 1e-9 * std::max(1.0, std::abs(b)) ? b : x);
   }
   return v;
@@ -50,7 +51,7 @@ std::vector<double> parse_grid_range(const std::string& text, const std::string&
 std::vector<double> read_axis(const toml::table& grid, const std::string& file, const char* key, bool required) {
   const toml::node* n = grid.get(key);
   if (n == nullptr) {
-    if (required) throw std::runtime_error(file + ": [grid] needs " + key + " (an array of numbers)");
+    if (required) throw BadInput<std::runtime_error>(file + ": [grid] needs " + key + " (an array of numbers)");
     return {};
   }
   std::vector<double> v;
@@ -59,26 +60,28 @@ std::vector<double> read_axis(const toml::table& grid, const std::string& file, 
   } else {
     const toml::array* arr = n->as_array();
     if (arr == nullptr || arr->empty())
-      throw std::runtime_error(at_line(file, *n) + ": [grid] " + key +
-                               " must be a non-empty array of numbers or a range \"start:stop:step\"");
+      throw BadInput<std::runtime_error>(at_line(file, *n) + ": [grid] " + key +
+                                         " must be a non-empty array of numbers or a range \"start:stop:step\"");
     for (const toml::node& item : *arr) {
-      if (!item.is_number()) throw std::runtime_error(at_line(file, item) + ": [grid] " + key + " holds a value that is not a number");
+      if (!item.is_number())
+        throw BadInput<std::runtime_error>(at_line(file, item) + ": [grid] " + key + " holds a value that is not a number");
       v.push_back(*item.value<double>());
     }
   }
   for (double x : v)
-    if (!std::isfinite(x) || x < 0) throw std::runtime_error(at_line(file, *n) + ": [grid] " + key + " values must be finite and >= 0");
+    if (!std::isfinite(x) || x < 0)
+      throw BadInput<std::runtime_error>(at_line(file, *n) + ": [grid] " + key + " values must be finite and >= 0");
   std::vector<double> sorted = v;
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-    throw std::runtime_error(at_line(file, *n) + ": [grid] " + key + " lists a value twice");
+    throw BadInput<std::runtime_error>(at_line(file, *n) + ": [grid] " + key + " lists a value twice");
   return sorted;
 }
 
 void check_keys(const toml::table& t, const std::string& file, const char* section, const std::set<std::string>& known) {
   for (const auto& [k, v] : t)
     if (!known.count(std::string(k.str())))
-      throw std::runtime_error(at_line(file, v) + ": unknown key '" + std::string(k.str()) + "' in [" + section + "]");
+      throw BadInput<std::runtime_error>(at_line(file, v) + ": unknown key '" + std::string(k.str()) + "' in [" + section + "]");
 }
 
 // Columns of the journal and the table.
@@ -136,7 +139,7 @@ std::string replace_extension(const std::string& path, const std::string& ext) {
 
 SweepSpec load_sweep(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the sweep file");
+  if (!in) throw IoFailure(path + ": cannot open the sweep file");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   toml::table root;
   try {
@@ -144,7 +147,7 @@ SweepSpec load_sweep(const std::string& path) {
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << path << ":" << e.source().begin.line << ": " << e.description();
-    throw std::runtime_error(os.str());
+    throw BadInput<std::runtime_error>(os.str());
   }
   check_keys(root, path, "top level", {"sweep", "grid", "case"});
   SweepSpec spec;
@@ -153,21 +156,21 @@ SweepSpec load_sweep(const std::string& path) {
   const toml::table* sweep = root["sweep"].as_table();
   const toml::table* grid = root["grid"].as_table();
   const toml::table* kase = root["case"].as_table();
-  if (sweep == nullptr) throw std::runtime_error(path + ": missing [sweep] (name, L_m)");
-  if (grid == nullptr) throw std::runtime_error(path + ": missing [grid] (D_mm, d_mm, s_mm, n_rpm)");
-  if (kase == nullptr) throw std::runtime_error(path + ": missing [case] (kind, and what the case runs)");
+  if (sweep == nullptr) throw BadInput<std::runtime_error>(path + ": missing [sweep] (name, L_m)");
+  if (grid == nullptr) throw BadInput<std::runtime_error>(path + ": missing [grid] (D_mm, d_mm, s_mm, n_rpm)");
+  if (kase == nullptr) throw BadInput<std::runtime_error>(path + ": missing [case] (kind, and what the case runs)");
   check_keys(*sweep, path, "sweep", {"name", "L_m", "provenance"});
   check_keys(*grid, path, "grid", {"D_mm", "d_mm", "s_mm", "n_rpm", "fill_set"});
   spec.name = sweep->get("name") && sweep->get("name")->is_string() ? *sweep->get("name")->value<std::string>() : "";
-  if (spec.name.empty()) throw std::runtime_error(path + ": [sweep] name must be a non-empty string");
+  if (spec.name.empty()) throw BadInput<std::runtime_error>(path + ": [sweep] name must be a non-empty string");
   if (const toml::node* p = sweep->get("provenance")) {
     if (!p->is_string() || p->value<std::string>()->find('\n') != std::string::npos)
-      throw std::runtime_error(at_line(path, *p) + ": [sweep] provenance must be a string of one line");
+      throw BadInput<std::runtime_error>(at_line(path, *p) + ": [sweep] provenance must be a string of one line");
     spec.provenance = *p->value<std::string>();
   }
   if (const toml::node* L = sweep->get("L_m")) {
     if (!L->is_number() || !(*L->value<double>() > 0))
-      throw std::runtime_error(at_line(path, *L) + ": [sweep] L_m must be a positive number (m)");
+      throw BadInput<std::runtime_error>(at_line(path, *L) + ": [sweep] L_m must be a positive number (m)");
     spec.length_m = *L->value<double>();
   }
   spec.D_mm = read_axis(*grid, path, "D_mm", true);
@@ -177,10 +180,11 @@ SweepSpec load_sweep(const std::string& path) {
   spec.fill_set = read_axis(*grid, path, "fill_set", false);
   for (double D : spec.D_mm)
     for (double d : spec.d_mm)
-      if (!(d < D)) throw std::runtime_error(path + ": [grid] shaft diameter " + format_number(d) +
-                                             " mm is not below outer diameter " + format_number(D) + " mm");
+      if (!(d < D)) throw BadInput<std::runtime_error>(path + ": [grid] shaft diameter " + format_number(d) +
+                                                       " mm is not below outer diameter " + format_number(D) + " mm");
   const toml::node* kind = kase->get("kind");
-  if (kind == nullptr || !kind->is_string()) throw std::runtime_error(path + ": [case] kind must be a string");
+  if (kind == nullptr || !kind->is_string())
+    throw BadInput<std::runtime_error>(path + ": [case] kind must be a string");
   spec.case_kind = *kind->value<std::string>();
   std::ostringstream case_text;
   case_text << *kase;
@@ -210,10 +214,10 @@ Shard parse_shard(const std::string& text) {
     shard.count = std::stoul(text.substr(slash + 1), &used);
     if (used != text.size() - slash - 1) throw std::invalid_argument("");
   } catch (const std::exception&) {
-    throw std::invalid_argument("--shard: '" + text + "' is not i/N (for example 0/4)");
+    throw BadInput<std::invalid_argument>("--shard: '" + text + "' is not i/N (for example 0/4)");
   }
   if (shard.count == 0 || shard.index >= shard.count)
-    throw std::invalid_argument("--shard: '" + text + "' needs 0 <= i < N");
+    throw BadInput<std::invalid_argument>("--shard: '" + text + "' needs 0 <= i < N");
   return shard;
 }
 
@@ -247,15 +251,15 @@ std::map<std::size_t, CaseResult> read_journal(const SweepSpec& spec, const std:
   for (const auto& kv : rows.metadata)
     if (kv.first == "sweep_crc") crc = kv.second;
   if (crc != crc_text(spec.crc))
-    throw std::runtime_error(path + ": this journal was made from another sweep file (sweep_crc " + crc + ", " +
-                             spec.source + " has " + crc_text(spec.crc) +
-                             "); move it away to start the sweep over");
+    throw BadInput<std::runtime_error>(path + ": this journal was made from another sweep file (sweep_crc " + crc + ", " +
+                                       spec.source + " has " + crc_text(spec.crc) +
+                                       "); move it away to start the sweep over");
   if (rows.axis_names != axis_columns(spec) || rows.channel_names != kChannels) {
     std::string have;
     for (const std::string& c : rows.channel_names) have += (have.empty() ? "" : ",") + c;
-    throw std::runtime_error(path + ": its columns are not those of this sweep (channels " + have +
-                             "; an older auger-dem wrote it: finish it with that version, or move it away to "
-                             "start the sweep over)");
+    throw BadInput<std::runtime_error>(path + ": its columns are not those of this sweep (channels " + have +
+                                       "; an older auger-dem wrote it: finish it with that version, or move it away to "
+                                       "start the sweep over)");
   }
   const std::vector<SweepCase> cases = sweep_cases(spec);
   std::map<std::vector<double>, std::size_t> index_of;
@@ -263,7 +267,7 @@ std::map<std::size_t, CaseResult> read_journal(const SweepSpec& spec, const std:
   for (const auto& r : rows.rows) {
     const auto it = index_of.find(r.axes);
     if (it == index_of.end())
-      throw std::runtime_error(path + ":" + std::to_string(r.line) + ": a case that is not on the sweep's grid");
+      throw BadInput<std::runtime_error>(path + ":" + std::to_string(r.line) + ": a case that is not on the sweep's grid");
     const auto& v = r.channels;
     done[it->second] = result_of(v.data());
   }
@@ -275,7 +279,7 @@ class JournalWriter {
   JournalWriter(const SweepSpec& spec, const SweepOptions& options, bool fresh)
       : spec_(spec), path_(journal_path(options)) {
     file_ = std::fopen(path_.c_str(), "ab");
-    if (file_ == nullptr) throw std::runtime_error(path_ + ": cannot open the sweep journal for writing");
+    if (file_ == nullptr) throw IoFailure(path_ + ": cannot open the sweep journal for writing");
     if (fresh) {
       std::string head = "# partial: sweep " + spec.name;
       if (options.shard.count > 1)
@@ -322,7 +326,7 @@ class JournalWriter {
   void write(const std::string& text) {
     if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0 ||
         ::fsync(::fileno(file_)) != 0)
-      throw std::runtime_error(path_ + ": cannot write the sweep journal (disk full?)");
+      throw IoFailure(path_ + ": cannot write the sweep journal (disk full?)");
   }
 
   const SweepSpec& spec_;
@@ -359,10 +363,10 @@ struct SweepState {
 };
 
 SweepState prepare_sweep(const SweepSpec& spec, const SweepOptions& options) {
-  if (options.output.empty()) throw std::runtime_error("sweep: no output table given (-o)");
+  if (options.output.empty()) throw BadInput<std::runtime_error>("sweep: no output table given (-o)");
   if (options.shard.count > 1 && (options.output.size() < 4 || options.output.compare(options.output.size() - 4, 4, ".csv") != 0))
-    throw std::runtime_error("--shard writes a partial table, which is CSV: give -o NAME.shard" +
-                             std::to_string(options.shard.index) + ".csv");
+    throw BadInput<std::runtime_error>("--shard writes a partial table, which is CSV: give -o NAME.shard" +
+                                       std::to_string(options.shard.index) + ".csv");
   SweepState st;
   st.done = read_journal(spec, journal_path(options));
   st.fresh = st.done.empty() && !std::ifstream(journal_path(options)).good();

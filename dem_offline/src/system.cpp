@@ -13,6 +13,7 @@
 #endif
 
 #include "auger/dem/contact/registry.hpp"
+#include "auger/dem/errors.hpp"
 #include "core/engine_state.hpp"
 #include "core/facet_rule.hpp"
 #include "system_regions.hpp"
@@ -27,9 +28,9 @@ System::System(MaterialTable materials, SystemConfig config)
     : materials_(std::move(materials)), cfg_(config), impl_(std::make_unique<Impl>()),
       regions_(std::make_unique<Regions>()) {
   const Periodic& pb = cfg_.periodic;
-  if (pb.axis >= 3 || pb.axis < -1) throw std::invalid_argument("periodic axis must be 0, 1, 2 or -1");
-  if (pb.axis >= 0 && !(pb.hi_m > pb.lo_m)) throw std::invalid_argument("periodic range must have hi > lo");
-  if (cfg_.dt_s < 0.0) throw std::invalid_argument("dt must be >= 0");
+  if (pb.axis >= 3 || pb.axis < -1) throw BadInput<std::invalid_argument>("periodic axis must be 0, 1, 2 or -1");
+  if (pb.axis >= 0 && !(pb.hi_m > pb.lo_m)) throw BadInput<std::invalid_argument>("periodic range must have hi > lo");
+  if (cfg_.dt_s < 0.0) throw BadInput<std::invalid_argument>("dt must be >= 0");
 }
 
 System::~System() = default;
@@ -37,7 +38,7 @@ System::~System() = default;
 std::size_t System::add_plane(PlaneWall wall) {
   if (initialized_) throw std::logic_error("add_plane after the first step");
   const double l = norm(wall.normal);
-  if (!(l > 0.0)) throw std::invalid_argument("plane '" + wall.name + "': normal is zero");
+  if (!(l > 0.0)) throw BadInput<std::invalid_argument>("plane '" + wall.name + "': normal is zero");
   wall.normal *= 1.0 / l;
   impl_->walls.push_back({WallKind::kPlane, impl_->planes.size(), wall.name, wall.material});
   impl_->planes.push_back(wall);
@@ -47,8 +48,8 @@ std::size_t System::add_plane(PlaneWall wall) {
 std::size_t System::add_cylinder(CylinderWall wall) {
   if (initialized_) throw std::logic_error("add_cylinder after the first step");
   const double l = norm(wall.axis);
-  if (!(l > 0.0)) throw std::invalid_argument("cylinder '" + wall.name + "': axis is zero");
-  if (!(wall.radius_m > 0.0)) throw std::invalid_argument("cylinder '" + wall.name + "': radius must be > 0");
+  if (!(l > 0.0)) throw BadInput<std::invalid_argument>("cylinder '" + wall.name + "': axis is zero");
+  if (!(wall.radius_m > 0.0)) throw BadInput<std::invalid_argument>("cylinder '" + wall.name + "': radius must be > 0");
   wall.axis *= 1.0 / l;
   impl_->walls.push_back({WallKind::kCylinder, impl_->cylinders.size(), wall.name, wall.material});
   impl_->cylinders.push_back(wall);
@@ -59,8 +60,8 @@ std::size_t System::add_cylinder(CylinderWall wall) {
 std::size_t System::add_mesh(RotatingMesh mesh) {
   if (initialized_) throw std::logic_error("add_mesh after the first step");
   const double l = norm(mesh.axis_dir);
-  if (!(l > 0.0)) throw std::invalid_argument("mesh '" + mesh.name + "': axis is zero");
-  if (mesh.mesh.triangle_count() == 0) throw std::invalid_argument("mesh '" + mesh.name + "': no triangles");
+  if (!(l > 0.0)) throw BadInput<std::invalid_argument>("mesh '" + mesh.name + "': axis is zero");
+  if (mesh.mesh.triangle_count() == 0) throw BadInput<std::invalid_argument>("mesh '" + mesh.name + "': no triangles");
   mesh.axis_dir *= 1.0 / l;
   if (mesh.mesh.topology.size() != mesh.mesh.vertices.size()) {
     Vec3 lo, hi;
@@ -76,7 +77,7 @@ std::size_t System::add_mesh(RotatingMesh mesh) {
 
 void System::set_mesh_omega(std::size_t wall, double omega_rad_s) {
   const WallDef& w = impl_->walls.at(wall);
-  if (w.kind != WallKind::kMesh) throw std::invalid_argument("wall '" + w.name + "' is not a mesh");
+  if (w.kind != WallKind::kMesh) throw BadInput<std::invalid_argument>("wall '" + w.name + "' is not a mesh");
   impl_->meshes[w.index]->def.omega_rad_s = omega_rad_s;
 }
 
@@ -86,7 +87,7 @@ bool System::wall_enabled(std::size_t wall) const { return impl_->walls.at(wall)
 
 void System::set_cylinder_start(std::size_t wall, double axial_m) {
   const WallDef& w = impl_->walls.at(wall);
-  if (w.kind != WallKind::kCylinder) throw std::invalid_argument("wall '" + w.name + "' is not a cylinder");
+  if (w.kind != WallKind::kCylinder) throw BadInput<std::invalid_argument>("wall '" + w.name + "' is not a cylinder");
   impl_->cylinder_start[w.index] = axial_m;
 }
 
@@ -103,13 +104,13 @@ const std::string& System::wall_name(std::size_t wall) const { return impl_->wal
 
 const RotatingMesh& System::mesh(std::size_t wall) const {
   const WallDef& w = impl_->walls.at(wall);
-  if (w.kind != WallKind::kMesh) throw std::invalid_argument("wall '" + w.name + "' is not a mesh");
+  if (w.kind != WallKind::kMesh) throw BadInput<std::invalid_argument>("wall '" + w.name + "' is not a mesh");
   return impl_->meshes[w.index]->def;
 }
 
 double System::mesh_angle_rad(std::size_t wall) const {
   const WallDef& w = impl_->walls.at(wall);
-  if (w.kind != WallKind::kMesh) throw std::invalid_argument("wall '" + w.name + "' is not a mesh");
+  if (w.kind != WallKind::kMesh) throw BadInput<std::invalid_argument>("wall '" + w.name + "' is not a mesh");
   return impl_->meshes[w.index]->angle;
 }
 
@@ -149,7 +150,7 @@ void System::initialize() {
 void System::setup() {
   Impl& m = *impl_;
   const auto& inlets = regions_->inlets;
-  if (p_.size() == 0 && inlets.empty()) throw std::runtime_error("no particles");
+  if (p_.size() == 0 && inlets.empty()) throw BadInput<std::runtime_error>("no particles");
 #ifdef _OPENMP
   m.nthreads = cfg_.threads > 0 ? cfg_.threads : omp_get_max_threads();
   // Small systems run faster on one thread than through the barriers; an explicit count holds.
@@ -178,20 +179,20 @@ void System::setup() {
           m.any_cohesion |= c.cohesion_model != contact::CohesionModel::kNone;
         }
       } else if (needed)
-        throw std::runtime_error("material pair '" + materials_.material(static_cast<MaterialIndex>(a)).name + "' / '" +
-                                 materials_.material(static_cast<MaterialIndex>(b)).name + "' is not set");
+        throw BadInput<std::runtime_error>("material pair '" + materials_.material(static_cast<MaterialIndex>(a)).name + "' / '" +
+                                           materials_.material(static_cast<MaterialIndex>(b)).name + "' is not set");
     }
   // Timestep: the smallest Rayleigh time of the particles and of what the inlets will bring.
   double tr = rayleigh_time_s();
   for (const auto& in : inlets)
     tr = std::min(tr, rayleigh_time(in.def.spec.sizes.smallest_m(), materials_.material(in.def.spec.material)));
   dt_ = cfg_.dt_s > 0.0 ? cfg_.dt_s : cfg_.rayleigh_fraction * tr;
-  if (!(dt_ > 0.0)) throw std::runtime_error("timestep must be > 0");
+  if (!(dt_ > 0.0)) throw BadInput<std::runtime_error>("timestep must be > 0");
   if (dt_ > cfg_.max_rayleigh_fraction * tr) {
     std::ostringstream os;
     os << "timestep " << dt_ << " s is " << dt_ / tr << " of the Rayleigh time " << tr
        << " s: unstable (at most " << cfg_.max_rayleigh_fraction << ")";
-    throw std::runtime_error(os.str());
+    throw BadInput<std::runtime_error>(os.str());
   }
   m.r_max = std::max(cfg_.max_radius_m, p_.size() ? *std::max_element(p_.radius.begin(), p_.radius.end()) : 0.0);
   for (const auto& in : inlets) m.r_max = std::max(m.r_max, in.def.spec.sizes.largest_m());
@@ -202,7 +203,7 @@ void System::setup() {
       Vec3 e;
       e.at(pb.axis) = 1.0;
       if (std::abs(dot(e, ms->def.axis_dir)) < 1.0 - 1e-12 && ms->def.omega_rad_s != 0.0)
-        throw std::runtime_error("mesh '" + ms->def.name + "': a turning mesh must turn about the periodic axis");
+        throw BadInput<std::runtime_error>("mesh '" + ms->def.name + "': a turning mesh must turn about the periodic axis");
       Vec3 lo, hi;
       ms->def.mesh.bounds(lo, hi);
       ms->def.mesh.weld(1e-9 * std::max(1e-3, norm(hi - lo)), pb.axis, pb.hi_m - pb.lo_m);
@@ -218,9 +219,9 @@ void System::setup() {
   // The extra contact histories, sized from the registry rows of the laws that can meet.
   m.hist = engine::HistoryLayout::for_pairs(met);
   if (m.hist.width > engine::kMaxHistoryBlocks)
-    throw std::runtime_error("the contact laws in use keep " + std::to_string(3 * m.hist.width) +
-                             " doubles of history per contact; the engine holds at most " +
-                             std::to_string(3 * engine::kMaxHistoryBlocks));
+    throw BadInput<std::runtime_error>("the contact laws in use keep " + std::to_string(3 * m.hist.width) +
+                                       " doubles of history per contact; the engine holds at most " +
+                                       std::to_string(3 * engine::kMaxHistoryBlocks));
   // The contact loop compiled for EPSD hands it the rolling slot's history (core/forces.cpp).
   if (m.any_epsd && m.hist.rolling_blocks == 0)
     throw std::logic_error("the registry row of the EPSD rolling law keeps no history");

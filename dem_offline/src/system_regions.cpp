@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "auger/dem/checkpoint.hpp"
+#include "auger/dem/errors.hpp"
 #include "auger/dem/system.hpp"
 #include "system_regions.hpp"
 
@@ -53,7 +54,7 @@ class Placer {
         hk_[k] = L_ / nc;
         lo_.at(k) = pb.lo_m;
       } else if ((hi_[k] - lo_[k]) / h_ > 1e6) {
-        throw std::invalid_argument("insertion: region too large for the particle size (over 1e6 cells)");
+        throw OverLimit<std::invalid_argument>("insertion: region too large for the particle size (over 1e6 cells)");
       }
     }
     region_volume_ = region.volume_m3();
@@ -147,13 +148,13 @@ class Placer {
 
 void check_spec(const InsertSpec& s, bool need_target) {
   s.sizes.validate();
-  if (!(s.region.volume_m3() > 0.0)) throw std::invalid_argument("insertion: the region has no volume");
+  if (!(s.region.volume_m3() > 0.0)) throw BadInput<std::invalid_argument>("insertion: the region has no volume");
   if (need_target && s.count == 0 && !(s.mass_kg > 0.0) && !(s.packing_fraction > 0.0))
-    throw std::invalid_argument("insertion: give a count, a mass or a packing fraction");
+    throw BadInput<std::invalid_argument>("insertion: give a count, a mass or a packing fraction");
   if (s.packing_fraction < 0.0 || s.packing_fraction >= 1.0)
-    throw std::invalid_argument("insertion: packing fraction must be in [0, 1)");
-  if (s.max_attempts < 1) throw std::invalid_argument("insertion: max_attempts must be >= 1");
-  if (s.gap_m < 0.0) throw std::invalid_argument("insertion: gap must be >= 0");
+    throw BadInput<std::invalid_argument>("insertion: packing fraction must be in [0, 1)");
+  if (s.max_attempts < 1) throw BadInput<std::invalid_argument>("insertion: max_attempts must be >= 1");
+  if (s.gap_m < 0.0) throw BadInput<std::invalid_argument>("insertion: gap must be >= 0");
 }
 
 }  // namespace
@@ -174,12 +175,12 @@ InsertReport System::insert(const InsertSpec& spec) {
       std::ostringstream os;
       os << "insertion: the target needs at least " << least << " particles; at most " << kMaxParticles
          << " may be inserted (a smaller count, mass, packing fraction or region)";
-      throw std::invalid_argument(os.str());
+      throw OverLimit<std::invalid_argument>(os.str());
     }
   }
   if (initialized_ && spec.sizes.largest_m() > max_radius_m())
-    throw std::invalid_argument("insertion: radii above the " + std::to_string(max_radius_m()) +
-                                " m the lists were built for (set SystemConfig::max_radius_m)");
+    throw BadInput<std::invalid_argument>("insertion: radii above the " + std::to_string(max_radius_m()) +
+                                          " m the lists were built for (set SystemConfig::max_radius_m)");
   const double density = materials_.material(spec.material).density_kg_m3;
   SplitMix64 rng(spec.seed);
   auto blocked = [&](const Vec3& x, double r) { return touches_wall(x, r) || (spec.reject && spec.reject(x, r)); };
@@ -208,10 +209,11 @@ InsertReport System::insert(const InsertSpec& spec) {
 
 std::size_t System::add_inlet(Inlet inlet) {
   check_spec(inlet.spec, false);
-  if (!(inlet.rate_kg_s >= 0.0)) throw std::invalid_argument("inlet '" + inlet.name + "': rate must be >= 0");
-  if (inlet.every_steps == 0) throw std::invalid_argument("inlet '" + inlet.name + "': every_steps must be >= 1");
+  if (!(inlet.rate_kg_s >= 0.0)) throw BadInput<std::invalid_argument>("inlet '" + inlet.name + "': rate must be >= 0");
+  if (inlet.every_steps == 0)
+    throw BadInput<std::invalid_argument>("inlet '" + inlet.name + "': every_steps must be >= 1");
   if (initialized_ && inlet.spec.sizes.largest_m() > max_radius_m())
-    throw std::invalid_argument("inlet '" + inlet.name + "': radii above the largest the lists were built for");
+    throw BadInput<std::invalid_argument>("inlet '" + inlet.name + "': radii above the largest the lists were built for");
   InletState st;
   st.rng = SplitMix64(inlet.spec.seed);
   st.def = std::move(inlet);
@@ -223,8 +225,10 @@ std::size_t System::add_inlet(Inlet inlet) {
 }
 
 std::size_t System::add_outlet(Outlet outlet) {
-  if (!(outlet.region.volume_m3() > 0.0)) throw std::invalid_argument("outlet '" + outlet.name + "': no volume");
-  if (outlet.every_steps == 0) throw std::invalid_argument("outlet '" + outlet.name + "': every_steps must be >= 1");
+  if (!(outlet.region.volume_m3() > 0.0))
+    throw BadInput<std::invalid_argument>("outlet '" + outlet.name + "': no volume");
+  if (outlet.every_steps == 0)
+    throw BadInput<std::invalid_argument>("outlet '" + outlet.name + "': every_steps must be >= 1");
   regions_->outlets.push_back({std::move(outlet), {}, {}});
   regions_active_ = true;
   return regions_->outlets.size() - 1;
@@ -232,7 +236,7 @@ std::size_t System::add_outlet(Outlet outlet) {
 
 std::size_t System::add_flow_plane(FlowPlane plane) {
   const double l = norm(plane.normal);
-  if (!(l > 0.0)) throw std::invalid_argument("flow plane '" + plane.name + "': normal is zero");
+  if (!(l > 0.0)) throw BadInput<std::invalid_argument>("flow plane '" + plane.name + "': normal is zero");
   plane.normal *= 1.0 / l;
   regions_->planes.push_back({std::move(plane), {}});
   regions_active_ = true;
@@ -240,7 +244,7 @@ std::size_t System::add_flow_plane(FlowPlane plane) {
 }
 
 void System::feed_inlet(std::size_t inlet, double mass_kg) {
-  if (!(mass_kg >= 0.0)) throw std::invalid_argument("feed_inlet: mass must be >= 0");
+  if (!(mass_kg >= 0.0)) throw BadInput<std::invalid_argument>("feed_inlet: mass must be >= 0");
   regions_->inlets.at(inlet).fed_kg += mass_kg;
 }
 

@@ -2,6 +2,7 @@
 // whose errors name file, line and key, and a scenario file parsed whole with its [case] kind.
 #include "toml_keys.hpp"
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/run_limits.hpp"
 #include "auger/toml_check.hpp"
 
@@ -30,15 +31,23 @@ std::string Keys::at(const char* key) const {
   return (n ? line_of(file_, *n) : line_of(file_, t_)) + ": " + section_ + " " + key;
 }
 
-void Keys::fail(const char* key, const std::string& what) const { throw std::runtime_error(at(key) + " " + what); }
+void Keys::fail(const char* key, const std::string& what) const { throw BadInput<std::runtime_error>(at(key) + " " + what); }
+
+void Keys::fail(const char* key, const std::string& what, const std::exception& cause) const {
+  rethrow_as_input(cause, at(key) + " " + what);
+}
+
+void Keys::over_limit(const char* key, const std::string& what) const {
+  throw OverLimit<std::runtime_error>(at(key) + " " + what);
+}
 
 void Keys::allow(std::initializer_list<const char*> known) const {
-  toml_check::unknown_keys(t_, file_, section_, std::set<std::string>(known.begin(), known.end()));
+  toml_check::unknown_keys<BadInput<std::runtime_error>>(t_, file_, section_, std::set<std::string>(known.begin(), known.end()));
 }
 
 const toml::node* Keys::need(const char* key) const {
   const toml::node* n = t_.get(key);
-  if (!n) throw std::runtime_error(line_of(file_, t_) + ": " + section_ + " needs the key '" + key + "'");
+  if (!n) throw BadInput<std::runtime_error>(line_of(file_, t_) + ": " + section_ + " needs the key '" + key + "'");
   return n;
 }
 
@@ -149,18 +158,18 @@ std::vector<const toml::table*> Keys::tables(const char* key) const {
 
 toml::table parse_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path + ": is a folder, not a scenario file");
-  if (!std::filesystem::exists(path, ec)) throw std::runtime_error(path + ": no such file");
+  if (std::filesystem::is_directory(path, ec)) throw IoFailure(path + ": is a folder, not a scenario file");
+  if (!std::filesystem::exists(path, ec)) throw IoFailure(path + ": no such file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  if (!in) throw IoFailure(path + ": cannot open");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  toml_check::refuse_unparseable(text, path);
+  toml_check::refuse_unparseable<BadInput<std::runtime_error>>(text, path);
   try {
     return toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
-    throw std::runtime_error(os.str());
+    throw BadInput<std::runtime_error>(os.str());
   }
 }
 
@@ -169,14 +178,14 @@ double Keys::dt(const char* key) const {
   if (v != 0.0 && !(v >= kMinDt_s && v <= kMaxDt_s)) {
     std::ostringstream os;
     os << "must be 0 (automatic) or within " << kMinDt_s << " .. " << kMaxDt_s << " s (is " << v << ")";
-    fail(key, os.str());
+    over_limit(key, os.str());
   }
   return v;
 }
 
 int Keys::threads(const char* key) const {
   const std::int64_t v = integer(key, 0);
-  if (v > kMaxThreads) fail(key, "must be at most " + std::to_string(kMaxThreads) + " (is " + std::to_string(v) + ")");
+  if (v > kMaxThreads) over_limit(key, "must be at most " + std::to_string(kMaxThreads) + " (is " + std::to_string(v) + ")");
   return static_cast<int>(v);
 }
 
@@ -185,7 +194,7 @@ double Keys::rayleigh_fraction(const char* key, double fallback) const {
   if (v < kMinRayleighFraction || v > kMaxRayleighFraction) {
     std::ostringstream os;
     os << "must be within " << kMinRayleighFraction << " .. " << kMaxRayleighFraction << " (is " << v << ")";
-    fail(key, os.str());
+    over_limit(key, os.str());
   }
   return v;
 }

@@ -2,6 +2,7 @@
 // Reading TOML tables key by key for the scenario parsers: every error names the file, the line
 // and the key; unknown keys and missing required keys are errors. Private to dem_offline/src.
 #include <cstdint>
+#include <exception>
 #include <initializer_list>
 #include <optional>
 #include <set>
@@ -49,7 +50,12 @@ class Keys {
 
   /// "file:line: [section] key" for the key (or the table when the key is absent).
   std::string at(const char* key) const;
+  /// Throws BadInput<std::runtime_error>("file:line: [section] key what").
   [[noreturn]] void fail(const char* key, const std::string& what) const;
+  /// The same for a checked value's error `cause` (errors.hpp rethrow_as_input): a limit stays one.
+  [[noreturn]] void fail(const char* key, const std::string& what, const std::exception& cause) const;
+  /// The same as OverLimit<std::runtime_error>: a value beyond a documented limit.
+  [[noreturn]] void over_limit(const char* key, const std::string& what) const;
   const std::string& file() const { return file_; }
   const std::string& section() const { return section_; }
   const toml::table& raw() const { return t_; }
@@ -60,8 +66,8 @@ class Keys {
   const toml::node* need(const char* key) const;
 };
 
-/// Parses a file; a syntax error becomes std::runtime_error "file:line:column: what"; a folder
-/// or a missing file is refused by name.
+/// Parses a file; a syntax error becomes BadInput<std::runtime_error> "file:line:column: what"; a
+/// folder, a missing or unreadable file IoFailure, by name.
 toml::table parse_file(const std::string& path);
 
 /// The [case] kind of a scenario file ("ref160" when there is no [case] or no kind).

@@ -1,6 +1,7 @@
 // The mean axial velocity in a cross-section slice (velocity_field.hpp): particle visits and v_x
 // summed per (y, z) bin, their means and occupancy, and the CSV the plots read.
 #include "auger/dem/velocity_field.hpp"
+#include "auger/dem/errors.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -14,8 +15,9 @@ namespace auger::dem {
 VelocityField::VelocityField(double x_lo, double x_hi, double y_lo, double y_hi, double z_lo, double z_hi,
                              std::size_t ny, std::size_t nz, double period)
     : x_lo_(x_lo), x_hi_(x_hi), y_lo_(y_lo), z_lo_(z_lo), period_(period), ny_(ny), nz_(nz) {
-  if (!(x_hi > x_lo) || !(y_hi > y_lo) || !(z_hi > z_lo)) throw std::invalid_argument("velocity field: empty range");
-  if (ny == 0 || nz == 0) throw std::invalid_argument("velocity field: no bins");
+  if (!(x_hi > x_lo) || !(y_hi > y_lo) || !(z_hi > z_lo))
+    throw BadInput<std::invalid_argument>("velocity field: empty range");
+  if (ny == 0 || nz == 0) throw BadInput<std::invalid_argument>("velocity field: no bins");
   dy_ = (y_hi - y_lo) / static_cast<double>(ny);
   dz_ = (z_hi - z_lo) / static_cast<double>(nz);
   vx_sum_.assign(ny * nz, 0.0);
@@ -47,7 +49,7 @@ double VelocityField::occupancy(std::size_t j, std::size_t k) const {
 
 void VelocityField::write_csv(const std::string& path, const std::string& comment) const {
   std::ofstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  if (!f) throw IoFailure(path + ": cannot open for writing");
   f << "# " << comment << "\n# " << samples_ << " samples, slice x in [" << x_lo_ << ", " << x_hi_
     << ") m\ny_m,z_m,occupancy,vx_mean_m_s\n"
     << std::setprecision(6);
@@ -58,8 +60,8 @@ void VelocityField::write_csv(const std::string& path, const std::string& commen
 
 void VelocityField::set_sums(std::vector<double> vx_sum, std::vector<double> visits, std::size_t samples) {
   if (vx_sum.size() != vx_sum_.size() || visits.size() != visits_.size())
-    throw std::invalid_argument("velocity field: " + std::to_string(vx_sum.size()) + " bins restored, " +
-                                std::to_string(vx_sum_.size()) + " configured");
+    throw BadInput<std::invalid_argument>("velocity field: " + std::to_string(vx_sum.size()) + " bins restored, " +
+                                          std::to_string(vx_sum_.size()) + " configured");
   vx_sum_ = std::move(vx_sum);
   visits_ = std::move(visits);
   samples_ = samples;

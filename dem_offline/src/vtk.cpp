@@ -1,6 +1,7 @@
 // ParaView snapshots (vtk.hpp): particles written as .vtu points and a mesh at its turned pose as
 // .vtp polygons, both in ASCII VTK XML.
 #include "auger/dem/vtk.hpp"
+#include "auger/dem/errors.hpp"
 
 #include <fstream>
 #include <iomanip>
@@ -20,7 +21,7 @@ void vec_array(std::ofstream& out, const char* name, const std::vector<Vec3>& v)
 
 void write_particles_vtu(const System& sys, const std::string& path) {
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  if (!out) throw IoFailure(path + ": cannot open for writing");
   const Particles& p = sys.particles();
   const std::size_t n = p.size();
   out << std::setprecision(9);
@@ -42,15 +43,15 @@ void write_particles_vtu(const System& sys, const std::string& path) {
   out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) out << "1\n";  // VTK_VERTEX
   out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-  if (!out) throw std::runtime_error(path + ": write failed");
+  if (!out) throw IoFailure(path + ": write failed");
 }
 
 void write_mesh_vtp(const TriangleMesh& mesh, const std::string& path, const Vec3& axis_point, const Vec3& axis_dir,
                     double angle_rad) {
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  if (!out) throw IoFailure(path + ": cannot open for writing");
   const double l = norm(axis_dir);
-  if (!(l > 0.0)) throw std::invalid_argument(path + ": axis is zero");
+  if (!(l > 0.0)) throw BadInput<std::invalid_argument>(path + ": axis is zero");
   const Rot3 rot = Rot3::about(axis_dir * (1.0 / l), angle_rad);
   std::vector<Vec3> pts;
   pts.reserve(mesh.vertices.size());
@@ -66,7 +67,7 @@ void write_mesh_vtp(const TriangleMesh& mesh, const std::string& path, const Vec
   out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
   for (std::size_t t = 0; t < nt; ++t) out << 3 * (t + 1) << '\n';
   out << "</DataArray>\n</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
-  if (!out) throw std::runtime_error(path + ": write failed");
+  if (!out) throw IoFailure(path + ": write failed");
 }
 
 }  // namespace auger::dem

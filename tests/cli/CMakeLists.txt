@@ -137,4 +137,30 @@ if(TARGET auger-dem)
   set_tests_properties(cli_dem_check_names_key PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "window19.toml:10: \\[run\\] max_s : steady state: max_s = 3.4, must be above")
   set_tests_properties(cli_dem_check_shipped PROPERTIES LABELS cli)
+  # The exit status says the kind of failure (dem_exit.hpp, --help): 2 a bad key in a scenario,
+  # an absurd value or option; 5 a file that cannot be read. Checked by status, not message.
+  file(WRITE ${cli_dir}/badkey.toml "[run]\nspeed_rpm = 30\nspeed = 4\n")
+  foreach(t badkey_run badkey_check dt_limit bad_option missing)
+    if(t STREQUAL "badkey_run")
+      set(expect 2)
+      set(args run ${cli_dir}/badkey.toml)
+    elseif(t STREQUAL "badkey_check")
+      set(expect 2)
+      set(args check ${cli_dir}/badkey.toml)
+    elseif(t STREQUAL "dt_limit")
+      set(expect 2)
+      set(args run ${cli_dir}/dt18.toml)
+    elseif(t STREQUAL "bad_option")
+      set(expect 2)
+      set(args run ${cli_dir}/badkey.toml --threads 100000)
+    else()
+      set(expect 5)
+      set(args check ${cli_dir}/no_such_scenario.toml)
+    endif()
+    string(REPLACE ";" "|" args "${args}")  # one -D value; the script splits it again
+    add_test(NAME cli_dem_exit_${t}
+             COMMAND ${CMAKE_COMMAND} -DEXPECT=${expect} -DPROGRAM=$<TARGET_FILE:auger-dem> -DARGS=${args}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+    set_tests_properties(cli_dem_exit_${t} PROPERTIES LABELS cli)
+  endforeach()
 endif()

@@ -1,6 +1,7 @@
 // The rows of the contact-law registry (contact/registry.hpp) and each law's factory, which checks
 // the pair properties it reads; a property that none of a pair's chosen laws reads is refused.
 #include "auger/dem/contact/registry.hpp"
+#include "auger/dem/errors.hpp"
 
 #include <cstring>
 #include <stdexcept>
@@ -10,7 +11,8 @@ namespace auger::dem::contact {
 namespace {
 
 void check_nonnegative(const char* what, double v) {
-  if (!(v >= 0.0)) throw std::invalid_argument(std::string("pair ") + what + " must be >= 0, got " + std::to_string(v));
+  if (!(v >= 0.0))
+    throw BadInput<std::invalid_argument>(std::string("pair ") + what + " must be >= 0, got " + std::to_string(v));
 }
 
 void configure_hertz_mindlin(const PairProperties& p, PairCoefficients& c) {
@@ -42,8 +44,8 @@ void configure_no_cohesion(const PairProperties&, PairCoefficients& c) { c.cohes
 
 void configure_sjkr(const PairProperties& p, PairCoefficients& c) {
   if (!(p.cohesion_energy_density_J_m3 > 0.0))
-    throw std::invalid_argument("cohesion 'sjkr' needs cohesion_energy_density_J_m3 > 0, got " +
-                                std::to_string(p.cohesion_energy_density_J_m3));
+    throw BadInput<std::invalid_argument>("cohesion 'sjkr' needs cohesion_energy_density_J_m3 > 0, got " +
+                                          std::to_string(p.cohesion_energy_density_J_m3));
   c.cohesion_model = CohesionModel::kSjkr;
   c.sjkr = SjkrCohesion{p.cohesion_energy_density_J_m3};
 }
@@ -89,8 +91,8 @@ std::string law_names(LawSlot slot) {
 const LawEntry& find_law(LawSlot slot, const std::string& name) {
   for (const LawEntry& e : laws())
     if (e.slot == slot && name == e.name) return e;
-  throw std::invalid_argument(std::string("unknown ") + slot_name(slot) + " law '" + name + "' (known: " +
-                              law_names(slot) + ")");
+  throw BadInput<std::invalid_argument>(std::string("unknown ") + slot_name(slot) + " law '" + name + "' (known: " +
+                                        law_names(slot) + ")");
 }
 
 void configure_laws(const PairProperties& p, PairCoefficients& c) {
@@ -107,9 +109,9 @@ void configure_laws(const PairProperties& p, PairCoefficients& c) {
     bool read = false;
     for (const LawEntry* e : chosen) read |= std::strstr(e->properties, o.name) != nullptr;
     if (!read)
-      throw std::invalid_argument(std::string("pair property ") + o.name + " = " + std::to_string(o.value) +
-                                  " is read by none of the chosen laws (" + p.contact_model + ", " + p.rolling_model +
-                                  ", " + p.cohesion_model + ")");
+      throw BadInput<std::invalid_argument>(std::string("pair property ") + o.name + " = " + std::to_string(o.value) +
+                                            " is read by none of the chosen laws (" + p.contact_model + ", " + p.rolling_model +
+                                            ", " + p.cohesion_model + ")");
   }
   for (const LawEntry* e : chosen) e->configure(p, c);
   for (const LawEntry* e : chosen) c.history_doubles[static_cast<int>(e->slot)] = static_cast<std::uint8_t>(e->history_doubles);

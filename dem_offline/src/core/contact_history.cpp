@@ -7,6 +7,7 @@
 #include <string>
 
 #include "auger/dem/contact/registry.hpp"
+#include "auger/dem/errors.hpp"
 
 namespace auger::dem::engine {
 
@@ -19,8 +20,8 @@ HistoryLayout HistoryLayout::for_pairs(const std::vector<const PairCoefficients*
     for (std::size_t s = 0; s < 3; ++s) doubles[s] = std::max<std::uint32_t>(doubles[s], c->history_doubles[s]);
   // The contact law's history is the tangential spring, which the engine keeps on its own.
   if (doubles[kContact] > 3)
-    throw std::runtime_error("the contact law in use keeps " + std::to_string(doubles[kContact]) +
-                             " doubles of history; the engine keeps 3 (the tangential spring)");
+    throw BadInput<std::runtime_error>("the contact law in use keeps " + std::to_string(doubles[kContact]) +
+                                       " doubles of history; the engine keeps 3 (the tangential spring)");
   auto blocks = [](std::uint32_t d) { return (d + 2) / 3; };
   HistoryLayout h;
   h.rolling = 0;

@@ -12,6 +12,7 @@
 #endif
 
 #include "auger/dem/contact/registry.hpp"
+#include "auger/dem/errors.hpp"
 #include "core/engine_state.hpp"
 #include "core/wall_detection.hpp"
 
@@ -410,7 +411,7 @@ void System::compute_forces_with() {
        << " reached " << tot.max_overlap << " of the effective radius (limit " << cfg_.max_overlap_fraction
        << "): the timestep is too long for the impacts, or spheres are squeezed in a jam (raise the limit "
           "only for the latter)";
-    throw std::runtime_error(os.str());
+    throw Unstable(os.str());
   }
 }
 

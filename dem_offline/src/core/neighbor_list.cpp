@@ -7,6 +7,7 @@
 #include <string>
 #include <type_traits>
 
+#include "auger/dem/errors.hpp"
 #include "core/engine_state.hpp"
 
 namespace auger::dem {
@@ -59,7 +60,7 @@ CellGrid make_grid(const std::vector<Vec3>& x, double cut, const Periodic& pb) {
     csize *= 1.26;
   }
   if (pb.axis >= 0 && g.nc[pb.axis] < 3)
-    throw std::runtime_error("the periodic length must be at least 3 x (2 r_max + skin) = " + std::to_string(3 * cut) + " m");
+    throw BadInput<std::runtime_error>("the periodic length must be at least 3 x (2 r_max + skin) = " + std::to_string(3 * cut) + " m");
   g.lo = lo;
   return g;
 }
@@ -78,7 +79,7 @@ void wrap_positions(std::vector<Vec3>& xs, const Periodic& pb, std::uint64_t ste
     }
   for (const auto& x : xs)
     if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
-      throw std::runtime_error("a particle position is not finite at step " + std::to_string(step));
+      throw Unstable("a particle position is not finite at step " + std::to_string(step));
 }
 
 // Sorts the particles by cell (counting sort, stable: deterministic) for locality, with the

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "auger/dem/errors.hpp"
 #include "auger/units.hpp"
 #include "core/engine_state.hpp"
 #include "system_regions.hpp"
@@ -13,11 +14,11 @@ using engine::kWallSlots;
 
 std::uint32_t System::add_particle(const Vec3& x, const Vec3& v, double radius_m, MaterialIndex material,
                                    const Vec3& w) {
-  if (!(radius_m > 0.0)) throw std::invalid_argument("particle radius must be > 0");
+  if (!(radius_m > 0.0)) throw BadInput<std::invalid_argument>("particle radius must be > 0");
   if (initialized_ && radius_m > impl_->r_max)
-    throw std::invalid_argument("particle radius " + std::to_string(radius_m) + " m is above the " +
-                                std::to_string(impl_->r_max) +
-                                " m the lists were built for (set SystemConfig::max_radius_m)");
+    throw BadInput<std::invalid_argument>("particle radius " + std::to_string(radius_m) + " m is above the " +
+                                          std::to_string(impl_->r_max) +
+                                          " m the lists were built for (set SystemConfig::max_radius_m)");
   const Material& m = materials_.material(material);
   const double mass = m.density_kg_m3 * (4.0 / 3.0) * kPi * radius_m * radius_m * radius_m;
   const std::uint32_t id = next_id_++;

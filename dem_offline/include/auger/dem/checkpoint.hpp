@@ -48,7 +48,8 @@ class ByteWriter {
 };
 
 /// Reads what a ByteWriter wrote; every read is bounds-checked and a short or inconsistent
-/// buffer throws std::runtime_error naming `name` (the file), the byte offset and `what`.
+/// buffer throws std::runtime_error (an InputError, errors.hpp) naming `name` (the file), the byte
+/// offset and `what`.
 class ByteReader {
  public:
   ByteReader(const std::string& bytes, std::string name) : buf_(bytes), name_(std::move(name)) {}
@@ -106,20 +107,21 @@ class ByteReader {
 };
 
 /// Writes `payload` framed as above to `path`, through a temporary file renamed into place (a
-/// crash never leaves a half-written checkpoint under the name). Throws std::runtime_error on
+/// crash never leaves a half-written checkpoint under the name). Throws IoFailure (errors.hpp) on
 /// I/O failure.
 void write_checkpoint_file(const std::string& path, const std::string& payload);
 
 /// Reads and checks a checkpoint file: magic, version, byte order, length and checksum.
-/// Returns the payload. Throws std::runtime_error naming the file and the fault.
+/// Returns the payload. Throws std::runtime_error naming the file and the fault: IoFailure when it
+/// cannot be opened, BadInput when it is not a checkpoint this build reads (errors.hpp).
 std::string read_checkpoint_file(const std::string& path);
 
 /// Opens a run's series file (a time-series CSV beside its checkpoints). A new run (`bytes`
 /// 0) writes it anew and gets true: the caller writes the header. A restarted run cuts it back
 /// to `bytes`, its length at the checkpoint, and appends (the rows written after the
-/// checkpoint are written again) and gets false. Throws std::runtime_error naming the file
-/// when it cannot be opened, or is missing or shorter than `bytes` (not this run's series;
-/// then nothing is changed).
+/// checkpoint are written again) and gets false. Throws std::runtime_error naming the file:
+/// IoFailure when it cannot be opened, BadInput when it is missing or shorter than `bytes` (not
+/// this run's series; then nothing is changed).
 bool open_series(std::ofstream& f, const std::string& path, std::uint64_t bytes);
 /// The length of an open series file, flushed first: what its checkpoint records.
 std::uint64_t series_bytes(std::ofstream& f, const std::string& path);

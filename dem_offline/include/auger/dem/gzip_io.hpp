@@ -5,7 +5,8 @@
 namespace auger::dem {
 
 /// The whole content of a file, decompressed when it starts with the gzip magic bytes.
-/// Throws std::runtime_error naming the file when it cannot be read or decompressed.
+/// Throws std::runtime_error naming the file: IoFailure when it cannot be opened, BadInput when
+/// it cannot be decompressed (errors.hpp).
 std::string read_file_maybe_gzip(const std::string& path);
 
 }  // namespace auger::dem

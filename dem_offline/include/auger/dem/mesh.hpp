@@ -38,7 +38,8 @@ struct TriangleMesh {
 constexpr double kMaxStlCoordinate_m = 1.0e4;
 
 /// Reads an STL file, ASCII or binary, plain or gzip-compressed. Coordinates are multiplied by
-/// scale (e.g. 1e-3 for a file in mm). Throws std::runtime_error naming the file and, for ASCII,
+/// scale (e.g. 1e-3 for a file in mm). Throws std::runtime_error (IoFailure when it cannot be
+/// opened, else BadInput; errors.hpp) naming the file and, for ASCII,
 /// the line on a parse error; naming the file, triangle and vertex for a coordinate that is not
 /// finite or beyond +-kMaxStlCoordinate_m.
 TriangleMesh read_stl(const std::string& path, double scale = 1.0);

@@ -65,7 +65,7 @@ inline constexpr const char* kRef160DirEnv = "AUGER_REF160_DIR";
 /// without screw.stl.gz is an error); else, from the program's folder EXE, an installed layout
 /// EXE/../share/auger/cases/REF-160, the build tree (EXE/../.. is the checkout: ROOT/shared/cases/
 /// REF-160 or ROOT/../shared/cases/REF-160), then ../shared/cases/REF-160 and shared/cases/REF-160
-/// from the current directory. Throws std::runtime_error listing where it looked.
+/// from the current directory. Throws IoError (a std::runtime_error) listing where it looked.
 std::string find_ref160_dir(const std::vector<std::string>& candidates = {});
 
 }  // namespace auger::dem

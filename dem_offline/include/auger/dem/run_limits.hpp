@@ -1,7 +1,8 @@
 #pragma once
 /// Limits of the values in scenario and sweep files that size a run's time, memory or threads,
 /// checked where the files are read (docs/dem.md lists them). A value beyond them is refused
-/// with the file, the line and the key, rather than running for ever or exhausting memory.
+/// with the file, the line and the key, rather than running for ever or exhausting memory; the
+/// refusal is a LimitError (errors.hpp).
 #include <cstdint>
 #include <string>
 
@@ -25,12 +26,13 @@ constexpr double kMaxMeshSegments = 1e7;
 /// for a conveyor charge; what lies beyond is a mistyped time or timestep.
 constexpr double kMaxRunSteps = 1e9;
 
-/// Throws std::runtime_error("<where>: dt_s ... ") unless dt_s is 0 or within the limits.
+/// Throws OverLimit<std::runtime_error>("<where>: dt_s ... ") (errors.hpp: a LimitError) unless
+/// dt_s is 0 or within the limits.
 void check_dt(double dt_s, const std::string& where);
-/// Throws std::runtime_error("<where>: threads ... ") unless 0 <= threads <= kMaxThreads.
+/// Throws OverLimit<std::runtime_error>("<where>: threads ... ") unless 0 <= threads <= kMaxThreads.
 void check_threads(long long threads, const std::string& where);
-/// The steps of `seconds` at dt_s; throws std::runtime_error("<where>: ...") when they are more
-/// than kMaxRunSteps or not a count (a negative or NaN time).
+/// The steps of `seconds` at dt_s; throws OverLimit<std::runtime_error>("<where>: ...") when they
+/// are more than kMaxRunSteps, BadInput<std::runtime_error> when not a count (a negative or NaN time).
 std::uint64_t run_steps(double seconds, double dt_s, const std::string& where);
 
 }  // namespace auger::dem

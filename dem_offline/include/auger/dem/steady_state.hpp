@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "auger/dem/errors.hpp"
 #include "auger/dem/measure.hpp"
 
 namespace auger::dem {
@@ -29,10 +30,11 @@ struct SteadyStateOptions {
   std::size_t batches = 8;          ///< batch means for the standard errors
 };
 
-/// A bad option: `field` names it, so that a reader of a file can point at its line.
-struct InvalidSteadyState : std::invalid_argument {
+/// A bad option (an InputError, errors.hpp): `field` names it, so that a reader of a file can
+/// point at its line.
+struct InvalidSteadyState : BadInput<std::invalid_argument> {
   InvalidSteadyState(std::string field_name, const std::string& what)
-      : std::invalid_argument(what), field(std::move(field_name)) {}
+      : BadInput<std::invalid_argument>(what), field(std::move(field_name)) {}
   std::string field;
 };
 
