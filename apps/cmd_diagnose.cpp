@@ -1,6 +1,8 @@
 // auger diagnose: what the model gets wrong, the named cause, the extended model and its gain.
 // auger make-measured: hidden-effect records for tests and demonstrations.
-// auger diagnose-bench: a day of plant data at 10 Hz, generated and diagnosed, timed.
+// auger diagnose-bench: a day of plant data at 10 Hz, generated and diagnosed, timed; --suite
+// the harder test set; --compare-solvers the fits' two inner solvers on the suite's records.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +15,7 @@
 
 #include "auger/diagnosis/bench_suite.hpp"
 #include "auger/diagnosis/diagnose.hpp"
+#include "auger/diagnosis/effects_fit.hpp"
 #include "auger/diagnosis/generator.hpp"
 #include "auger/diagnosis/report.hpp"
 #include "auger/estimator/theory.hpp"
@@ -207,6 +210,170 @@ void add_selection_options(CLI::App* cmd, diagnosis::DiagnoseOptions& o) {
   cmd->add_option("--max-fit-samples", o.max_fit_samples, "longer fit parts are thinned")->capture_default_str();
 }
 
+// The suite's records as run_suite makes them, over the table of `c` (its geometry, or the
+// table's own screw).
+std::vector<diagnosis::SuiteCase> suite_cases(const MakeCli& bench, std::size_t records, std::uint64_t seed,
+                                              Table* model) {
+  MakeCli c = bench;
+  c.config.sessions = 1;
+  c.config.session_s = 10.0;
+  c.config.rate_hz = 1.0;
+  run_generator(c, model);  // resolves the geometry and checks the table
+  diagnosis::GeneratorConfig g = c.config;
+  parse_geometry(c.geometry, &g.D_mm, &g.d_mm, &g.s_mm);
+  if (g.D_mm <= 0.0) {
+    g.D_mm = model->axes[static_cast<std::size_t>(model->find_axis("D_mm"))].values[0];
+    g.d_mm = model->axes[static_cast<std::size_t>(model->find_axis("d_mm"))].values[0];
+    g.s_mm = model->axes[static_cast<std::size_t>(model->find_axis("s_mm"))].values[0];
+  }
+  g.gap_s = 86400.0;
+  const diagnosis::SpeedCurve curve = diagnosis::SpeedCurve::from_table(*model, g.D_mm, g.d_mm, g.s_mm);
+  return diagnosis::make_suite(records, seed, curve, g);
+}
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t k = v.size() / 2;
+  return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
+}
+
+// Times and final scores of the two inner solvers over one kind of fit.
+struct SolverTally {
+  struct Diff {
+    double d;  // our score minus Eigen's: > 0 where Eigen's is lower
+    std::size_t record;
+    std::string candidate;
+  };
+  std::vector<double> t_own, t_eigen;
+  std::vector<Diff> diffs;
+  std::size_t failed_own = 0, failed_eigen = 0;
+
+  // Fits with both solvers, one after the other, the order alternating so that the machine's
+  // load falls on both alike.
+  void fit(const diagnosis::FitData& fd, const diagnosis::Candidate& c, const std::vector<std::uint8_t>& active,
+           const EffectSet* start, bool quick, std::size_t record, diagnosis::FitResult* own = nullptr) {
+    using Clock = std::chrono::steady_clock;
+    diagnosis::FitResult f[2];
+    double secs[2] = {0.0, 0.0};
+    const bool eigen_first = t_own.size() % 2 == 1;
+    for (int pass = 0; pass < 2; ++pass) {
+      const int which = (pass == 0) == eigen_first ? 1 : 0;  // 0: ours, 1: Eigen's
+      const auto t0 = Clock::now();
+      f[which] = diagnosis::fit_candidate(fd, c, active, start, quick,
+                                          which == 1 ? diagnosis::Solver::kEigen : diagnosis::Solver::kOwn);
+      secs[which] = std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    t_own.push_back(secs[0]);
+    t_eigen.push_back(secs[1]);
+    if (!f[0].ok) ++failed_own;
+    if (!f[1].ok) ++failed_eigen;
+    if (f[0].ok && f[1].ok) diffs.push_back({f[0].score() - f[1].score(), record, c.label()});
+    if (own != nullptr) *own = f[0];
+  }
+
+  void print(const char* title, const std::vector<diagnosis::SuiteCase>& cases) {
+    double sum_own = 0.0, sum_eigen = 0.0;
+    for (double t : t_own) sum_own += t;
+    for (double t : t_eigen) sum_eigen += t;
+    std::size_t eigen_lower = 0, own_lower = 0, equal = 0;
+    for (const Diff& d : diffs) {
+      if (d.d > 1e-4) ++eigen_lower;
+      else if (d.d < -1e-4) ++own_lower;
+      else ++equal;
+    }
+    const double n = std::max<double>(1.0, static_cast<double>(diffs.size()));
+    std::printf("%s\n  fits: %zu per solver (%zu compared; failed: ours %zu, Eigen %zu)\n", title, t_own.size(),
+                diffs.size(), failed_own, failed_eigen);
+    std::printf("  time, ours:  total %.2f s, median %.3f ms per fit\n", sum_own, 1e3 * median_of(t_own));
+    std::printf("  time, Eigen: total %.2f s, median %.3f ms per fit\n", sum_eigen, 1e3 * median_of(t_eigen));
+    std::printf("  Eigen / ours: total %.3f, median %.3f\n", sum_eigen / std::max(sum_own, 1e-300),
+                median_of(t_eigen) / std::max(median_of(t_own), 1e-300));
+    std::printf("  score (0.5 ln mse_Q + 0.5 ln mse_P) lower by more than 1e-4: Eigen %.1f %% (%zu), ours %.1f %% "
+                "(%zu); equal within 1e-4: %.1f %% (%zu)\n",
+                100.0 * static_cast<double>(eigen_lower) / n, eigen_lower, 100.0 * static_cast<double>(own_lower) / n,
+                own_lower, 100.0 * static_cast<double>(equal) / n, equal);
+    std::sort(diffs.begin(), diffs.end(), [](const Diff& a, const Diff& b) { return a.d > b.d; });
+    std::printf("  largest differences, Eigen lower (ours - Eigen):\n");
+    for (std::size_t k = 0; k < std::min<std::size_t>(5, diffs.size()) && diffs[k].d > 1e-4; ++k)
+      std::printf("    %+.5f  %s | %s\n", diffs[k].d, cases[diffs[k].record].label.c_str(), diffs[k].candidate.c_str());
+    std::printf("  largest differences, ours lower (ours - Eigen):\n");
+    for (std::size_t k = 0; k < std::min<std::size_t>(5, diffs.size()) && diffs[diffs.size() - 1 - k].d < -1e-4; ++k) {
+      const Diff& d = diffs[diffs.size() - 1 - k];
+      std::printf("    %+.5f  %s | %s\n", d.d, cases[d.record].label.c_str(), d.candidate.c_str());
+    }
+  }
+};
+
+// --compare-solvers: every record of the suite prepared as diagnose() prepares its fit part, a
+// fixed list of candidates (each applicable catalogue effect alone in each of its variants, and
+// the record's true set) fitted from the same start by both inner solvers (full fits); then each
+// refitted quickly from our full fit without a fold of held-out blocks, as the selection's
+// cross-validation does many times per candidate (quick refits).
+void compare_solvers(const Table& model, const std::vector<diagnosis::SuiteCase>& cases,
+                     const diagnosis::DiagnoseOptions& o) {
+  SolverTally full, quick;
+  std::size_t records_used = 0, skipped = 0;
+  EffectSet fixed;
+  for (const auto& kv : model.metadata) {
+    if (kv.first != "effect") continue;
+    Effect e;
+    if (parse_effect(kv.second.data(), kv.second.size(), &e) != Status::kOk || fixed.add(e) != Status::kOk)
+      throw std::invalid_argument("model table: effect line '" + kv.second + "' cannot be read");
+  }
+  for (std::size_t r = 0; r < cases.size(); ++r) {
+    if (r % 10 == 0) std::fprintf(stderr, "record %zu of %zu, %zu full fits so far\n", r, cases.size(), full.t_own.size());
+    const diagnosis::SuiteCase& sc = cases[r];
+    const diagnosis::SpeedCurve curve =
+        diagnosis::SpeedCurve::from_table(model, sc.config.D_mm, sc.config.d_mm, sc.config.s_mm);
+    diagnosis::Excluded excluded;
+    const diagnosis::MeasuredRecord rec =
+        diagnosis::usable_samples(diagnosis::generate_measured(curve, sc.config), curve, &excluded);
+    // The fit part and its thinning exactly as diagnose() makes them.
+    const std::size_t N = rec.size();
+    const double t_split =
+        N == 0 ? 0.0 : rec.t_s.front() + (1.0 - o.holdout_fraction) * (rec.t_s.back() - rec.t_s.front());
+    const auto n_fit =
+        static_cast<std::size_t>(std::lower_bound(rec.t_s.begin(), rec.t_s.end(), t_split) - rec.t_s.begin());
+    if (N < 50 || n_fit < 40 || N - n_fit < 10) {
+      ++skipped;
+      continue;
+    }
+    const std::size_t stride =
+        std::max<std::size_t>(1, (n_fit + o.max_fit_samples - 1) / std::max<std::size_t>(o.max_fit_samples, 1));
+    const diagnosis::FitData fd = diagnosis::make_fit_data(rec, curve, fixed, 0, n_fit, stride);
+    const std::vector<std::uint8_t> active(fd.size(), 1);
+    // The selection's first fold: 15 contiguous blocks, every fifth one held out.
+    std::vector<std::uint8_t> train = active;
+    for (std::size_t i = 0; i < fd.size(); ++i)
+      if ((i * 15 / fd.size()) % 5 == 0) train[i] = 0;
+    ++records_used;
+    std::vector<diagnosis::Candidate> list;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(EffectKind::kCount); ++k) {
+      const auto kind = static_cast<EffectKind>(k);
+      if (!diagnosis::applicable(fd, kind)) continue;
+      for (const diagnosis::Term& t : diagnosis::terms_of(kind)) list.push_back({{t}});
+    }
+    diagnosis::Candidate truth;
+    for (const std::string& name : sc.truth) {
+      EffectKind kind;
+      if (effect_kind_from_name(name.data(), name.size(), &kind)) truth.terms.push_back(diagnosis::terms_of(kind)[0]);
+    }
+    const bool listed = std::any_of(list.begin(), list.end(), [&](const diagnosis::Candidate& c) {
+      return c.label() == truth.label();
+    });
+    if (!truth.terms.empty() && !listed) list.push_back(truth);
+    for (const diagnosis::Candidate& c : list) {
+      diagnosis::FitResult own;
+      full.fit(fd, c, active, nullptr, false, r, &own);
+      if (own.ok) quick.fit(fd, c, train, &own.effects, true, r);
+    }
+  }
+  std::printf("records: %zu (%zu skipped: too few samples)\n", records_used, skipped);
+  full.print("full fits (quick=false, from the catalogue's starts):", cases);
+  quick.print("quick refits (quick=true, from our full fit, a fold of 3 of 15 blocks held out):", cases);
+}
+
 }  // namespace
 
 void register_diagnose_commands(CLI::App& app) {
@@ -257,27 +424,24 @@ void register_diagnose_commands(CLI::App& app) {
   bench->add_flag("--suite", suite,
                   "the harder test set instead: records of 1-3 effects off the catalogue's forms, drift, short "
                   "records, gaps, spikes, missing columns; prints the confusion matrix and the rates");
-  bench->add_option("--records", suite_records, "--suite: records")->capture_default_str();
-  bench->add_option("--suite-seed", suite_seed, "--suite: seed of the set")->capture_default_str();
+  static bool compare = false;
+  bench->add_flag("--compare-solvers", compare,
+                  "the fits' inner solvers compared on the harder set's records: ours against Eigen's "
+                  "Levenberg-Marquardt, each catalogue effect alone and the true set, same starts; prints "
+                  "times and scores");
+  bench->add_option("--records", suite_records, "--suite, --compare-solvers: records")->capture_default_str();
+  bench->add_option("--suite-seed", suite_seed, "--suite, --compare-solvers: seed of the set")->capture_default_str();
   bench->add_option("--threads", suite_threads, "--suite: threads")->capture_default_str();
   bench->callback([] {
+    if (compare) {
+      Table model;
+      const auto cases = suite_cases(bc, suite_records, suite_seed, &model);
+      compare_solvers(model, cases, bo);
+      return;
+    }
     if (suite) {
       Table model;
-      MakeCli c = bc;
-      c.config.sessions = 1;
-      c.config.session_s = 10.0;
-      c.config.rate_hz = 1.0;
-      run_generator(c, &model);  // resolves the geometry and checks the table
-      diagnosis::GeneratorConfig g = c.config;
-      parse_geometry(c.geometry, &g.D_mm, &g.d_mm, &g.s_mm);
-      if (g.D_mm <= 0.0) {
-        g.D_mm = model.axes[static_cast<std::size_t>(model.find_axis("D_mm"))].values[0];
-        g.d_mm = model.axes[static_cast<std::size_t>(model.find_axis("d_mm"))].values[0];
-        g.s_mm = model.axes[static_cast<std::size_t>(model.find_axis("s_mm"))].values[0];
-      }
-      g.gap_s = 86400.0;
-      const diagnosis::SpeedCurve curve = diagnosis::SpeedCurve::from_table(model, g.D_mm, g.d_mm, g.s_mm);
-      const auto cases = diagnosis::make_suite(suite_records, suite_seed, curve, g);
+      const auto cases = suite_cases(bc, suite_records, suite_seed, &model);
       const auto summary = diagnosis::run_suite(model, cases, bo, suite_threads);
       std::printf("%s", diagnosis::format_suite(summary, cases).c_str());
       return;

@@ -1,9 +1,11 @@
 // Fitting effects to a record (effects_fit.hpp): the fit data, each parameter's box, the
-// Levenberg-Marquardt fit with t0_s and tau_s profiled on a grid, the 95 % intervals over
-// clusters in time, and the ranges a plant's parameters can plausibly have.
+// Levenberg-Marquardt fit (Eigen's module, or our own on the same residuals) with t0_s and tau_s
+// profiled on a grid, the 95 % intervals over clusters in time, and the ranges a plant's
+// parameters can plausibly have.
 #include "auger/diagnosis/effects_fit.hpp"
 
 #include <Eigen/Dense>
+#include <unsupported/Eigen/LevenbergMarquardt>
 
 #include <algorithm>
 #include <array>
@@ -232,6 +234,71 @@ class Problem {
       c = c_new;
       if (gain < 1e-9) break;
     }
+  }
+
+  // The same fit on Eigen's Levenberg-Marquardt (MINPACK's lmder: a trust region on a pivoted
+  // QR with column scaling), with the same residuals, Jacobian and iteration limit. The box by
+  // projection rather than a smooth transform: many fits end on a bound (a drive's P0 = 0,
+  // eta = 1), where a transform's derivative vanishes and the fit crawls. The residuals are those
+  // of the parameters clamped to the box, x is clamped back after every step (which leaves the
+  // residuals as they were), and a parameter held on its bound by a gradient pointing out gets a
+  // zero Jacobian column (the projected problem's derivative), so that no step is spent on it.
+  void eigen_levenberg_marquardt(Values* v, double sq, double sp, int max_iter) const {
+    if (cont_.empty()) return;
+    const auto p = static_cast<Eigen::Index>(cont_.size());
+    Eigen::VectorXd lo(p), hi(p), x(p);
+    for (Eigen::Index s = 0; s < p; ++s) {
+      double typ;
+      box(cont_[static_cast<std::size_t>(s)], &lo(s), &hi(s), &typ);
+      x(s) = std::clamp(at(*v, cont_[static_cast<std::size_t>(s)]), lo(s), hi(s));
+    }
+    struct Functor : Eigen::DenseFunctor<double> {
+      const Problem& pb;
+      const Values& base;
+      const Eigen::VectorXd &lo, &hi;
+      double sq, sp;
+      // The Jacobian is asked for where f was last evaluated (at the box's projection of x).
+      mutable Eigen::VectorXd last_x, last_r;
+      Functor(const Problem& pb_, const Values& base_, const Eigen::VectorXd& lo_, const Eigen::VectorXd& hi_,
+              double sq_, double sp_)
+          : Eigen::DenseFunctor<double>(static_cast<int>(lo_.size()), static_cast<int>(2 * pb_.idx().size())),
+            pb(pb_), base(base_), lo(lo_), hi(hi_), sq(sq_), sp(sp_) {}
+      Values values_at(const InputType& x) const {
+        Values w = base;
+        for (std::size_t s = 0; s < pb.cont().size(); ++s) {
+          const auto k = static_cast<Eigen::Index>(s);
+          pb.at(w, pb.cont()[s]) = std::clamp(x(k), lo(k), hi(k));
+        }
+        return w;
+      }
+      int operator()(const InputType& x, ValueType& f) const {
+        pb.residuals(values_at(x), sq, sp, &f);
+        last_x = x.cwiseMax(lo).cwiseMin(hi);
+        last_r = f;
+        return 0;
+      }
+      int df(const InputType& x, JacobianType& J) const {
+        const Values w = values_at(x);
+        pb.jacobian(w, sq, sp, &J);
+        if (last_x.size() != x.size() || last_x != x.cwiseMax(lo).cwiseMin(hi)) (*this)(x, last_r);
+        const Eigen::VectorXd g = J.transpose() * last_r;
+        for (Eigen::Index k = 0; k < J.cols(); ++k)
+          if ((x(k) <= lo(k) && g(k) > 0.0) || (x(k) >= hi(k) && g(k) < 0.0)) J.col(k).setZero();
+        return 0;
+      }
+    };
+    Functor f(*this, *v, lo, hi, sq, sp);
+    Eigen::LevenbergMarquardt<Functor> lm(f);
+    // Function evaluations beyond the Jacobians: a step rejected this often is no step.
+    lm.setMaxfev(20 * (max_iter + 1));
+    if (lm.minimizeInit(x) == Eigen::LevenbergMarquardtSpace::ImproperInputParameters) return;
+    for (int it = 0; it < max_iter; ++it) {
+      const auto status = lm.minimizeOneStep(x);
+      x = x.cwiseMax(lo).cwiseMin(hi);
+      if (status != Eigen::LevenbergMarquardtSpace::Running) break;
+    }
+    // MINPACK takes only steps that lower the cost: x is never worse than the (projected) start.
+    *v = f.values_at(x);
   }
 
   // material_change t0: P is affine in m for a given t0, so every split point is scored at once
@@ -522,7 +589,7 @@ void weighted_mse(const FitData& d, const EffectSet& effects, const std::vector<
 }
 
 FitResult fit_candidate(const FitData& d, const Candidate& c, const std::vector<std::uint8_t>& active,
-                        const EffectSet* start, bool quick) {
+                        const EffectSet* start, bool quick, Solver solver) {
   Problem pb(d, c, active);
   FitResult best;
   best.candidate = c;
@@ -589,7 +656,8 @@ FitResult fit_candidate(const FitData& d, const Candidate& c, const std::vector<
         if (c.terms[g.term].kind == EffectKind::kMaterialChange) pb.profile_t0(&v, g, std::sqrt(mp));
         else pb.profile_tau(&v, g, std::sqrt(mq), !warm && !lag_known, lag_known);
       }
-      pb.levenberg_marquardt(&v, std::sqrt(mq), std::sqrt(mp), max_iter);
+      if (solver == Solver::kEigen) pb.eigen_levenberg_marquardt(&v, std::sqrt(mq), std::sqrt(mp), max_iter);
+      else pb.levenberg_marquardt(&v, std::sqrt(mq), std::sqrt(mp), max_iter);
       pb.mse(v, &mq, &mp);
     }
     const double score = 0.5 * (std::log(mq) + std::log(mp));

@@ -2,6 +2,7 @@
 if(TARGET auger_diagnosis)
   auger_add_test(test_diag_measured SOURCES test_measured.cpp LIBS auger::diagnosis)
   auger_add_test(test_diag_fit SOURCES test_fit.cpp LIBS auger::diagnosis)
+  auger_add_test(test_diag_solvers SOURCES test_solvers.cpp LIBS auger::diagnosis)
   auger_add_test(test_diag_selection SOURCES test_selection.cpp LIBS auger::diagnosis)
   find_package(nlohmann_json REQUIRED)
   auger_add_test(test_diag_diagnose SOURCES test_diagnose.cpp LIBS auger::diagnosis nlohmann_json::nlohmann_json)

@@ -1,10 +1,10 @@
 #pragma once
 /// Fitting the catalogue's effects to a measured record: weighted nonlinear least squares
-/// (Levenberg-Marquardt on Eigen) over the continuous parameters, exact profiles over the two
-/// parameters that a derivative cannot move (material_change t0_s, a step in time; scale_lag
-/// tau_s, a delay on the sample grid), and 95 % intervals that survive correlated residuals
-/// (a cluster-robust sandwich over contiguous blocks in time, and profile-likelihood intervals
-/// for t0_s and tau_s).
+/// (Levenberg-Marquardt: Eigen's module, or our own) over the continuous parameters, exact
+/// profiles over the two parameters that a derivative cannot move (material_change t0_s, a step
+/// in time; scale_lag tau_s, a delay on the sample grid), and 95 % intervals that survive
+/// correlated residuals (a cluster-robust sandwich over contiguous blocks in time, and
+/// profile-likelihood intervals for t0_s and tau_s).
 ///
 /// The forward model is the estimator's own apply_effects and LagFilter, so what is fitted is
 /// exactly what the controller will apply. Units are the catalogue's: rpm, t/h, kW, s, h.
@@ -84,13 +84,24 @@ void predict_all(const FitData& data, const EffectSet& effects, std::vector<doub
 void weighted_mse(const FitData& data, const EffectSet& effects, const std::vector<std::uint8_t>& active,
                   double* mse_Q, double* mse_P);
 
+/// The inner solver of the continuous parameters (everything else in fit_candidate is the same
+/// for both): kOwn, our damped Gauss-Newton with every trial step clamped to the box; kEigen,
+/// Eigen's MINPACK port (unsupported/Eigen/LevenbergMarquardt: a trust region on a pivoted QR)
+/// on the box by projection. `auger diagnose-bench --compare-solvers` measures the two
+/// (docs/diagnosis.md, "Solver").
+enum class Solver { kOwn, kEigen };
+
+/// The solver the diagnosis uses: Eigen's, which on the harder set's records took half the time
+/// of ours per fit and ended lower more often than higher (docs/diagnosis.md, "Solver").
+constexpr Solver kDefaultSolver = Solver::kEigen;
+
 /// Fits a candidate on the active samples. Effects present in `start` start from its values;
 /// the others from neutral values, with several starts where the problem has local minima
 /// (inlet_limit's knee). `quick` (for cross-validation folds that start near the answer) runs
 /// fewer iterations. Cost: O(samples x parameters x iterations).
 FitResult fit_candidate(const FitData& data, const Candidate& candidate,
                         const std::vector<std::uint8_t>& active, const EffectSet* start = nullptr,
-                        bool quick = false);
+                        bool quick = false, Solver solver = kDefaultSolver);
 
 /// Fills the 95 % intervals of a fit made on the same active samples.
 void compute_intervals(const FitData& data, const std::vector<std::uint8_t>& active, FitResult* fit);
