@@ -425,7 +425,8 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
       options.push_back(std::move(op));
     }
   };
-  // Each member of `from` swapped for another kind (its straight form).
+  // Each member of `from` swapped for another kind (its straight form). `from` is a copy: the
+  // options it may come from grow meanwhile.
   auto add_swaps_of = [&](const FitResult from) {
     for (std::size_t j = 0; j < from.candidate.terms.size(); ++j) {
       const EffectSet rest = without_kind(from.effects, from.candidate.terms[j].kind);

@@ -10,8 +10,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <initializer_list>
 #include <cstring>
+#include <initializer_list>
 
 namespace auger::logger {
 

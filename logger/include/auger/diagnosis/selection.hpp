@@ -55,7 +55,10 @@ struct Selection {
   /// Explanations within `noise` of the chosen one (held-out score plus penalty); the chosen
   /// one is the most plausible of them (then the best scored).
   std::vector<Alternative> alternatives;
-  double noise = 0.0;                 ///< the tolerance: twice score_difference_error, at least the penalty
+  /// How far the near explanations' scores lie from the best one's (at least the penalty). An
+  /// explanation is near within twice score_difference_error (at least the penalty), plus the
+  /// penalty of the parameters it has beyond the best one.
+  double noise = 0.0;
   bool chosen_by_plausibility = false;///< the chosen one is not the best scored
 };
 
