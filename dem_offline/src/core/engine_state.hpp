@@ -80,6 +80,15 @@ struct Hit {
 };
 
 /// What one thread sums during a force evaluation.
+/// A list entry of the pair loop's screen (forces.cpp): the entry, its squared distance, the
+/// wrapped offset to the other centre and the tangential history before this step.
+struct PairTouch {
+  std::uint32_t k;
+  double r2;
+  Vec3 d;
+  Vec3 shear;
+};
+
 struct ThreadAcc {
   std::vector<Vec3> f, t;
   std::vector<WallLoad> loads;
@@ -88,6 +97,7 @@ struct ThreadAcc {
   double max_overlap_ratio = 0.0;
   std::int64_t max_overlap_wall = -1;  ///< the wall of the deepest overlap; -1: a pair
   std::vector<WallContactRecord> record;  ///< the recorded wall's contacts (record_wall >= 0)
+  std::vector<PairTouch> touch;           ///< the pair screen's entries, kept between steps
 };
 
 /// The periodic boundary as the contact code needs it: axis (-1: none), length, half length.

@@ -70,12 +70,7 @@ inline void tally_energy(ThreadAcc& acc, const contact::ContactResult& res) {
 // evaluated: about 60 % of the entries touch, too close to half for the branch predictor when
 // screen and evaluation shared one loop. The screen clears every entry's tangential history; the
 // touching ones take the old value with them.
-struct Touch {
-  std::uint32_t k;
-  double r2;
-  Vec3 d;      // the other centre minus this one, wrapped
-  Vec3 shear;  // the history before this step
-};
+using Touch = engine::PairTouch;
 
 // The screen of entries [k0, k1) of a particle at xi with radius Ri: fills touch, returns how many
 // touch. The periodic axis is a template argument (-1: none), so the loop has no switch.
@@ -109,7 +104,8 @@ AUGER_DEM_AVX2_CLONE void pair_forces(EngineState& m, Particles& p, const ForceF
   const double dt = ff.dt;
   const std::size_t nmat = ff.nmat;
   const std::uint32_t roll_at = m.hist.rolling;
-  std::vector<Touch> touch_buf(64);  // grown to the longest row when one is longer
+  std::vector<Touch>& touch_buf = acc.touch;  // grown to the longest row, kept between steps
+  if (touch_buf.size() < 64) touch_buf.resize(64);
   Touch* touch = touch_buf.data();
   // The thread's sums, kept out of memory in the loop (F[j] stores could alias them otherwise).
   std::size_t contacts = 0;
