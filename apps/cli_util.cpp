@@ -98,8 +98,6 @@ double parse_number(const std::string& text, const std::string& what) {
   }
 }
 
-std::string format_value(double value) { return format_number(value); }
-
 void refuse_overwriting_inputs(const std::string& output, const std::string& out_flag,
                                const std::vector<std::pair<std::string, std::string>>& inputs) {
   if (output.empty()) return;

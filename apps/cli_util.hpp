@@ -32,9 +32,6 @@ double parse_number(const std::string& text, const std::string& what);
 void refuse_overwriting_inputs(const std::string& output, const std::string& out_flag,
                                const std::vector<std::pair<std::string, std::string>>& inputs);
 
-/// The shortest text that reads back as exactly `value` ("160", "0.359", "1e-05").
-std::string format_value(double value);
-
 /// A prediction's volumetric efficiency and energy per tonne with their standard errors, in the
 /// units of the tables (eta_v, E_kWh_per_t); NaN where the model cannot give one.
 struct TableEfficiency {

@@ -13,6 +13,7 @@
 
 #include "auger/estimator/loaded_model.hpp"
 #include "auger/estimator/plot.hpp"
+#include "auger/number_text.hpp"
 #include "auger/units.hpp"
 #include "cli_util.hpp"
 #include "commands.hpp"
@@ -54,14 +55,14 @@ void run_compare(const CompareOptions& o) {
   std::string csv = "model,n_rpm,Q_tph,P_kW,eta_v,eta_v_std,E_kWh_per_t,E_std_kWh_per_t\n";
   std::vector<int> width;
   for (const Model& m : models) width.push_back(static_cast<int>(std::max<std::size_t>(m.label.size(), 30)));
-  std::printf("D %s d %s s %s mm; each model: Q t/h, P kW\n%8s", format_value(g[0]).c_str(),
-              format_value(g[1]).c_str(), format_value(g[2]).c_str(), "n rpm");
+  std::printf("D %s d %s s %s mm; each model: Q t/h, P kW\n%8s", format_number(g[0]).c_str(),
+              format_number(g[1]).c_str(), format_number(g[2]).c_str(), "n rpm");
   for (std::size_t i = 0; i < models.size(); ++i) std::printf("  %*s", width[i], models[i].label.c_str());
   std::printf("\n");
   std::vector<std::vector<double>> Q(models.size()), P(models.size());
   std::vector<std::vector<TableEfficiency>> eff(models.size());
   // A CSV cell: empty where the model cannot say (no bulk density, no standard error).
-  auto csv_cell = [](double v) { return std::isfinite(v) ? format_value(v) : std::string(); };
+  auto csv_cell = [](double v) { return std::isfinite(v) ? format_number(v) : std::string(); };
   for (std::size_t i = 0; i < models.size(); ++i) {
     SpeedCurve c;
     c.label = models[i].label;
@@ -81,8 +82,8 @@ void run_compare(const CompareOptions& o) {
       c.Q_tph.push_back(Q[i].back());
       c.P_kW.push_back(P[i].back());
       const TableEfficiency& e = eff[i].back();
-      csv += c.label + "," + format_value(n) + "," + format_value(Q[i].back()) + "," + format_value(P[i].back()) + "," +
-             csv_cell(e.eta_v) + "," + csv_cell(e.eta_v_std) + "," + csv_cell(e.E_kWh_per_t) + "," +
+      csv += c.label + "," + format_number(n) + "," + format_number(Q[i].back()) + "," + format_number(P[i].back()) +
+             "," + csv_cell(e.eta_v) + "," + csv_cell(e.eta_v_std) + "," + csv_cell(e.E_kWh_per_t) + "," +
              csv_cell(e.E_std_kWh_per_t) + "\n";
     }
     if (c.n_rpm.empty())
@@ -90,7 +91,7 @@ void run_compare(const CompareOptions& o) {
     curves.push_back(c);
   }
   for (std::size_t k = 0; k < ns.size(); ++k) {
-    std::printf("%8s", format_value(ns[k]).c_str());
+    std::printf("%8s", format_number(ns[k]).c_str());
     for (std::size_t i = 0; i < models.size(); ++i) {
       char cell[64];
       if (std::isnan(Q[i][k])) std::snprintf(cell, sizeof cell, "outside the table");
@@ -109,7 +110,7 @@ void run_compare(const CompareOptions& o) {
   for (std::size_t i = 0; i < models.size(); ++i) std::printf("  %*s", width[i], models[i].label.c_str());
   std::printf("\n");
   for (std::size_t k = 0; k < ns.size(); ++k) {
-    std::printf("%8s", format_value(ns[k]).c_str());
+    std::printf("%8s", format_number(ns[k]).c_str());
     for (std::size_t i = 0; i < models.size(); ++i) {
       const TableEfficiency& e = eff[i][k];
       const std::string text = std::isnan(Q[i][k]) ? "outside the table"

@@ -8,6 +8,7 @@
 #include "auger/estimator/suggest.hpp"
 #include "auger/estimator/table.hpp"
 #include "auger/estimator/theory.hpp"
+#include "auger/number_text.hpp"
 #include "auger/units.hpp"
 #include "cli_util.hpp"
 #include "commands.hpp"
@@ -61,7 +62,7 @@ void run_demo(const DemoOptions& o) {
     q.speed_rad_s = rpm_to_rad_s(n);
     Prediction p;
     if (est.predict(q, OutOfRange::kRefuse, &p) != Status::kOk)
-      throw std::runtime_error(o.table + " does not cover the paper's conveyor at " + format_value(n) + " rpm");
+      throw std::runtime_error(o.table + " does not cover the paper's conveyor at " + format_number(n) + " rpm");
     const TheoryResult bt = theory_at(TheoryMethod::kBasic, n, false), bc = theory_at(TheoryMethod::kBasic, n, true);
     const TheoryResult iso = theory_at(TheoryMethod::kIso7119, n, true);
     const TheoryResult ct = theory_at(TheoryMethod::kCema, n, false, CemaPower::kMaterial);

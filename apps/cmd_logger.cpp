@@ -9,15 +9,15 @@
 #include <string>
 #include <vector>
 
-#include "auger/logger/bench.hpp"
-#include "auger/logger/can_source.hpp"
-#include "auger/logger/dbc.hpp"
-#include "auger/logger/decoder.hpp"
-#include "auger/logger/log_formats.hpp"
-#include "auger/logger/plant.hpp"
-#include "auger/logger/replay.hpp"
-#include "auger/logger/sample.hpp"
-#include "auger/logger/store.hpp"
+#include "auger/logger/plant/bench.hpp"
+#include "auger/logger/can/can_source.hpp"
+#include "auger/logger/can/dbc.hpp"
+#include "auger/logger/can/decoder.hpp"
+#include "auger/logger/can/log_formats.hpp"
+#include "auger/logger/plant/plant.hpp"
+#include "auger/logger/plant/replay.hpp"
+#include "auger/logger/plant/sample.hpp"
+#include "auger/logger/store/store.hpp"
 #include "auger/units.hpp"
 #include "commands.hpp"
 #ifdef AUGER_HAVE_WEB

@@ -9,6 +9,7 @@
 #include "auger/estimator/loaded_model.hpp"
 #include "auger/estimator/predict_bench.hpp"
 #include "auger/estimator/table.hpp"
+#include "auger/number_text.hpp"
 #include "auger/units.hpp"
 #include "cli_util.hpp"
 #include "commands.hpp"
@@ -94,8 +95,8 @@ void run_predict(const PredictOptions& o) {
     Prediction p;
     const Status ps = est.predict(q, o.clamp ? OutOfRange::kClamp : OutOfRange::kRefuse, &p);
     if (ps == Status::kOutOfRange)
-      throw std::runtime_error("D=" + format_value(o.D_mm) + " d=" + format_value(o.d_mm) + " s=" +
-                               format_value(o.s_mm) + " mm, n=" + format_value(n) + " rpm is outside the grid of " +
+      throw std::runtime_error("D=" + format_number(o.D_mm) + " d=" + format_number(o.d_mm) + " s=" +
+                               format_number(o.s_mm) + " mm, n=" + format_number(n) + " rpm is outside the grid of " +
                                o.table + " (use --clamp to clamp to its edge; see `auger table info`)");
     if (ps != Status::kOk) throw std::runtime_error(status_message(ps));
     nlohmann::ordered_json row = {{"D_mm", o.D_mm}, {"d_mm", o.d_mm}, {"s_mm", o.s_mm}, {"n_rpm", n},

@@ -16,6 +16,7 @@
 #include "auger/estimator/plot.hpp"
 #include "auger/estimator/suggest.hpp"
 #include "auger/estimator/table.hpp"
+#include "auger/number_text.hpp"
 #include "auger/units.hpp"
 #include "cli_util.hpp"
 #include "commands.hpp"
@@ -24,12 +25,6 @@ namespace auger::cli {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string fmt(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 struct SuggestOptions {
   std::string table;
@@ -69,11 +64,12 @@ void run_suggest(const SuggestOptions& o) {
   SpeedSuggestion r;
   const Status s = suggest_speed(est, q, tph_to_kg_s(o.Q_required_tph), rpm_to_rad_s(o.n_min_rpm),
                                  rpm_to_rad_s(o.n_max_rpm), &r);
-  const std::string where = "D " + fmt(o.D_mm, 1) + ", d " + fmt(o.d_mm, 1) + ", s " + fmt(o.s_mm, 1) + " mm";
+  const std::string where =
+      "D " + format_fixed(o.D_mm, 1) + ", d " + format_fixed(o.d_mm, 1) + ", s " + format_fixed(o.s_mm, 1) + " mm";
   if (s == Status::kOutOfRange)
     throw std::invalid_argument(where + " or the speed limits lie outside " + o.table +
-                                " (its speeds: " + fmt(rad_s_to_rpm(est.min_speed_rad_s()), 1) + " to " +
-                                fmt(rad_s_to_rpm(est.max_speed_rad_s()), 1) + " rpm)");
+                                " (its speeds: " + format_fixed(rad_s_to_rpm(est.min_speed_rad_s()), 1) + " to " +
+                                format_fixed(rad_s_to_rpm(est.max_speed_rad_s()), 1) + " rpm)");
   if (s != Status::kOk && s != Status::kUnreachable)
     throw std::invalid_argument(std::string("suggest: ") + status_message(s));
   const double lo = std::fmax(o.n_min_rpm, rad_s_to_rpm(est.min_speed_rad_s()));
@@ -87,10 +83,10 @@ void run_suggest(const SuggestOptions& o) {
       j["max_n_rpm"] = rad_s_to_rpm(r.max_flow_speed_rad_s);
       std::cout << j.dump(2) << "\n";
     }
-    std::cerr << "auger suggest: " << fmt(o.Q_required_tph, 3) << " t/h cannot be delivered at " << where
-              << " between " << fmt(lo, 1) << " and " << fmt(hi, 1) << " rpm; the most it delivers is "
-              << fmt(kg_s_to_tph(r.max_flow_kg_s), 3) << " t/h at " << fmt(rad_s_to_rpm(r.max_flow_speed_rad_s), 1)
-              << " rpm\n";
+    std::cerr << "auger suggest: " << format_fixed(o.Q_required_tph, 3) << " t/h cannot be delivered at " << where
+              << " between " << format_fixed(lo, 1) << " and " << format_fixed(hi, 1)
+              << " rpm; the most it delivers is " << format_fixed(kg_s_to_tph(r.max_flow_kg_s), 3) << " t/h at "
+              << format_fixed(rad_s_to_rpm(r.max_flow_speed_rad_s), 1) << " rpm\n";
     throw CommandExit{2};
   }
   const double n = rad_s_to_rpm(r.speed_rad_s), Q = kg_s_to_tph(r.flow_kg_s), P = W_to_kW(r.power_W);
@@ -106,12 +102,12 @@ void run_suggest(const SuggestOptions& o) {
     std::cout << j.dump(2) << "\n";
     return;
   }
-  std::cout << "suggested speed for " << fmt(o.Q_required_tph, 3) << " t/h at " << where << " (" << fmt(lo, 1)
-            << " to " << fmt(hi, 1) << " rpm):\n"
-            << "  n = " << fmt(n, 2) << " rpm\n"
-            << "  Q = " << fmt(Q, 3) << " t/h\n"
-            << "  P = " << fmt(P, 4) << " kW\n"
-            << "  specific energy = " << fmt(e, 5) << " kWh/t\n";
+  std::cout << "suggested speed for " << format_fixed(o.Q_required_tph, 3) << " t/h at " << where << " ("
+            << format_fixed(lo, 1) << " to " << format_fixed(hi, 1) << " rpm):\n"
+            << "  n = " << format_fixed(n, 2) << " rpm\n"
+            << "  Q = " << format_fixed(Q, 3) << " t/h\n"
+            << "  P = " << format_fixed(P, 4) << " kW\n"
+            << "  specific energy = " << format_fixed(e, 5) << " kWh/t\n";
 }
 
 struct ParetoCliOptions {

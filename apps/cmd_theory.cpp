@@ -14,6 +14,7 @@
 #include "auger/estimator/plot.hpp"
 #include "auger/estimator/theory.hpp"
 #include "auger/estimator/theory_table.hpp"
+#include "auger/number_text.hpp"
 #include "auger/units.hpp"
 #include "cli_util.hpp"
 #include "commands.hpp"
@@ -33,12 +34,6 @@ struct TheoryOptions {
 
 std::vector<double> values_of(const std::string& text, const char* option) {
   return parse_range(text, option);
-}
-
-std::string fmt(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
 }
 
 // The coefficients each method reads; giving another method's is an error, not silence.
@@ -89,8 +84,8 @@ void run_theory(const TheoryOptions& o, const std::vector<CoefficientOption>& gi
       throw std::invalid_argument("--flight: '" + o.flight + "' is not standard, cut, cut_folded or ribbon");
     p.Ff = cema_flight_factor(f, p.K);
     if (p.Ff == 0.0)
-      throw std::invalid_argument("--flight " + o.flight + ": CEMA Table J does not recommend it at K = " +
-                                  fmt(p.K, 2));
+      throw std::invalid_argument("--flight " + o.flight +
+                                  ": CEMA Table J does not recommend it at K = " + format_fixed(p.K, 2));
   }
   if (given_opt("--Fp")) p.Fp = o.Fp;
   if (given_opt("--paddles")) {
@@ -130,12 +125,13 @@ void run_theory(const TheoryOptions& o, const std::vector<CoefficientOption>& gi
     for (double d : ds)
       for (double s : ss) {
         SpeedCurve curve;
-        curve.label = "D" + fmt(D, 0) + " d" + fmt(d, 0) + " s" + fmt(s, 0);
+        curve.label = "D" + format_fixed(D, 0) + " d" + format_fixed(d, 0) + " s" + format_fixed(s, 0);
         for (double n : ns) {
           const double D_m = mm_to_m(D), d_m = mm_to_m(d), s_m = mm_to_m(s), w = rpm_to_rad_s(n);
           if (const char* problem = theory_problem(p, D_m, d_m, s_m, w))
-            throw std::invalid_argument("theory at D " + fmt(D, 1) + " mm, d " + fmt(d, 1) + " mm, s " +
-                                        fmt(s, 1) + " mm, n " + fmt(n, 1) + " rpm: " + problem);
+            throw std::invalid_argument("theory at D " + format_fixed(D, 1) + " mm, d " + format_fixed(d, 1) +
+                                        " mm, s " + format_fixed(s, 1) + " mm, n " + format_fixed(n, 1) +
+                                        " rpm: " + problem);
           const TheoryResult r = evaluate_theory(p, D_m, d_m, s_m, w);
           const double Q = kg_s_to_tph(r.flow_kg_s), P = W_to_kW(r.power_W);
           const std::vector<double> v = theory_part_values(p.method, r);
@@ -163,8 +159,9 @@ void run_theory(const TheoryOptions& o, const std::vector<CoefficientOption>& gi
         curves.push_back(std::move(curve));
       }
 
-  const std::string source = theory_source(p) + ", L " + fmt(p.length_m, 3) + " m, rho " +
-                             fmt(p.bulk_density_kg_m3, 1) + " kg/m3, incline " + fmt(o.incline_deg, 1) + " deg";
+  const std::string source = theory_source(p) + ", L " + format_fixed(p.length_m, 3) + " m, rho " +
+                             format_fixed(p.bulk_density_kg_m3, 1) + " kg/m3, incline " +
+                             format_fixed(o.incline_deg, 1) + " deg";
   if (o.json) {
     std::cout << rows.dump(2) << "\n";
   } else {

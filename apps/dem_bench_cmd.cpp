@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "auger/dem/scenario.hpp"
-#include "auger/dem/run_limits.hpp"
+#include "auger/dem/scenario/scenario.hpp"
+#include "auger/dem/core/run_limits.hpp"
 #include "auger/units.hpp"
 #include "dem_commands.hpp"
 

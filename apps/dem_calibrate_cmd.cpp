@@ -7,9 +7,10 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "auger/dem/calibrate.hpp"
+#include "auger/dem/calibration/calibrate.hpp"
 #include "auger/dem/errors.hpp"
 #include "auger/estimator/plot.hpp"
+#include "auger/number_text.hpp"
 #include "cli_util.hpp"
 
 namespace auger::dem_cli {
@@ -17,13 +18,7 @@ namespace auger::dem_cli {
 namespace {
 
 void require(bool ok, const std::string& option, double value, const std::string& rule) {
-  if (!ok) throw dem::BadInput<std::invalid_argument>(option + ": " + cli::format_value(value) + " " + rule);
-}
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  if (!ok) throw dem::BadInput<std::invalid_argument>(option + ": " + format_number(value) + " " + rule);
 }
 
 }  // namespace
@@ -131,22 +126,23 @@ void CalibrateCommand::run(std::ostream& out, std::ostream& progress) const {
   for (std::size_t i = 0; i < r.search.evaluations.size(); ++i) row(std::to_string(i + 1), r.search.evaluations[i]);
   if (r.has_table3) row("T3", r.table3);
   out << "search: " << r.search.stop_reason << "\n"
-      << "fitted: mu " << fixed(r.fitted.friction, 4) << ", mu_r " << fixed(r.fitted.rolling_friction, 4) << ": angle "
-      << fixed(r.fitted.angle_deg, 2) << " deg (target " << fixed(angle_deg_, 2) << ", residual "
-      << fixed(r.angle_residual_deg, 2) << " deg" << (r.search.converged ? ", within tolerance" : ", NOT within tolerance")
-      << ")\n"
-      << "bulk density (" << (r.has_fill ? "container core" : "heap tube") << "): " << fixed(bulk_fit, 1)
-      << " kg/m3 (target " << fixed(bulk_density_, 1) << ", residual " << fixed(r.bulk_residual_kg_m3, 1) << " kg/m3, "
-      << fixed(100.0 * r.bulk_residual_kg_m3 / bulk_density_, 1) << " %), solid fraction "
-      << fixed(r.fitted_solid_fraction, 3) << "\n"
-      << "particle density for the target bulk density at this packing: " << fixed(r.fitted_particle_density_kg_m3, 0)
-      << " kg/m3 (given " << fixed(particle_density_, 0) << ")\n";
+      << "fitted: mu " << format_fixed(r.fitted.friction, 4) << ", mu_r " << format_fixed(r.fitted.rolling_friction, 4)
+      << ": angle " << format_fixed(r.fitted.angle_deg, 2) << " deg (target " << format_fixed(angle_deg_, 2)
+      << ", residual " << format_fixed(r.angle_residual_deg, 2) << " deg"
+      << (r.search.converged ? ", within tolerance" : ", NOT within tolerance") << ")\n"
+      << "bulk density (" << (r.has_fill ? "container core" : "heap tube") << "): " << format_fixed(bulk_fit, 1)
+      << " kg/m3 (target " << format_fixed(bulk_density_, 1) << ", residual " << format_fixed(r.bulk_residual_kg_m3, 1)
+      << " kg/m3, " << format_fixed(100.0 * r.bulk_residual_kg_m3 / bulk_density_, 1) << " %), solid fraction "
+      << format_fixed(r.fitted_solid_fraction, 3) << "\n"
+      << "particle density for the target bulk density at this packing: "
+      << format_fixed(r.fitted_particle_density_kg_m3, 0) << " kg/m3 (given " << format_fixed(particle_density_, 0)
+      << ")\n";
   if (r.has_table3) {
-    out << "Table 3 (mu 0.25, mu_r 0.1): angle " << fixed(r.table3.angle_deg, 2) << " deg";
+    out << "Table 3 (mu 0.25, mu_r 0.1): angle " << format_fixed(r.table3.angle_deg, 2) << " deg";
     if (r.has_fill)
-      out << ", bulk density (container core) " << fixed(r.fill_table3.bulk_density_kg_m3, 1) << " kg/m3 (solid fraction "
-          << fixed(r.fill_table3.solid_fraction, 3) << ")";
-    out << ", in the heap tube " << fixed(r.table3.bulk_density_kg_m3, 1) << " kg/m3\n";
+      out << ", bulk density (container core) " << format_fixed(r.fill_table3.bulk_density_kg_m3, 1)
+          << " kg/m3 (solid fraction " << format_fixed(r.fill_table3.solid_fraction, 3) << ")";
+    out << ", in the heap tube " << format_fixed(r.table3.bulk_density_kg_m3, 1) << " kg/m3\n";
   }
   if (!json_.empty()) {
     std::ofstream f(json_);

@@ -2,7 +2,7 @@
 // `auger-dem calibrate [options]`: searches the particle-particle rolling resistance and sliding
 // friction of the sphere model for a measured angle of repose with the heap test, measures the
 // bulk density in a container fill, and reports fitted values, residuals and what the paper's
-// Table 3 values give (auger/dem/calibrate.hpp). Progress on standard error, a table on out.
+// Table 3 values give (auger/dem/calibration/calibrate.hpp). Progress on standard error, a table on out.
 #include <CLI/CLI.hpp>
 
 #include <cstddef>

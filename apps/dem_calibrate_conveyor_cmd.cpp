@@ -11,8 +11,9 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "auger/dem/calibrate_conveyor.hpp"
+#include "auger/dem/calibration/calibrate_conveyor.hpp"
 #include "auger/dem/errors.hpp"
+#include "auger/number_text.hpp"
 #include "cli_util.hpp"
 
 namespace auger::dem_cli {
@@ -26,9 +27,12 @@ using auger::dem::ConveyorCalibrationSpec;
 using auger::dem::ConveyorTarget;
 using auger::dem::SectionResult;
 
+// Six significant digits: a point is min + u (max - min) with u a binary fraction, whose
+// shortest exact text may carry rounding noise (0.30500000000000005).
 std::string values_text(const ConveyorCalibrationSpec& spec, const std::vector<double>& v) {
   std::string s;
-  for (std::size_t j = 0; j < v.size(); ++j) s += (j ? ", " : "") + spec.parameters[j].key + " " + auger::dem::six_digits(v[j]);
+  for (std::size_t j = 0; j < v.size(); ++j)
+    s += (j ? ", " : "") + spec.parameters[j].key + " " + format_significant(v[j], 6);
   return s;
 }
 
@@ -109,7 +113,7 @@ void CalibrateConveyorCommand::run(std::ostream& out, std::ostream& progress) co
                                                    : auger::dem::bulk_evaluator(spec, bulk_journal(journal), progress);
   std::size_t n = 0;
   const auto r = auger::dem::calibrate_conveyor(spec, eval, bulk_eval, [&](const CalibrationPoint& p) {
-    progress << "point " << ++n << ": " << values_text(spec, p.values) << "  misfit " << auger::dem::six_digits(p.misfit)
+    progress << "point " << ++n << ": " << values_text(spec, p.values) << "  misfit " << format_significant(p.misfit, 6)
              << "\n" << std::flush;
   });
 
@@ -117,21 +121,22 @@ void CalibrateConveyorCommand::run(std::ostream& out, std::ostream& progress) co
   out << "points evaluated: " << r.points.size() << "; stopped: " << r.stop_reason << "\n";
   for (std::size_t i = 0; i < r.points.size(); ++i)
     out << (i == r.best ? "* " : "  ") << values_text(spec, r.points[i].values) << "   misfit "
-        << auger::dem::six_digits(r.points[i].misfit) << "\n";
+        << format_significant(r.points[i].misfit, 6) << "\n";
   const CalibrationPoint& best = r.points[r.best];
-  out << "best: " << values_text(spec, best.values) << (r.matched ? " (every target within " : " (not every target within ")
-      << cli::format_value(100.0 * spec.tolerance) << " %)\n";
+  out << "best: " << values_text(spec, best.values)
+      << (r.matched ? " (every target within " : " (not every target within ") << format_number(100.0 * spec.tolerance)
+      << " %)\n";
   for (std::size_t j = 0; j < spec.parameters.size(); ++j)
-    out << "  " << spec.parameters[j].key << " in [" << cli::format_value(spec.parameters[j].min) << ", "
-        << cli::format_value(spec.parameters[j].max) << "]: " << auger::dem::six_digits(best.values[j])
-        << (std::isfinite(r.uncertainty[j]) ? " +- " + auger::dem::six_digits(r.uncertainty[j]) + " (misfit + 1)"
+    out << "  " << spec.parameters[j].key << " in [" << format_number(spec.parameters[j].min) << ", "
+        << format_number(spec.parameters[j].max) << "]: " << format_significant(best.values[j], 6)
+        << (std::isfinite(r.uncertainty[j]) ? " +- " + format_significant(r.uncertainty[j], 6) + " (misfit + 1)"
                                             : std::string(" (uncertainty not bracketed by the search)"))
         << "\n";
   out << "fitted targets:\n";
   print_targets(out, spec.targets, best.results);
   print_bulk(out, spec.bulk_targets, best.bulk);
   if (!spec.checks.empty()) {
-    out << "held-out checks (not fitted), misfit " << auger::dem::six_digits(r.check_misfit) << ":\n";
+    out << "held-out checks (not fitted), misfit " << format_significant(r.check_misfit, 6) << ":\n";
     print_targets(out, spec.checks, r.checks);
   }
   for (const std::string& c : r.conflicts) out << "targets pull against each other: " << c << "\n";

@@ -1,7 +1,7 @@
 #pragma once
 // `auger-dem calibrate-conveyor FILE`: fits material keys of a periodic-section scenario to a
 // conveyor's measured flow and power at several speeds, then runs the held-out checks at the
-// best point (auger/dem/calibrate_conveyor.hpp). Progress on standard error, a table on out.
+// best point (auger/dem/calibration/calibrate_conveyor.hpp). Progress on standard error, a table on out.
 #include <CLI/CLI.hpp>
 
 #include <ostream>

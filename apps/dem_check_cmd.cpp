@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "auger/dem/scenario_file.hpp"
+#include "auger/dem/scenario/scenario_file.hpp"
 #include "dem_commands.hpp"
 #include "dem_exit.hpp"
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "auger/dem/contact_census.hpp"
+#include "auger/dem/measure/contact_census.hpp"
 #include "auger/dem/errors.hpp"
 
 namespace auger::dem_cli {

@@ -1,6 +1,6 @@
 #pragma once
 // `auger-dem contacts FILE --case case.json [--from-s T] [--json]`: the census of a screw's wall
-// contacts (auger/dem/contact_census.hpp) from either code's contact file: the torque split
+// contacts (auger/dem/measure/contact_census.hpp) from either code's contact file: the torque split
 // over flight faces, rim and shaft, and the spheres pinched under the rim. The geometry, the
 // timestep and the window's start come from the case.json that `auger-dem export liggghts`
 // writes beside the deck.

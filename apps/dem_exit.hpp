@@ -5,7 +5,7 @@
 #include <exception>
 
 #include "auger/dem/errors.hpp"
-#include "auger/dem/run_stop.hpp"
+#include "auger/dem/core/run_stop.hpp"
 
 namespace auger::dem_cli {
 

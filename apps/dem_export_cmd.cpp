@@ -11,7 +11,7 @@
 #include <string>
 
 #include "auger/dem/errors.hpp"
-#include "auger/dem/scenario_file.hpp"
+#include "auger/dem/scenario/scenario_file.hpp"
 #include "auger_dem_version.h"
 #include "dem_commands.hpp"
 

@@ -8,10 +8,11 @@
 #include <stdexcept>
 
 #include "auger/dem/errors.hpp"
-#include "auger/dem/mesh.hpp"
-#include "auger/dem/mesh_properties.hpp"
-#include "auger/dem/screw_geometry.hpp"
-#include "auger/dem/vtk.hpp"
+#include "auger/dem/walls/mesh.hpp"
+#include "auger/dem/walls/mesh_properties.hpp"
+#include "auger/dem/walls/screw_geometry.hpp"
+#include "auger/dem/io/vtk.hpp"
+#include "auger/number_text.hpp"
 #include "auger/units.hpp"
 #include "cli_util.hpp"
 
@@ -32,7 +33,7 @@ std::vector<std::string> split(const std::string& text, char sep) {
 // A count given on the command line as a number: whole and within int.
 int whole(double v, const std::string& option) {
   if (!(v >= -1e9 && v <= 1e9) || v != std::floor(v))
-    throw dem::BadInput<std::invalid_argument>(option + ": " + cli::format_value(v) + " is not a whole number");
+    throw dem::BadInput<std::invalid_argument>(option + ": " + format_number(v) + " is not a whole number");
   return static_cast<int>(v);
 }
 
@@ -169,7 +170,7 @@ void MeshCommand::run(std::ostream& out) const {
       if (given("length-mm")) {
         if (given("turns")) throw dem::BadInput<std::invalid_argument>("--turns and --length-mm: give one of them");
         if (!(length_mm_ > 0))
-          throw dem::BadInput<std::invalid_argument>("--length-mm: " + cli::format_value(length_mm_) + " must be > 0");
+          throw dem::BadInput<std::invalid_argument>("--length-mm: " + format_number(length_mm_) + " must be > 0");
         seg.length_m = mm_to_m(length_mm_);
       }
       p.segments = {seg};

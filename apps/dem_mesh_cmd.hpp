@@ -1,6 +1,6 @@
 #pragma once
 // `auger-dem mesh screw|trough|tube|hopper [options] -o OUT.stl|OUT.vtp`: builds a mesh with the
-// generators of auger/dem/screw_geometry.hpp (mm and degrees on the command line), writes it and
+// generators of auger/dem/walls/screw_geometry.hpp (mm and degrees on the command line), writes it and
 // prints its triangle count, bounds and volume.
 #include <CLI/CLI.hpp>
 

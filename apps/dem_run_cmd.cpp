@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "auger/dem/run_limits.hpp"
-#include "auger/dem/run_stop.hpp"
-#include "auger/dem/scenario.hpp"
-#include "auger/dem/scenario_file.hpp"
+#include "auger/dem/core/run_limits.hpp"
+#include "auger/dem/core/run_stop.hpp"
+#include "auger/dem/scenario/scenario.hpp"
+#include "auger/dem/scenario/scenario_file.hpp"
 #include "auger/units.hpp"
 #include "dem_commands.hpp"
 

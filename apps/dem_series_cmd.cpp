@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "auger/dem/series_file.hpp"
+#include "auger/dem/measure/series_file.hpp"
 #include "dem_commands.hpp"
 
 namespace auger::dem_cli {

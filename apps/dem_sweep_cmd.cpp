@@ -12,8 +12,8 @@
 #include <mpi.h>
 #endif
 
-#include "auger/dem/conveyor_case.hpp"
-#include "auger/dem/sweep.hpp"
+#include "auger/dem/scenario/conveyor_case.hpp"
+#include "auger/dem/sweep/sweep.hpp"
 #include "auger_dem_version.h"
 #include "dem_commands.hpp"
 

@@ -1,7 +1,7 @@
 # cmake --install: binaries, headers and a package config for find_package(auger).
 include(CMakePackageConfigHelpers)
 
-install(DIRECTORY estimator/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY estimator/core/include/ estimator/host/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY firmware_api/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT augerTargets NAMESPACE auger:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auger)
 
@@ -14,6 +14,7 @@ endmacro()
 if(TARGET auger_dem)
   auger_config_dependency(OpenMP COMPONENTS CXX)
   auger_config_dependency(tomlplusplus)
+  auger_config_dependency(nlohmann_json)
   auger_config_dependency(ZLIB)
   if(TARGET MPI::MPI_CXX)
     auger_config_dependency(MPI COMPONENTS CXX)

@@ -3,16 +3,17 @@
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(nlohmann_json REQUIRED)  # the calibration's JSON report
 
 add_library(auger_dem
-  src/material.cpp
+  src/contact/material.cpp
   src/contact/registry.cpp
-  src/heap_test.cpp
-  src/calibrate.cpp
-  src/calibrate_conveyor.cpp
-  src/mesh.cpp
-  src/gzip_io.cpp
-  src/system.cpp
+  src/calibration/heap_test.cpp
+  src/calibration/calibrate.cpp
+  src/calibration/calibrate_conveyor.cpp
+  src/walls/mesh.cpp
+  src/io/gzip_io.cpp
+  src/core/system.cpp
   src/core/contact_history.cpp
   src/core/neighbor_list.cpp
   src/core/wall_probe.cpp
@@ -21,34 +22,34 @@ add_library(auger_dem
   src/core/integrator.cpp
   src/core/particle_set.cpp
   src/core/engine_checkpoint.cpp
-  src/system_regions.cpp
-  src/regions.cpp
-  src/checkpoint.cpp
-  src/fill_profile.cpp
-  src/measure.cpp
-  src/ref160.cpp
-  src/scenario.cpp
-  src/run_limits.cpp
-  src/run_stop.cpp
-  src/toml_keys.cpp
-  src/scenario_parts.cpp
-  src/scenario_mesh.cpp
-  src/scenario_general.cpp
-  src/scenario_file.cpp
-  src/velocity_field.cpp
-  src/conveyor_scenario.cpp
-  src/conveyor_toml.cpp
-  src/conveyor_plots.cpp
-  src/vtk.cpp
-  src/steady_state.cpp
-  src/section_run.cpp
-  src/section_checkpoint.cpp
-  src/conveyor_case.cpp
-  src/screw_geometry.cpp
-  src/mesh_properties.cpp
-  src/liggghts_export.cpp
-  src/series_file.cpp
-  src/contact_census.cpp
+  src/core/system_regions.cpp
+  src/regions/regions.cpp
+  src/core/checkpoint.cpp
+  src/measure/fill_profile.cpp
+  src/measure/measure.cpp
+  src/scenario/ref160.cpp
+  src/scenario/scenario.cpp
+  src/core/run_limits.cpp
+  src/core/run_stop.cpp
+  src/scenario/toml_keys.cpp
+  src/scenario/scenario_parts.cpp
+  src/scenario/scenario_mesh.cpp
+  src/scenario/scenario_general.cpp
+  src/scenario/scenario_file.cpp
+  src/measure/velocity_field.cpp
+  src/scenario/conveyor_scenario.cpp
+  src/scenario/conveyor_toml.cpp
+  src/scenario/conveyor_plots.cpp
+  src/io/vtk.cpp
+  src/measure/steady_state.cpp
+  src/scenario/section_run.cpp
+  src/scenario/section_checkpoint.cpp
+  src/scenario/conveyor_case.cpp
+  src/walls/screw_geometry.cpp
+  src/walls/mesh_properties.cpp
+  src/io/liggghts_export.cpp
+  src/measure/series_file.cpp
+  src/measure/contact_census.cpp
 )
 add_library(auger::dem ALIAS auger_dem)
 target_include_directories(auger_dem PUBLIC
@@ -56,7 +57,7 @@ target_include_directories(auger_dem PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(auger_dem PUBLIC auger::estimator OpenMP::OpenMP_CXX
-  PRIVATE tomlplusplus::tomlplusplus ZLIB::ZLIB)
+  PRIVATE tomlplusplus::tomlplusplus ZLIB::ZLIB nlohmann_json::nlohmann_json)
 auger_set_warnings(auger_dem)
 # The engine never reads errno after sqrt: without it every sqrt of the contact laws carries a
 # test and a branch to the libm call that would set errno. Results are unchanged (bit for bit).

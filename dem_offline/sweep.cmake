@@ -1,7 +1,7 @@
 # auger::sweep: grids of cases run by a case runner into a table; MPI when Open MPI is there.
 find_package(MPI COMPONENTS CXX)
 
-add_library(auger_sweep src/sweep.cpp)
+add_library(auger_sweep src/sweep/sweep.cpp)
 add_library(auger::sweep ALIAS auger_sweep)
 target_include_directories(auger_sweep PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

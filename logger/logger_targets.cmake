@@ -8,20 +8,20 @@ find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # BLF log containers
 
 add_library(auger_logger
-  src/logger/frame.cpp
-  src/logger/candump.cpp
-  src/logger/asc.cpp
-  src/logger/blf.cpp
-  src/logger/log_formats.cpp
-  src/logger/dbc.cpp
-  src/logger/decoder.cpp
-  src/logger/store.cpp
-  src/logger/plant.cpp
-  src/logger/monitor.cpp
-  src/logger/replay.cpp
-  src/logger/can_source.cpp
-  src/logger/sample.cpp
-  src/logger/bench.cpp
+  src/can/frame.cpp
+  src/can/candump.cpp
+  src/can/asc.cpp
+  src/can/blf.cpp
+  src/can/log_formats.cpp
+  src/can/dbc.cpp
+  src/can/decoder.cpp
+  src/store/store.cpp
+  src/plant/plant.cpp
+  src/plant/monitor.cpp
+  src/plant/replay.cpp
+  src/can/can_source.cpp
+  src/plant/sample.cpp
+  src/plant/bench.cpp
 )
 add_library(auger::logger ALIAS auger_logger)
 target_include_directories(auger_logger PUBLIC

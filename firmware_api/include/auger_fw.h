@@ -2,8 +2,9 @@
  * auger_fw.h: the C99 API of the auger estimator for conveyor controllers.
  *
  * One header, the whole contract. The implementation (src/auger_fw.cpp) is a thin extern "C"
- * shim over the estimator core (auger::TableView, auger::Estimator, auger::LagFilter and the
- * speed suggestion), so a controller computes exactly what the workstation tools compute.
+ * shim over the estimator core (auger::TableView, auger::Estimator, auger::LagFilter, the
+ * speed suggestion and the residual monitor), so a controller computes exactly what the
+ * workstation tools compute.
  *
  * Rules:
  *  - No heap, no global state, no exceptions. All state lives in an auger_fw_t that the caller
@@ -119,13 +120,15 @@ typedef struct auger_fw_config {
   uint8_t clamp_to_grid;
 
   /* Monitor. */
-  /** Time constant of the first-order smoothing of the residuals, s (>= 0; 0: no smoothing). */
+  /** Time constant of the first-order smoothing of the residuals, s (>= 0; 0: no smoothing).
+      The smoothing starts from 0 at the first residual. */
   double residual_time_constant_s;
   /** Band for the smoothed flow residual, kg/s: |r| above it is out of band (<= 0: not checked). */
   double flow_band_kg_s;
   /** Band for the smoothed power residual, W: |r| above it is out of band (<= 0: not checked). */
   double power_band_W;
-  /** Continuous out-of-band time after which the monitor reports ALARM, s (>= 0). */
+  /** Continuous out-of-band time after which the monitor reports ALARM, s (>= 0), counted from
+      the first step out of band (which counts 0): 0 raises ALARM at that step. */
   double alarm_delay_s;
   /** Largest dt_us that the monitor accepts as one step; a longer gap is clamped to it and
       flagged AUGER_FW_Q_DT_CLAMPED (0: no limit). */
@@ -216,8 +219,8 @@ typedef struct auger_fw_measurement {
 /** Monitor state of one step. */
 typedef enum auger_fw_monitor_state {
   AUGER_FW_MON_OK = 0,          /**< smoothed residuals within their bands */
-  AUGER_FW_MON_OUT_OF_BAND = 1, /**< out of band for less than alarm_delay_s */
-  AUGER_FW_MON_ALARM = 2,       /**< out of band for alarm_delay_s or longer */
+  AUGER_FW_MON_OUT_OF_BAND = 1, /**< out of band, out_of_band_s below alarm_delay_s */
+  AUGER_FW_MON_ALARM = 2,       /**< out of band, out_of_band_s at alarm_delay_s or above */
   AUGER_FW_MON_NO_MODEL = 3     /**< not initialised, or no valid speed seen yet */
 } auger_fw_monitor_state_t;
 
@@ -242,9 +245,13 @@ typedef struct auger_fw_monitor_out {
   double predicted_power_W;         /**< model power at the measured speed, W */
   double flow_residual_kg_s;        /**< measured - predicted flow of this step (0 if invalid) */
   double power_residual_W;          /**< measured - predicted power of this step (0 if invalid) */
-  double flow_residual_smooth_kg_s; /**< first-order smoothed flow residual, kg/s */
-  double power_residual_smooth_W;   /**< first-order smoothed power residual, W */
-  double out_of_band_s;             /**< time continuously out of band so far, s (0 in band) */
+  /** First-order smoothed flow residual, kg/s; 0 before the first valid one (the smoothing
+      starts from 0), held while the flow reading is invalid. */
+  double flow_residual_smooth_kg_s;
+  double power_residual_smooth_W; /**< the same for the power residual, W */
+  /** Time out of band since the first step out of band, s: 0 in band and at that step, then
+      the sum of the following steps' dt (whole microseconds, so exact). */
+  double out_of_band_s;
   uint32_t quality;                 /**< AUGER_FW_Q_* flags of this step */
   auger_fw_monitor_state_t state;   /**< OK, OUT_OF_BAND, ALARM or NO_MODEL */
   auger_fw_counters_t counters;     /**< the counters after this step */
@@ -307,11 +314,13 @@ auger_fw_status_t auger_fw_suggest(const auger_fw_t *self, double required_flow_
  * passes the predicted flow through the model's scale_lag (its 256-sample delay line is fed at
  * most every tau / 254 s, so it spans tau at any cycle time; the lagged flow holds between
  * feedings), forms the residuals measured - predicted, smooths them (first order, exact for a
- * residual held over the step), and tracks how long the smoothed residuals stay out of their
- * bands. dt_us is the time since the last step in microseconds. Cannot fail: with bad input it
- * holds or clamps and sets quality flags; with a NULL or uninitialised self it only sets
- * AUGER_FW_Q_NOT_INITIALISED in *out (out may not be NULL). Costs one prediction (two with
- * inlet_limit) and one exp(); no heap.
+ * residual held over the step, from 0), and tracks how long the smoothed residuals stay out of
+ * their bands (one timer: out of band when either is). The smoothing and the timer are the
+ * estimator core's residual monitor (auger/estimator/residual_monitor.hpp), which the plant
+ * logger uses too. dt_us is the time since the last step in microseconds. Cannot fail: with
+ * bad input it holds or clamps and sets quality flags; with a NULL or uninitialised self it
+ * only sets AUGER_FW_Q_NOT_INITIALISED in *out (out may not be NULL). Costs one prediction (two
+ * with inlet_limit) and one exp(); no heap.
  */
 void auger_fw_monitor_step(auger_fw_t *self, const auger_fw_measurement_t *in, uint32_t dt_us,
                            auger_fw_monitor_out_t *out);

@@ -2,7 +2,6 @@
 // global mutable state: everything lives in the caller's auger_fw_t (and auger_fw_lag_t).
 #include "auger_fw.h"
 
-#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -11,6 +10,7 @@
 #include "auger/estimator/effects.hpp"
 #include "auger/estimator/estimator.hpp"
 #include "auger/estimator/limits.hpp"
+#include "auger/estimator/residual_monitor.hpp"
 #include "auger/estimator/table_view.hpp"
 #include "auger/status.hpp"
 #include "auger/units.hpp"
@@ -20,8 +20,11 @@
 
 namespace {
 
+using auger::BandState;
+using auger::BandTimer;
 using auger::Estimator;
 using auger::LagFilter;
+using auger::ResidualSmoother;
 using auger::Status;
 using auger::TableView;
 
@@ -39,15 +42,16 @@ struct State {
   double flow_band_kg_s = 0.0;
   double power_band_W = 0.0;
   double alarm_delay_s = 0.0;
-  // Monitor.
+  // Monitor. Residual smoothing and band timer: the estimator core's (residual_monitor.hpp),
+  // which the logger's monitor uses too; here one timer watches both bands.
   std::uint64_t time_us = 0;
-  std::uint64_t out_of_band_us = 0;
+  BandTimer band;
   std::uint64_t lag_last_push_us = 0;
   double last_speed_rad_s = 0.0;
   double predicted_flow_kg_s = 0.0;  // with scale_lag: held between feedings of the delay line
   double predicted_power_W = 0.0;
-  double flow_smooth_kg_s = 0.0;
-  double power_smooth_W = 0.0;
+  ResidualSmoother flow_residual;    // kg/s; NaN (no residual yet) folds the flag into the value
+  ResidualSmoother power_residual;   // W
   auger_fw_counters_t counters = {};
   LagFilter* lag = nullptr;  // caller's delay line, when the model has scale_lag
   std::uint32_t magic = 0;
@@ -71,6 +75,11 @@ static_assert(std::is_trivially_copyable<LagFilter>::value &&
 // The core may be built with fewer axes (AUGER_MAX_AXES) than the API has room for.
 static_assert(AUGER_FW_MAX_EXTRA_AXES <= auger::kMaxAxes, "Query::extra must hold the API's extra axes");
 static_assert(LagFilter::kCapacity > 2, "delay line too short");
+// The band timer's states are the monitor's.
+static_assert(static_cast<int>(BandState::kInBand) == AUGER_FW_MON_OK &&
+                  static_cast<int>(BandState::kOutOfBand) == AUGER_FW_MON_OUT_OF_BAND &&
+                  static_cast<int>(BandState::kAlarm) == AUGER_FW_MON_ALARM,
+              "band states");
 
 // The C codes 0..16 are auger::Status values.
 static_assert(AUGER_FW_E_TRUNCATED == static_cast<int>(Status::kTruncated), "status map");
@@ -242,7 +251,10 @@ auger_fw_status_t auger_fw_init(auger_fw_t* self, const auger_fw_config_t* cfg,
     std::memset(self->opaque.bytes, 0, sizeof self->opaque.bytes);
     return result;
   }
-  s->state = AUGER_FW_MON_NO_MODEL;  // the zeroed bytes hold the other members' initial values
+  // The zeroed bytes hold the other members' initial values (a zeroed BandTimer is in band).
+  s->flow_residual.reset();
+  s->power_residual.reset();
+  s->state = AUGER_FW_MON_NO_MODEL;
   s->magic = kMagic;
   return AUGER_FW_OK;
 }
@@ -408,42 +420,36 @@ void auger_fw_monitor_step(auger_fw_t* self, const auger_fw_measurement_t* in, u
   }
   if (lag_effect != nullptr && t_s < lag_effect->params[0]) quality |= AUGER_FW_Q_LAG_WARMUP;
 
-  // Residuals, smoothed exactly for a residual held over the step; a bad reading leaves its
-  // smoothed residual as it was.
-  const double T = s->residual_T_s;
-  const double alpha = T > 0.0 ? 1.0 - std::exp(-dt_s / T) : 1.0;
+  // Residuals, smoothed by auger::ResidualSmoother (residual_monitor.hpp): first order, exact
+  // for a residual held over the step, from 0 at the first residual; a bad reading leaves its
+  // smoothed residual as it was. One exp() for both.
+  const double weight = auger::smoothing_weight(dt_s, s->residual_T_s);
   double flow_residual = 0.0, power_residual = 0.0;
   if (!is_finite(r.power_W)) {
     quality |= AUGER_FW_Q_POWER_INVALID;
   } else if (s->have_prediction) {
     power_residual = r.power_W - s->predicted_power_W;
-    s->power_smooth_W += alpha * (power_residual - s->power_smooth_W);
+    s->power_residual.step(power_residual, weight);
   }
   if (!is_finite(r.flow_kg_s)) {
     quality |= AUGER_FW_Q_FLOW_INVALID;
   } else if (s->have_prediction) {
     flow_residual = r.flow_kg_s - s->predicted_flow_kg_s;
-    s->flow_smooth_kg_s += alpha * (flow_residual - s->flow_smooth_kg_s);
+    s->flow_residual.step(flow_residual, weight);
   }
 
-  // Band and out-of-band timer.
+  // Band and out-of-band timer (auger::BandTimer): one for the conveyor, out of band when either
+  // smoothed residual is; the time counts from the first step out of band.
   if (!s->have_prediction) {
     s->state = AUGER_FW_MON_NO_MODEL;
-    s->out_of_band_us = 0u;
+    s->band.reset();
   } else {
-    const bool out_of_band =
-        (s->flow_band_kg_s > 0.0 && std::fabs(s->flow_smooth_kg_s) > s->flow_band_kg_s) ||
-        (s->power_band_W > 0.0 && std::fabs(s->power_smooth_W) > s->power_band_W);
-    if (out_of_band) {
-      s->out_of_band_us += dt_us;
-      const bool alarm = static_cast<double>(s->out_of_band_us) / 1e6 >= s->alarm_delay_s;
-      if (alarm && s->state != AUGER_FW_MON_ALARM) count(&s->counters.alarms);
-      s->state = alarm ? AUGER_FW_MON_ALARM : AUGER_FW_MON_OUT_OF_BAND;
-      count(&s->counters.out_of_band_steps);
-    } else {
-      s->out_of_band_us = 0u;
-      s->state = AUGER_FW_MON_OK;
-    }
+    const bool out_of_band = auger::outside_band(s->flow_residual.value, s->flow_band_kg_s) ||
+                             auger::outside_band(s->power_residual.value, s->power_band_W);
+    const BandState now = s->band.step(out_of_band, dt_s, s->alarm_delay_s);
+    if (now == BandState::kAlarm && s->state != AUGER_FW_MON_ALARM) count(&s->counters.alarms);
+    if (now != BandState::kInBand) count(&s->counters.out_of_band_steps);
+    s->state = static_cast<std::uint8_t>(now);
   }
 
   auger_fw_counters_t& c = s->counters;
@@ -467,9 +473,9 @@ void auger_fw_monitor_step(auger_fw_t* self, const auger_fw_measurement_t* in, u
   out->predicted_power_W = s->predicted_power_W;
   out->flow_residual_kg_s = flow_residual;
   out->power_residual_W = power_residual;
-  out->flow_residual_smooth_kg_s = s->flow_smooth_kg_s;
-  out->power_residual_smooth_W = s->power_smooth_W;
-  out->out_of_band_s = static_cast<double>(s->out_of_band_us) / 1e6;
+  out->flow_residual_smooth_kg_s = s->flow_residual.value_or_zero();  // 0 before the first residual
+  out->power_residual_smooth_W = s->power_residual.value_or_zero();
+  out->out_of_band_s = s->band.out_s();
   out->quality = quality;
   out->state = static_cast<auger_fw_monitor_state_t>(s->state);
   out->counters = c;

@@ -50,10 +50,14 @@ target_compile_definitions(fw_differential_test PRIVATE AUGER_FW_HAVE_SUGGEST=${
 # No heap, no printing, no exceptions in the firmware sources (comments and strings aside).
 add_test(NAME fw_banned_identifiers
   COMMAND ${CMAKE_COMMAND} -DROOT=${_fw_src} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_banned.cmake)
+# The same for the estimator core that the firmware links (estimator/core: src/ and include/).
+add_test(NAME core_banned_identifiers
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/estimator/core -P
+          ${CMAKE_CURRENT_SOURCE_DIR}/check_banned.cmake)
 # The check itself must be able to fail: a fixture that uses malloc, printf and throw.
 add_test(NAME fw_banned_identifiers_selftest
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/banned_fixture -P
           ${CMAKE_CURRENT_SOURCE_DIR}/check_banned.cmake)
-set_tests_properties(fw_banned_identifiers fw_banned_identifiers_selftest PROPERTIES
+set_tests_properties(fw_banned_identifiers core_banned_identifiers fw_banned_identifiers_selftest PROPERTIES
   LABELS "unit;firmware" TIMEOUT 60)
 set_tests_properties(fw_banned_identifiers_selftest PROPERTIES WILL_FAIL TRUE)

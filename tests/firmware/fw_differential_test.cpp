@@ -1,5 +1,6 @@
 // Differential test: the C API against the C++ estimator it wraps (the same numbers, bit for
-// bit, since the firmware must compute what the workstation computes) and against the
+// bit, since the firmware must compute what the workstation computes; the monitor's smoothing
+// and alarm are the core's residual monitor, which the logger uses) and against the
 // double-precision closed forms of analytic.h. Randomised: the seed is printed and can be set
 // with AUGER_TEST_SEED.
 #include <doctest/doctest.h>
@@ -9,11 +10,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <vector>
 
 #include "analytic.h"
 #include "auger/estimator/estimator.hpp"
+#include "auger/estimator/residual_monitor.hpp"
 #include "auger/estimator/table_view.hpp"
 #include "auger/units.hpp"
 #include "auger_fw.h"
@@ -181,6 +184,75 @@ TEST_CASE("the monitor's scale_lag is auger::LagFilter fed the static prediction
     REQUIRE(out.flow_residual_kg_s == 0.0);
     REQUIRE(out.power_residual_W == 0.0);
     REQUIRE(out.state == AUGER_FW_MON_OK);
+  }
+}
+
+TEST_CASE("the monitor's smoothing and alarm are the core's residual monitor, bit for bit") {
+  Loaded cpp;
+  load("base", &cpp);
+  std::mt19937 rng(test_seed() + 4u);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int trial = 0; trial < 6; ++trial) {
+    CAPTURE(trial);
+    auger_fw_config_t c = config(0.160, 0.070, 0.075, 0u);
+    c.residual_time_constant_s = trial == 0 ? 0.0 : 0.2 + 4.0 * unit(rng);
+    c.flow_band_kg_s = trial == 1 ? 0.0 : 0.02;
+    c.power_band_W = trial == 2 ? 0.0 : 40.0;
+    c.alarm_delay_s = trial == 3 ? 0.0 : 0.5 + 2.5 * unit(rng);
+    c.max_step_us = 200000u;
+    auger_fw_t fw;
+    REQUIRE(auger_fw_init(&fw, &c, cpp.blob.data(), cpp.blob.size()) == AUGER_FW_OK);
+    // The firmware's composition of the core's parts: one weight, one timer for both bands.
+    auger::ResidualSmoother flow, power;
+    auger::BandTimer band;
+    std::uint32_t alarms = 0;
+    auger::BandState last = auger::BandState::kInBand;
+    double flow_offset = 0.0, power_offset = 0.0;
+    for (int k = 1; k <= 4000; ++k) {
+      if (k % 250 == 1) {  // a new fault every 2.5 s or so: in band, out, far out
+        flow_offset = 0.06 * (unit(rng) - 0.5);
+        power_offset = 120.0 * (unit(rng) - 0.5);
+      }
+      const double pick = unit(rng);
+      const std::uint32_t dt_us = pick < 0.05 ? 0u
+                                  : pick < 0.10 ? 500000u  // clamped to max_step_us
+                                  : pick < 0.30 ? 1u + static_cast<std::uint32_t>(150000.0 * unit(rng))
+                                                : 10000u;
+      // Predictions are checked elsewhere: the readings are the model plus the offset.
+      auger::Query q;
+      q.outer_diameter_m = 0.160;
+      q.shaft_diameter_m = 0.070;
+      q.pitch_m = 0.075;
+      q.speed_rad_s = auger::rpm_to_rad_s(40.0);
+      auger::set_hopper_level(q, 0.5);
+      auger::Prediction p;
+      REQUIRE(cpp.estimator.predict(q, auger::OutOfRange::kClamp, &p) == auger::Status::kOk);
+      const double power_W = unit(rng) < 0.03 ? nan : p.power_W + power_offset;
+      const double flow_kg_s = unit(rng) < 0.03 ? nan : p.flow_kg_s + flow_offset;
+      const auger_fw_measurement_t m = {q.speed_rad_s, power_W, flow_kg_s, 0.5, 0.0};
+      auger_fw_monitor_out_t out;
+      auger_fw_monitor_step(&fw, &m, dt_us, &out);
+      REQUIRE(out.predicted_power_W == p.power_W);
+
+      const double dt_s = static_cast<double>(dt_us < c.max_step_us ? dt_us : c.max_step_us) / 1e6;
+      const double w = auger::smoothing_weight(dt_s, c.residual_time_constant_s);
+      power.step(power_W - out.predicted_power_W, w);
+      flow.step(flow_kg_s - out.predicted_flow_kg_s, w);
+      const auger::BandState now =
+          band.step(auger::outside_band(flow.value, c.flow_band_kg_s) ||
+                        auger::outside_band(power.value, c.power_band_W),
+                    dt_s, c.alarm_delay_s);
+      if (now == auger::BandState::kAlarm && last != auger::BandState::kAlarm) ++alarms;
+      last = now;
+      CAPTURE(k);
+      REQUIRE(out.power_residual_smooth_W == power.value_or_zero());
+      REQUIRE(out.flow_residual_smooth_kg_s == flow.value_or_zero());
+      REQUIRE(out.out_of_band_s == band.out_s());
+      REQUIRE(static_cast<int>(out.state) == static_cast<int>(now));
+      REQUIRE(out.counters.alarms == alarms);
+    }
+    CHECK(alarms > 0u);
   }
 }
 

@@ -15,7 +15,7 @@ if(TARGET auger_logger)
     target_compile_definitions(test_fuzz_${t} PRIVATE AUGER_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t}")
     if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
       # The parsers are compiled into the fuzzer itself, so that libFuzzer sees their coverage.
-      set(src ${PROJECT_SOURCE_DIR}/logger/src/logger)
+      set(src ${PROJECT_SOURCE_DIR}/logger/src/can)
       add_executable(fuzz_${t} fuzz_${t}.cpp ${src}/frame.cpp ${src}/candump.cpp ${src}/dbc.cpp ${src}/decoder.cpp
                      ${src}/asc.cpp ${src}/blf.cpp)
       target_include_directories(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/logger/include)
@@ -34,8 +34,9 @@ target_compile_definitions(test_fuzz_augtab PRIVATE AUGER_FUZZ_CORPUS="${CMAKE_C
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   get_target_property(core_sources auger_estimator_core SOURCES)
   list(TRANSFORM core_sources PREPEND ${PROJECT_SOURCE_DIR}/estimator/)
-  add_executable(fuzz_augtab fuzz_augtab.cpp ${core_sources} ${PROJECT_SOURCE_DIR}/estimator/src/table.cpp)
-  target_include_directories(fuzz_augtab PRIVATE ${PROJECT_SOURCE_DIR}/estimator/include)
+  add_executable(fuzz_augtab fuzz_augtab.cpp ${core_sources} ${PROJECT_SOURCE_DIR}/estimator/host/src/table.cpp)
+  target_include_directories(fuzz_augtab PRIVATE ${PROJECT_SOURCE_DIR}/estimator/core/include
+                             ${PROJECT_SOURCE_DIR}/estimator/host/include)
   target_compile_definitions(fuzz_augtab PRIVATE AUGER_MAX_AXES=${AUGER_MAX_AXES})
   target_compile_options(fuzz_augtab PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_augtab PRIVATE -fsanitize=fuzzer,address,undefined)

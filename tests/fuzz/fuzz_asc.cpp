@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "auger/logger/asc.hpp"
+#include "auger/logger/can/asc.hpp"
 
 // Inputs that gave at least one frame: the seed test checks that the target does more than
 // reject (tests/fuzz/fuzz_seed_test.cpp).

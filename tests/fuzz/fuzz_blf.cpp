@@ -10,7 +10,7 @@
 #include <cstring>
 #include <vector>
 
-#include "auger/logger/blf.hpp"
+#include "auger/logger/can/blf.hpp"
 
 // Inputs that gave at least one frame: the seed test checks that the target does more than reject.
 std::size_t auger_fuzz_accepted = 0;

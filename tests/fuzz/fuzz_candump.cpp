@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "auger/logger/candump.hpp"
+#include "auger/logger/can/candump.hpp"
 
 // Inputs that gave at least one frame: the seed test checks that the target does more than
 // reject (tests/fuzz/fuzz_seed_test.cpp).

@@ -14,14 +14,14 @@
 #include <string>
 #include <unistd.h>
 
-#include "auger/dem/checkpoint.hpp"
-#include "auger/dem/conveyor_scenario.hpp"
-#include "auger/dem/fill_profile.hpp"
-#include "auger/dem/scenario_general.hpp"
-#include "auger/dem/velocity_field.hpp"
+#include "auger/dem/core/checkpoint.hpp"
+#include "auger/dem/scenario/conveyor_scenario.hpp"
+#include "auger/dem/measure/fill_profile.hpp"
+#include "auger/dem/scenario/scenario_general.hpp"
+#include "auger/dem/measure/velocity_field.hpp"
 #include "auger/estimator/table_view.hpp"  // crc32_update: the CRC-32 of zlib, which the frame uses
-#include "conveyor_toml.hpp"
-#include "section_checkpoint.hpp"
+#include "scenario/conveyor_toml.hpp"
+#include "scenario/section_checkpoint.hpp"
 
 #ifndef AUGER_FUZZ_SETUP_DIR
 #error "AUGER_FUZZ_SETUP_DIR names the folder of the set-ups (tests/fuzz/setup)"

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "auger/logger/dbc.hpp"
-#include "auger/logger/decoder.hpp"
+#include "auger/logger/can/dbc.hpp"
+#include "auger/logger/can/decoder.hpp"
 
 // Inputs parsed without an error, and signals round-tripped: the seed test checks that the
 // target does more than reject (tests/fuzz/fuzz_seed_test.cpp).

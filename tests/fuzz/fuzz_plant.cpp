@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "auger/logger/plant.hpp"
+#include "auger/logger/plant/plant.hpp"
 
 // Inputs the reader accepted: the seed test checks that the target does more than reject.
 std::size_t auger_fuzz_accepted = 0;

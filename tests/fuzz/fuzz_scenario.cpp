@@ -9,9 +9,9 @@
 #include <string>
 #include <unistd.h>
 
-#include "auger/dem/scenario.hpp"
-#include "auger/dem/scenario_file.hpp"
-#include "auger/dem/scenario_general.hpp"
+#include "auger/dem/scenario/scenario.hpp"
+#include "auger/dem/scenario/scenario_file.hpp"
+#include "auger/dem/scenario/scenario_general.hpp"
 
 // Inputs the readers accepted: the seed test checks that the target does more than reject.
 std::size_t auger_fuzz_accepted = 0;

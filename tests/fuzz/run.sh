@@ -13,11 +13,11 @@ seconds=${1:-20}
 out=${2:-$root/build-fuzz}
 mkdir -p "$out"
 CXX=${CXX_FUZZ:-clang++}
-flags="-std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I$root/logger/include -I$root/estimator/include"
-lib="$root/logger/src/logger/frame.cpp $root/logger/src/logger/candump.cpp $root/logger/src/logger/dbc.cpp $root/logger/src/logger/decoder.cpp"
+flags="-std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I$root/logger/include -I$root/estimator/core/include -I$root/estimator/host/include"
+lib="$root/logger/src/can/frame.cpp $root/logger/src/can/candump.cpp $root/logger/src/can/dbc.cpp $root/logger/src/can/decoder.cpp"
 # The sources of a library, as its CMakeLists.txt lists them (add_library(NAME ... )).
 sources_of() {
-  sed -n "/^add_library($2\$/,/^)/s|^  \(src/.*\.cpp\)\$|$root/$1/\1|p" "$root/$1/CMakeLists.txt"
+  sed -n "/^add_library($2\$/,/^)/s|^  \([a-z_/]*src/.*\.cpp\)\$|$root/$1/\1|p" "$root/$1/CMakeLists.txt"
 }
 estimator="$(sources_of estimator auger_estimator_core) $(sources_of estimator auger_estimator)"
 dem="$(sources_of dem_offline auger_dem)"
@@ -33,8 +33,8 @@ for t in ${3:-candump asc blf dbc measured augtab checkpoint}; do
   case $t in
     measured) sources="$root/logger/src/diagnosis/measured.cpp"; extra="-lsqlite3" ;;
     augtab) sources=$estimator; extra="" ;;
-    asc) sources="$root/logger/src/logger/frame.cpp $root/logger/src/logger/asc.cpp"; extra="" ;;
-    blf) sources="$root/logger/src/logger/frame.cpp $root/logger/src/logger/blf.cpp"; extra="-lz" ;;
+    asc) sources="$root/logger/src/can/frame.cpp $root/logger/src/can/asc.cpp"; extra="" ;;
+    blf) sources="$root/logger/src/can/frame.cpp $root/logger/src/can/blf.cpp"; extra="-lz" ;;
     checkpoint)
       sources="$dem $estimator"
       len=32768  # the seeds are real checkpoints of 5 and 19 kB

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <string>
 
-#include "auger/dem/material.hpp"
+#include "auger/dem/contact/material.hpp"
 
 namespace auger::dem::testing {
 

@@ -7,7 +7,7 @@
 #include <numeric>
 #include <string>
 
-#include "auger/dem/calibrate.hpp"
+#include "auger/dem/calibration/calibrate.hpp"
 #include "auger/units.hpp"
 
 using namespace auger::dem;

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "auger/dem/regions.hpp"
-#include "auger/dem/system.hpp"
+#include "auger/dem/regions/regions.hpp"
+#include "auger/dem/core/system.hpp"
 #include "dem_test_util.hpp"
 
 using namespace auger::dem;

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "skip.hpp"
-#include "auger/dem/heap_test.hpp"
+#include "auger/dem/calibration/heap_test.hpp"
 
 using namespace auger::dem;
 

@@ -5,7 +5,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "auger/dem/system.hpp"
+#include "auger/dem/core/system.hpp"
 #include "auger/units.hpp"
 #include "dem_test_util.hpp"
 

@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "auger/dem/mesh.hpp"
-#include "auger/dem/ref160.hpp"
-#include "auger/dem/system.hpp"
+#include "auger/dem/walls/mesh.hpp"
+#include "auger/dem/scenario/ref160.hpp"
+#include "auger/dem/core/system.hpp"
 #include "auger/units.hpp"
 #include "dem_test_util.hpp"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "auger/dem/system.hpp"
+#include "auger/dem/core/system.hpp"
 #include "auger/units.hpp"
 
 using namespace auger::dem;

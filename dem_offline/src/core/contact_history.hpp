@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "auger/dem/material.hpp"
-#include "auger/dem/vec3.hpp"
+#include "auger/dem/contact/material.hpp"
+#include "auger/dem/core/vec3.hpp"
 
 namespace auger::dem::engine {
 

@@ -6,8 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "auger/dem/checkpoint.hpp"
-#include "auger/dem/run_limits.hpp"
+#include "auger/dem/core/checkpoint.hpp"
+#include "auger/dem/core/run_limits.hpp"
+#include "auger/number_text.hpp"
 #include "core/engine_state.hpp"
 
 namespace auger::dem {
@@ -16,12 +17,6 @@ using engine::kWallSlots;
 
 namespace {
 constexpr std::uint32_t kEngineTag = 0x454e4731u;  // "ENG1"
-
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 bool all_finite(const std::vector<Vec3>& v) {
   return std::all_of(v.begin(), v.end(),
@@ -118,12 +113,15 @@ void System::load_engine(ByteReader& r) {
   const auto r_max = r.get<double>("r_max");
   const auto skin = r.get<double>("skin");
   // These size the per-thread buffers, the mesh bins and the run's steps: refused before use.
-  if (!(dt > 0.0) || !std::isfinite(dt)) r.fail("dt " + num(dt) + " s is not a timestep");
-  if (!(time >= 0.0) || !std::isfinite(time)) r.fail("time " + num(time) + " s is not a simulated time");
+  if (!(dt > 0.0) || !std::isfinite(dt)) r.fail("dt " + format_significant(dt, 6) + " s is not a timestep");
+  if (!(time >= 0.0) || !std::isfinite(time))
+    r.fail("time " + format_significant(time, 6) + " s is not a simulated time");
   if (nthreads < 1 || nthreads > kMaxThreads)
     r.fail("written with " + std::to_string(nthreads) + " threads, not 1 .. " + std::to_string(kMaxThreads));
-  if (!(r_max > 0.0) || !std::isfinite(r_max)) r.fail("largest radius r_max " + num(r_max) + " m is not a radius");
-  if (!(skin >= 0.0) || !std::isfinite(skin)) r.fail("neighbour skin " + num(skin) + " m is not a distance");
+  if (!(r_max > 0.0) || !std::isfinite(r_max))
+    r.fail("largest radius r_max " + format_significant(r_max, 6) + " m is not a radius");
+  if (!(skin >= 0.0) || !std::isfinite(skin))
+    r.fail("neighbour skin " + format_significant(skin, 6) + " m is not a distance");
   r.get_vector(p_.x, "positions");
   const std::uint64_t n = p_.x.size();
   r.get_vector(p_.v, "velocities", n); r.get_vector(p_.w, "angular velocities", n);
@@ -208,7 +206,8 @@ void System::load_engine(ByteReader& r) {
       try {
         ms->bins = MeshBins(ms->def.mesh, margin, margin);
       } catch (const std::invalid_argument& e) {
-        r.fail("r_max + skin " + num(margin) + " m does not fit mesh '" + ms->def.name + "': " + e.what());
+        r.fail("r_max + skin " + format_significant(margin, 6) + " m does not fit mesh '" + ms->def.name +
+               "': " + e.what());
       }
     }
   }

@@ -18,11 +18,11 @@
 #include <utility>
 #include <vector>
 
-#include "auger/dem/material.hpp"
-#include "auger/dem/mesh.hpp"
-#include "auger/dem/system.hpp"
-#include "auger/dem/vec3.hpp"
-#include "auger/dem/walls.hpp"
+#include "auger/dem/contact/material.hpp"
+#include "auger/dem/walls/mesh.hpp"
+#include "auger/dem/core/system.hpp"
+#include "auger/dem/core/vec3.hpp"
+#include "auger/dem/walls/walls.hpp"
 #include "core/contact_history.hpp"
 
 namespace auger::dem::engine {

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "auger/dem/mesh.hpp"
+#include "auger/dem/walls/mesh.hpp"
 
 namespace auger::dem::engine {
 

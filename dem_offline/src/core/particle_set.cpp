@@ -6,7 +6,7 @@
 #include "auger/dem/errors.hpp"
 #include "auger/units.hpp"
 #include "core/engine_state.hpp"
-#include "system_regions.hpp"
+#include "core/system_regions.hpp"
 
 namespace auger::dem {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/engine_state.hpp"
-#include "system_regions.hpp"
+#include "core/system_regions.hpp"
 
 namespace auger::dem {
 

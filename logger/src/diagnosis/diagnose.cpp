@@ -10,6 +10,10 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "auger/estimator/effect_text.hpp"
+#include "auger/estimator/theory_table.hpp"
+#include "auger/number_text.hpp"
+
 namespace auger::diagnosis {
 namespace {
 
@@ -18,12 +22,6 @@ EffectSet without(const EffectSet& set, EffectKind kind) {
   for (std::size_t i = 0; i < set.count; ++i)
     if (set.items[i].kind != kind) out.add(set.items[i]);
   return out;
-}
-
-std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0, double e = 0.0) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, format, a, b, c, e);
-  return buf;
 }
 
 double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
@@ -60,7 +58,7 @@ void band_ratios(const FitData& d, double* q_lo, double* q_hi, double* p_lo, dou
 std::string measured_ratios(const FitData& d) {
   double ql, qh, pl, ph;
   band_ratios(d, &ql, &qh, &pl, &ph);
-  return fmt(" (measured over model by speed band: flow %.2f-%.2f, power %.2f-%.2f)", ql, qh, pl, ph);
+  return format_text(" (measured over model by speed band: flow %.2f-%.2f, power %.2f-%.2f)", ql, qh, pl, ph);
 }
 
 // One sentence per cause, in the terms of the plant, from the fitted forms (evaluated over the
@@ -70,18 +68,20 @@ std::string evidence_for(const Effect& e, const FitData& d) {
   const double n_max = max_of(d.n_rpm);
   switch (e.kind) {
     case EffectKind::kFillLevel:
-      return fmt("The fitted fill factor %.2f scales flow and power alike", p[0]) + measured_ratios(d) +
+      return format_text("The fitted fill factor %.2f scales flow and power alike", p[0]) + measured_ratios(d) +
              ": the trough runs " + (p[0] >= 1.0 ? "fuller" : "emptier") + " than the model assumed.";
     case EffectKind::kFeedHead: {
       const double L_lo = d.has_level ? min_of(d.level) : 1.0, L_hi = d.has_level ? max_of(d.level) : 1.0;
       // The fitted form's own factor at a level (the level to the power 1 + bend when curved).
       auto head = [&](double L, double h) { return 1.0 + h * (p[2] == 0.0 ? L : std::pow(std::max(L, 0.0), 1.0 + p[2])); };
       std::string s = d.has_level
-                          ? fmt("With the hopper level between %.2f and %.2f the fitted head raises the flow "
+                          ? format_text(
+                                "With the hopper level between %.2f and %.2f the fitted head raises the flow "
                                 "%.2f-%.2f times",
                                 L_lo, L_hi, head(L_lo, p[0]), head(L_hi, p[0])) +
-                                fmt(" and the power %.2f-%.2f times", head(L_lo, p[1]), head(L_hi, p[1]))
-                          : fmt("Without a hopper level in the record the fitted head raises the flow %.2f times "
+                                format_text(" and the power %.2f-%.2f times", head(L_lo, p[1]), head(L_hi, p[1]))
+                          : format_text(
+                                "Without a hopper level in the record the fitted head raises the flow %.2f times "
                                 "and the power %.2f times at every speed",
                                 1.0 + p[0], 1.0 + p[1]);
       s += measured_ratios(d);
@@ -92,9 +92,10 @@ std::string evidence_for(const Effect& e, const FitData& d) {
       return s;
     }
     case EffectKind::kInletLimit:
-      return fmt("Above %.0f rpm the weighed flow gains only %.0f %% of what the model adds with "
-                 "speed, while below it flow and model agree: the inlet cannot feed the screw faster.",
-                 p[0], 100.0 * p[1]);
+      return format_text(
+          "Above %.0f rpm the weighed flow gains only %.0f %% of what the model adds with "
+          "speed, while below it flow and model agree: the inlet cannot feed the screw faster.",
+          p[0], 100.0 * p[1]);
     case EffectKind::kFlightWear: {
       // Judged from the hours within the record: nil at its first hours h0.
       const double h_hi = max_of(d.hours);
@@ -105,46 +106,54 @@ std::string evidence_for(const Effect& e, const FitData& d) {
       in.hours = h_hi;
       double Q = 1.0, P = 1.0;
       apply_effects(one, d.curve->base_model(), in, 1.0, 1.0, &Q, &P);
-      return fmt("Over the record's %.0f operating hours (%.0f to %.0f h) the flow falls short of the model by "
+      return format_text(
+                 "Over the record's %.0f operating hours (%.0f to %.0f h) the flow falls short of the model by "
                  "a growing amount, %.1f %% at the end",
                  h_hi - p[1], p[1], h_hi, 100.0 * (1.0 - Q)) +
-             (p[2] == 0.0 ? fmt(" (%.1f %% per 1000 h)", 100.0 * p[0]) : fmt(" (a curve of exponent %.2f)", 1.0 + p[2])) +
+             (p[2] == 0.0 ? format_text(" (%.1f %% per 1000 h)", 100.0 * p[0])
+                          : format_text(" (a curve of exponent %.2f)", 1.0 + p[2])) +
              ", while the power does not follow: worn flights let material leak back.";
     }
     case EffectKind::kAeration:
-      return fmt("Flow and power fall behind the model more the faster the screw turns, by %.1f %% "
-                 "at %.0f rpm: the powder aerates and loses bulk density.",
-                 100.0 * p[0] * n_max, n_max);
+      return format_text(
+          "Flow and power fall behind the model more the faster the screw turns, by %.1f %% "
+          "at %.0f rpm: the powder aerates and loses bulk density.",
+          100.0 * p[0] * n_max, n_max);
     case EffectKind::kHopperShear: {
       // The fitted form over the record's own levels (the level to the power 1 + bend when curved).
       auto shear = [&](double L) { return p[0] * (p[1] == 0.0 ? L : std::pow(std::max(L, 0.0), 1.0 + p[1])); };
       const double L_lo = min_of(d.level), L_hi = max_of(d.level);
-      return fmt("With the hopper level between %.2f and %.2f the power rises by %.3g kW", L_lo, L_hi,
-                 shear(L_hi) - shear(L_lo)) +
-             (p[1] == 0.0 ? fmt(" (%.3g kW at a full hopper)", p[0]) : fmt(" (a curve of exponent %.2f)", 1.0 + p[1])) +
+      return format_text("With the hopper level between %.2f and %.2f the power rises by %.3g kW", L_lo, L_hi,
+                         shear(L_hi) - shear(L_lo)) +
+             (p[1] == 0.0 ? format_text(" (%.3g kW at a full hopper)", p[0])
+                          : format_text(" (a curve of exponent %.2f)", 1.0 + p[1])) +
              " while the flow does not change: the shear layer under the hopper takes power.";
     }
     case EffectKind::kMaterialChange:
-      return fmt("From t = %.0f s (%.2f h into the record) the power is %+.1f %% off the model, "
-                 "before that it agrees: the material changed.",
-                 p[0], (p[0] - d.t_s.front()) / 3600.0, 100.0 * (p[1] - 1.0));
+      return format_text(
+          "From t = %.0f s (%.2f h into the record) the power is %+.1f %% off the model, "
+          "before that it agrees: the material changed.",
+          p[0], (p[0] - d.t_s.front()) / 3600.0, 100.0 * (p[1] - 1.0));
     case EffectKind::kDriveLosses: {
       double Qm = 0.0, Pm = 0.0;
       d.curve->predict(n_max, &Qm, &Pm);
       const double extra = Pm / p[0] + p[1] + p[2] * n_max - Pm;
-      return fmt("The drive draws %.3g kW more than the model at %.0f rpm (efficiency %.2f, "
-                 "%.3g kW at no load) while the flow agrees: motor, gearbox, bearings and seals "
-                 "take power the material never sees.",
-                 extra, n_max, p[0], p[1] + p[2] * n_max);
+      return format_text(
+          "The drive draws %.3g kW more than the model at %.0f rpm (efficiency %.2f, "
+          "%.3g kW at no load) while the flow agrees: motor, gearbox, bearings and seals "
+          "take power the material never sees.",
+          extra, n_max, p[0], p[1] + p[2] * n_max);
     }
     case EffectKind::kScaleGain:
-      return fmt("The weighed flow is %.3f times the model's %+.3g t/h at every speed while the "
-                 "power agrees: the weighing unit is mis-calibrated.",
-                 p[0], p[1]);
+      return format_text(
+          "The weighed flow is %.3f times the model's %+.3g t/h at every speed while the "
+          "power agrees: the weighing unit is mis-calibrated.",
+          p[0], p[1]);
     case EffectKind::kScaleLag:
-      return fmt("After each speed step the weighed flow follows %.1f s late and settles over "
-                 "%.1f s while the power follows at once: transport time and the scale's filter.",
-                 p[0], p[1]);
+      return format_text(
+          "After each speed step the weighed flow follows %.1f s late and settles over "
+          "%.1f s while the power follows at once: transport time and the scale's filter.",
+          p[0], p[1]);
     case EffectKind::kCount: break;
   }
   return "";
@@ -174,7 +183,7 @@ std::string describe(const std::vector<NamedEffect>& effects) {
     if (!s.empty()) s += " + ";
     s += e.name;
     std::string ps;
-    for (const NamedParam& p : e.params) ps += (ps.empty() ? "" : ", ") + p.name + fmt(" %.3g", p.value);
+    for (const NamedParam& p : e.params) ps += (ps.empty() ? "" : ", ") + p.name + format_text(" %.3g", p.value);
     if (!ps.empty()) s += " (" + ps + ")";
   }
   return s.empty() ? "none" : s;
@@ -324,7 +333,7 @@ Diagnosis diagnose(const Table& model, const MeasuredRecord& all, const Diagnose
     throw MeasuredError(all.source + ": " + std::to_string(rec.size()) + " of " + std::to_string(all.size()) +
                         " samples usable (" + std::to_string(excluded.standstill) + " at standstill, " +
                         std::to_string(excluded.outside_grid) + " outside the model's speeds " +
-                        fmt("%g..%g rpm", curve.min_rpm(), curve.max_rpm()) +
+                        format_text("%g..%g rpm", curve.min_rpm(), curve.max_rpm()) +
                         "); the diagnosis needs at least 50");
   }
   EffectSet fixed;
@@ -398,8 +407,8 @@ Diagnosis diagnose(const Table& model, const MeasuredRecord& all, const Diagnose
     std::string others;
     for (const NamedAlternative& a : out.alternatives) others += (others.empty() ? "" : "; ") + describe(a.effects);
     out.evidence += " Another explanation fits the record as well, within the selection's noise (" +
-                    fmt("%.3f", out.selection.noise) + " in the held-out score): " + others + "; named: " +
-                    describe(out.effects) +
+                    format_text("%.3f", out.selection.noise) + " in the held-out score): " + others +
+                    "; named: " + describe(out.effects) +
                     (out.selection.chosen_by_plausibility
                          ? ", because the other's parameters lie outside what a plant can have (wear per 1000 h, "
                            "drive efficiency, fill factor)."
@@ -408,10 +417,11 @@ Diagnosis diagnose(const Table& model, const MeasuredRecord& all, const Diagnose
   }
   if (out.effects.empty()) {
     out.cause = "none";
-    out.evidence = fmt("The model explains the record within its noise (flow off by %.2f %% rms, power "
-                       "by %.2f %% rms): no effect of the catalogue lowers the error on held-out "
-                       "blocks by more than its parameters cost.",
-                       100.0 * std::sqrt(best.mse_Q), 100.0 * std::sqrt(best.mse_P));
+    out.evidence = format_text(
+        "The model explains the record within its noise (flow off by %.2f %% rms, power "
+        "by %.2f %% rms): no effect of the catalogue lowers the error on held-out "
+        "blocks by more than its parameters cost.",
+        100.0 * std::sqrt(best.mse_Q), 100.0 * std::sqrt(best.mse_P));
   }
   return out;
 }
@@ -479,12 +489,6 @@ std::string diagnosis_json(const Diagnosis& dg) {
   j["extended_model"] = dg.extended_model;
   return j.dump(2) + "\n";
 }
-
-}  // namespace auger::diagnosis
-
-#include "auger/estimator/theory_table.hpp"
-
-namespace auger::diagnosis {
 
 Table make_theory_model(const TheoryParams& params, double D_mm, double d_mm, double s_mm, double n_max_rpm,
                         std::size_t steps) {

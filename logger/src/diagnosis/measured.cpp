@@ -1,8 +1,9 @@
 // Reading and writing measured records (measured.hpp): the CSV parser with file, line and field
 // in its errors, the logger's SQLite tables read read-only, and the CSV writer.
 #include "auger/diagnosis/measured.hpp"
-#include "auger/logger/sqlite_read_only.hpp"
-#include "auger/logger/store_schema.hpp"
+#include "auger/logger/store/sqlite_read_only.hpp"
+#include "auger/logger/store/store_schema.hpp"
+#include "auger/number_text.hpp"
 
 #include <sqlite3.h>
 
@@ -52,21 +53,15 @@ bool to_double(std::string_view s, double* out) {
   throw MeasuredError(source + ":" + std::to_string(line) + ": " + what);
 }
 
-std::string format_number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
 void check_sample(const MeasuredRecord& r, const std::string& where) {
   const std::size_t i = r.size() - 1;
   if (i > 0 && r.t_s[i] < r.t_s[i - 1])
-    throw MeasuredError(where + ": field 't_s' = " + format_number(r.t_s[i]) +
-                        " goes back in time (previous " + format_number(r.t_s[i - 1]) + ")");
+    throw MeasuredError(where + ": field 't_s' = " + format_significant(r.t_s[i], 10) +
+                        " goes back in time (previous " + format_significant(r.t_s[i - 1], 10) + ")");
   if (r.n_rpm[i] < 0.0)
-    throw MeasuredError(where + ": field 'n_rpm' = " + format_number(r.n_rpm[i]) + " is negative");
+    throw MeasuredError(where + ": field 'n_rpm' = " + format_significant(r.n_rpm[i], 10) + " is negative");
   if (r.has_hopper_level && (r.hopper_level[i] < -0.05 || r.hopper_level[i] > 1.05))
-    throw MeasuredError(where + ": field 'hopper_level' = " + format_number(r.hopper_level[i]) +
+    throw MeasuredError(where + ": field 'hopper_level' = " + format_significant(r.hopper_level[i], 10) +
                         " is outside 0..1");
 }
 
@@ -170,7 +165,6 @@ struct Stmt {
   sqlite3_stmt* stmt = nullptr;
   ~Stmt() { sqlite3_finalize(stmt); }
 };
-
 
 [[noreturn]] void sql_fail(const std::string& path, sqlite3* db, const std::string& what) {
   throw MeasuredError(path + ": " + what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
@@ -302,8 +296,8 @@ std::string format_measured_csv(const MeasuredRecord& r) {
   if (r.has_hours) out += ",hours";
   if (r.has_geometry) out += ",D_mm,d_mm,s_mm";
   out += "\n";
-  const std::string geometry =
-      "," + format_number(r.D_mm) + "," + format_number(r.d_mm) + "," + format_number(r.s_mm);
+  const std::string geometry = "," + format_significant(r.D_mm, 10) + "," + format_significant(r.d_mm, 10) + "," +
+                               format_significant(r.s_mm, 10);
   char buf[160];
   out.reserve(r.size() * 64);
   for (std::size_t i = 0; i < r.size(); ++i) {

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "auger/number_text.hpp"
+
 namespace auger::diagnosis {
 namespace {
 
@@ -17,12 +19,6 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw MeasuredError(path.string() + ": cannot write");
   out << text;
   if (!out) throw MeasuredError(path.string() + ": write failed");
-}
-
-std::string num(double v, const char* format = "%.4g") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
 }
 
 // Quotes a path for the shell (single quotes, embedded ones escaped).
@@ -96,7 +92,7 @@ bool write_report(const std::string& dir, const Table& model, const MeasuredReco
       const double n = curve.min_rpm() + (curve.max_rpm() - curve.min_rpm()) * static_cast<double>(k) / 200.0;
       double Q = 0.0, P = 0.0;
       curve.predict(n, &Q, &P);
-      dat += num(n, "%.6g") + " " + num(Q, "%.6g") + " " + num(P, "%.6g") + "\n";
+      dat += format_text("%.6g", n) + " " + format_text("%.6g", Q) + " " + format_text("%.6g", P) + "\n";
     }
     write_text(root / "model_curve.dat", dat);
   }
@@ -121,8 +117,8 @@ bool write_report(const std::string& dir, const Table& model, const MeasuredReco
   gp << "set output 'side_by_side_time.png'\n"
      << "set multiplot layout 2,1 title 'Measured, model and extended model in time (hold-out shaded)'\n"
      << "set xlabel 'time of operation [s] (gaps between runs removed)'\nset ylabel 'Q [t/h]'\n"
-     << "set object 1 rect from " << num(holdout_op_s, "%.8g") << ", graph 0 to " << num(end_op_s, "%.8g")
-     << ", graph 1 fc rgb '#eeeeee' behind\n"
+     << "set object 1 rect from " << format_text("%.8g", holdout_op_s) << ", graph 0 to "
+     << format_text("%.8g", end_op_s) << ", graph 1 fc rgb '#eeeeee' behind\n"
      << "plot 'samples.dat' using 12:5 with points pt 7 ps 0.25 lc rgb '#7f7f7f' title 'measured', "
      << "'' using 12:7 with points pt 7 ps 0.25 lc rgb '#d62728' title 'model', "
      << "'' using 12:9 with points pt 7 ps 0.25 lc rgb '#1f77b4' title 'extended model'\n"
@@ -139,19 +135,22 @@ bool write_report(const std::string& dir, const Table& model, const MeasuredReco
   md << "# Diagnosis report\n\n"
      << "- model: `" << info.model_name << "`\n"
      << "- measured: `" << info.measured_name << "` (" << rec.size() << " samples, "
-     << num((rec.t_s.back() - rec.t_s.front()) / 3600.0, "%.2f") << " h of record)\n"
-     << "- geometry: D " << num(D) << " mm, d " << num(dd) << " mm, s " << num(s) << " mm\n"
-     << "- fit part: first " << dg.fit_samples << " samples (every " << dg.stride
-     << ". sample fitted); hold-out: last " << dg.holdout_samples << " samples ("
-     << num(100.0 * dg.holdout_fraction, "%.0f") << " % of the record in time), never fitted\n\n"
-     << "## Cause: `" << dg.cause << "`\n\n" << dg.evidence << "\n\n";
+     << format_text("%.2f", (rec.t_s.back() - rec.t_s.front()) / 3600.0) << " h of record)\n"
+     << "- geometry: D " << format_significant(D, 4) << " mm, d " << format_significant(dd, 4) << " mm, s "
+     << format_significant(s, 4) << " mm\n"
+     << "- fit part: first " << dg.fit_samples << " samples (every " << dg.stride << ". sample fitted); hold-out: last "
+     << dg.holdout_samples << " samples (" << format_text("%.0f", 100.0 * dg.holdout_fraction)
+     << " % of the record in time), never fitted\n\n"
+     << "## Cause: `" << dg.cause << "`\n\n"
+     << dg.evidence << "\n\n";
   if (!dg.effects.empty()) {
     md << "| effect | parameter | value | 95 % interval | evidence |\n| --- | --- | --- | --- | --- |\n";
     for (const NamedEffect& e : dg.effects) {
       bool first = true;
       for (const NamedParam& p : e.params) {
-        md << "| " << (first ? e.name : "") << " | " << p.name << " | " << num(p.value) << " | "
-           << num(p.lo) << " .. " << num(p.hi) << " | " << (first ? e.evidence : "") << " |\n";
+        md << "| " << (first ? e.name : "") << " | " << p.name << " | " << format_significant(p.value, 4) << " | "
+           << format_significant(p.lo, 4) << " .. " << format_significant(p.hi, 4) << " | " << (first ? e.evidence : "")
+           << " |\n";
         first = false;
       }
     }
@@ -165,9 +164,11 @@ bool write_report(const std::string& dir, const Table& model, const MeasuredReco
       std::string names, params;
       for (const NamedEffect& e : effects) {
         names += (names.empty() ? "" : " + ") + e.name;
-        for (const NamedParam& p : e.params) params += (params.empty() ? "" : ", ") + p.name + " = " + num(p.value);
+        for (const NamedParam& p : e.params)
+          params += (params.empty() ? "" : ", ") + p.name + " = " + format_significant(p.value, 4);
       }
-      md << "| " << tag << " | " << names << " | " << params << " | " << num(score) << " | " << num(imp) << " |\n";
+      md << "| " << tag << " | " << names << " | " << params << " | " << format_significant(score, 4) << " | "
+         << format_significant(imp, 4) << " |\n";
     };
     row("chosen", dg.effects, dg.score, dg.selection.best_implausibility);
     for (const NamedAlternative& a : dg.alternatives) row("alternative", a.effects, a.score, a.implausibility);
@@ -175,23 +176,27 @@ bool write_report(const std::string& dir, const Table& model, const MeasuredReco
   }
   md << "## Gain\n\n| part | Q rmse model [t/h] | Q rmse extended [t/h] | P rmse model [kW] | P rmse extended [kW] |\n"
      << "| --- | --- | --- | --- | --- |\n"
-     << "| fit | " << num(dg.fit.Q_before_tph) << " | " << num(dg.fit.Q_after_tph) << " | "
-     << num(dg.fit.P_before_kW) << " | " << num(dg.fit.P_after_kW) << " |\n"
-     << "| hold-out | " << num(dg.holdout.Q_before_tph) << " | " << num(dg.holdout.Q_after_tph) << " | "
-     << num(dg.holdout.P_before_kW) << " | " << num(dg.holdout.P_after_kW) << " |\n\n"
-     << "Extended model: `" << (dg.extended_model.empty() ? std::string("(not written)") : dg.extended_model) << "`\n\n";
+     << "| fit | " << format_significant(dg.fit.Q_before_tph, 4) << " | " << format_significant(dg.fit.Q_after_tph, 4)
+     << " | " << format_significant(dg.fit.P_before_kW, 4) << " | " << format_significant(dg.fit.P_after_kW, 4)
+     << " |\n"
+     << "| hold-out | " << format_significant(dg.holdout.Q_before_tph, 4) << " | "
+     << format_significant(dg.holdout.Q_after_tph, 4) << " | " << format_significant(dg.holdout.P_before_kW, 4) << " | "
+     << format_significant(dg.holdout.P_after_kW, 4) << " |\n\n"
+     << "Extended model: `" << (dg.extended_model.empty() ? std::string("(not written)") : dg.extended_model)
+     << "`\n\n";
   md << "## Candidates tried\n\nScore: 0.5 ln MSE_Q + 0.5 ln MSE_P of the relative residuals (lower is "
         "better); held-out score on "
      << o.selection.folds << " contiguous blocks of the fit part; penalty "
-     << num(o.selection.penalty_per_param) << " per parameter; an effect must change the prediction by at least "
-     << num(100.0 * o.selection.min_effect) << " % rms. Held-out score of the model alone: "
-     << num(dg.selection.cv_none) << ".\n\n"
+     << format_significant(o.selection.penalty_per_param, 4)
+     << " per parameter; an effect must change the prediction by at least "
+     << format_significant(100.0 * o.selection.min_effect, 4)
+     << " % rms. Held-out score of the model alone: " << format_significant(dg.selection.cv_none, 4) << ".\n\n"
      << "| step | candidate | parameters | fit score | held-out score | effect size | chosen |\n"
      << "| --- | --- | --- | --- | --- | --- | --- |\n";
   for (const CandidateScore& c : dg.selection.tried)
-    md << "| " << c.step << " | " << c.label << " | " << c.params << " | " << num(c.fit_score) << " | "
-       << (std::isnan(c.cv_score) ? std::string("-") : num(c.cv_score)) << " | "
-       << num(100.0 * c.effect_size, "%.2f") << " % | " << (c.accepted ? "yes" : "") << " |\n";
+    md << "| " << c.step << " | " << c.label << " | " << c.params << " | " << format_significant(c.fit_score, 4)
+       << " | " << (std::isnan(c.cv_score) ? std::string("-") : format_significant(c.cv_score, 4)) << " | "
+       << format_text("%.2f", 100.0 * c.effect_size) << " % | " << (c.accepted ? "yes" : "") << " |\n";
   md << "\n## Plots\n\n";
   if (!plots_ok) md << "gnuplot could not make the plots (see gnuplot.log); the data are in samples.dat.\n\n";
   md << "Measured data, the model and the extended model side by side:\n\n"

@@ -18,8 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include "auger/estimator/table.hpp"
-#include "auger/logger/store.hpp"
-#include "auger/logger/store_schema.hpp"
+#include "auger/logger/store/store.hpp"
+#include "auger/logger/store/store_schema.hpp"
 #include "auger/logger/web/downsample.hpp"
 
 namespace auger::logger::web {

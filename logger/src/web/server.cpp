@@ -19,7 +19,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
-#include "auger/logger/store.hpp"
+#include "auger/logger/store/store.hpp"
 #include "auger/logger/web/request.hpp"
 
 namespace auger::logger::web {

@@ -21,10 +21,10 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 
-#include "auger/logger/can_source.hpp"
-#include "auger/logger/replay.hpp"
-#include "auger/logger/store.hpp"
-#include "auger/logger/store_schema.hpp"
+#include "auger/logger/can/can_source.hpp"
+#include "auger/logger/plant/replay.hpp"
+#include "auger/logger/store/store.hpp"
+#include "auger/logger/store/store_schema.hpp"
 #include "auger/logger/web/server.hpp"
 
 namespace auger::logger::web {

@@ -1,4 +1,5 @@
 # DEM engine unit tests (fast).
+find_package(nlohmann_json REQUIRED)  # dem_unit_calibrate reads the JSON report back
 if(TARGET auger_dem)
   auger_add_test(dem_unit_material SOURCES test_material.cpp LIBS auger::dem)
   auger_add_test(dem_unit_hertz_mindlin SOURCES test_hertz_mindlin.cpp LIBS auger::dem)
@@ -15,7 +16,7 @@ if(TARGET auger_dem)
   auger_add_test(dem_unit_checkpoint SOURCES test_checkpoint.cpp LIBS auger::dem)
   auger_add_test(dem_unit_run_stop SOURCES test_run_stop.cpp LIBS auger::dem)
   auger_add_test(dem_unit_measure SOURCES test_measure.cpp LIBS auger::dem)
-  auger_add_test(dem_unit_calibrate SOURCES test_calibrate.cpp LIBS auger::dem)
+  auger_add_test(dem_unit_calibrate SOURCES test_calibrate.cpp LIBS auger::dem nlohmann_json::nlohmann_json)
   auger_add_test(dem_unit_calibrate_conveyor SOURCES test_calibrate_conveyor.cpp LIBS auger::dem)
   auger_add_test(dem_unit_scenario_general SOURCES test_scenario_general.cpp LIBS auger::dem)
   auger_add_test(dem_unit_conveyor_scenario SOURCES test_conveyor_scenario.cpp LIBS auger::dem)

@@ -1,12 +1,13 @@
 // The calibration search (calibrate.hpp) on synthetic angle functions, and the JSON report's
 // keys. No DEM runs: the evaluator is a stub.
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <sstream>
 #include <string>
 
-#include "auger/dem/calibrate.hpp"
+#include "auger/dem/calibration/calibrate.hpp"
 
 using namespace auger::dem;
 
@@ -159,6 +160,16 @@ TEST_CASE("write_calibration_json: every key of the report is there") {
     CHECK(j.find(key) != std::string::npos);
   }
   CHECK(j.find("nan") == std::string::npos);
+  // It parses, and gives the numbers back exactly; a value that has none is null.
+  const nlohmann::json parsed = nlohmann::json::parse(j);
+  CHECK(parsed["fitted"]["friction"].get<double>() == r.fitted.friction);
+  CHECK(parsed["fitted"]["rolling_friction"].get<double>() == r.fitted.rolling_friction);
+  CHECK(parsed["evaluations"].size() == r.search.evaluations.size());
+  CHECK(parsed["converged"].get<bool>() == r.search.converged);
+  r.wall_s = std::nan("");
+  std::ostringstream with_nan;
+  write_calibration_json(r, with_nan);
+  CHECK(nlohmann::json::parse(with_nan.str())["wall_s"].is_null());
   std::ostringstream md;
   write_calibration_markdown(r, md, "plot.png");
   CHECK(md.str().find("What is left of the mismatch") != std::string::npos);

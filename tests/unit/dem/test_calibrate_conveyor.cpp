@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "auger/dem/calibrate_conveyor.hpp"
-#include "auger/dem/heap_test.hpp"
+#include "auger/dem/calibration/calibrate_conveyor.hpp"
+#include "auger/dem/calibration/heap_test.hpp"
 
 using namespace auger::dem;
 

@@ -14,8 +14,8 @@
 #include <memory>
 #include <string>
 
-#include "auger/dem/checkpoint.hpp"
-#include "auger/dem/system.hpp"
+#include "auger/dem/core/checkpoint.hpp"
+#include "auger/dem/core/system.hpp"
 #include "auger/estimator/table_view.hpp"  // crc32_update, the frame's CRC-32
 
 using namespace auger::dem;

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "auger/dem/contact_census.hpp"
-#include "auger/dem/system.hpp"
+#include "auger/dem/measure/contact_census.hpp"
+#include "auger/dem/core/system.hpp"
 #include "validation/dem_test_util.hpp"
 
 using namespace auger::dem;

@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "auger/dem/conveyor_case.hpp"
-#include "auger/dem/sweep.hpp"
+#include "auger/dem/scenario/conveyor_case.hpp"
+#include "auger/dem/sweep/sweep.hpp"
 
 using namespace auger::dem;
 

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "auger/dem/conveyor_scenario.hpp"
-#include "auger/dem/scenario_general.hpp"
+#include "auger/dem/scenario/conveyor_scenario.hpp"
+#include "auger/dem/scenario/scenario_general.hpp"
 #include "auger/units.hpp"
 
 using namespace auger::dem;

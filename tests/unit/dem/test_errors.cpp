@@ -9,14 +9,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "auger/dem/checkpoint.hpp"
+#include "auger/dem/core/checkpoint.hpp"
 #include "auger/dem/errors.hpp"
-#include "auger/dem/material.hpp"
-#include "auger/dem/mesh.hpp"
-#include "auger/dem/run_limits.hpp"
-#include "auger/dem/scenario.hpp"
-#include "auger/dem/scenario_file.hpp"
-#include "auger/dem/system.hpp"
+#include "auger/dem/contact/material.hpp"
+#include "auger/dem/walls/mesh.hpp"
+#include "auger/dem/core/run_limits.hpp"
+#include "auger/dem/scenario/scenario.hpp"
+#include "auger/dem/scenario/scenario_file.hpp"
+#include "auger/dem/core/system.hpp"
 #include "validation/dem_test_util.hpp"
 
 using namespace auger::dem;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "auger/dem/heap_test.hpp"
+#include "auger/dem/calibration/heap_test.hpp"
 #include "auger/units.hpp"
 
 using namespace auger::dem;

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "auger/dem/liggghts_export.hpp"
-#include "auger/dem/screw_geometry.hpp"
+#include "auger/dem/io/liggghts_export.hpp"
+#include "auger/dem/walls/screw_geometry.hpp"
 
 using namespace auger::dem;
 

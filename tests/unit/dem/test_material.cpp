@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "auger/dem/material.hpp"
+#include "auger/dem/contact/material.hpp"
 
 using namespace auger::dem;
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "auger/dem/measure.hpp"
+#include "auger/dem/measure/measure.hpp"
 
 using namespace auger::dem;
 

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "auger/dem/mesh.hpp"
+#include "auger/dem/walls/mesh.hpp"
 
 using namespace auger::dem;
 

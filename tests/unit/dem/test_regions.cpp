@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "auger/dem/fill_profile.hpp"
-#include "auger/dem/ref160.hpp"
-#include "auger/dem/regions.hpp"
-#include "auger/dem/system.hpp"
+#include "auger/dem/measure/fill_profile.hpp"
+#include "auger/dem/scenario/ref160.hpp"
+#include "auger/dem/regions/regions.hpp"
+#include "auger/dem/core/system.hpp"
 #include "auger/units.hpp"
 
 using namespace auger::dem;

@@ -9,7 +9,7 @@
 #include <csignal>
 #include <cstdlib>
 
-#include "auger/dem/run_stop.hpp"
+#include "auger/dem/core/run_stop.hpp"
 
 using namespace auger::dem;
 

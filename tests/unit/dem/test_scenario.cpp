@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "auger/dem/measure.hpp"
-#include "auger/dem/ref160.hpp"
-#include "auger/dem/scenario.hpp"
-#include "auger/dem/system.hpp"
+#include "auger/dem/measure/measure.hpp"
+#include "auger/dem/scenario/ref160.hpp"
+#include "auger/dem/scenario/scenario.hpp"
+#include "auger/dem/core/system.hpp"
 #include "validation/dem_test_util.hpp"
 #include <iterator>
 
@@ -137,7 +137,7 @@ TEST_CASE("the REF-160 folder is found at run time: a candidate, then AUGER_REF1
   if (was != nullptr) setenv(kRef160DirEnv, saved.c_str(), 1);
 }
 
-#include "auger/dem/vtk.hpp"
+#include "auger/dem/io/vtk.hpp"
 
 TEST_CASE("VTK snapshots hold every particle and triangle") {
   MaterialTable t;

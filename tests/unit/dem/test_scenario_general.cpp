@@ -9,12 +9,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "auger/dem/run_limits.hpp"
-#include "auger/dem/scenario.hpp"
-#include "auger/dem/scenario_file.hpp"
-#include "auger/dem/scenario_general.hpp"
-#include "auger/dem/screw_geometry.hpp"
-#include "auger/dem/system.hpp"
+#include "auger/dem/core/run_limits.hpp"
+#include "auger/dem/scenario/scenario.hpp"
+#include "auger/dem/scenario/scenario_file.hpp"
+#include "auger/dem/scenario/scenario_general.hpp"
+#include "auger/dem/walls/screw_geometry.hpp"
+#include "auger/dem/core/system.hpp"
 #include "validation/dem_test_util.hpp"
 
 using namespace auger::dem;

@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "skip.hpp"
-#include "auger/dem/mesh.hpp"
-#include "auger/dem/mesh_properties.hpp"
-#include "auger/dem/ref160.hpp"
-#include "auger/dem/screw_geometry.hpp"
-#include "auger/dem/system.hpp"
+#include "auger/dem/walls/mesh.hpp"
+#include "auger/dem/walls/mesh_properties.hpp"
+#include "auger/dem/scenario/ref160.hpp"
+#include "auger/dem/walls/screw_geometry.hpp"
+#include "auger/dem/core/system.hpp"
 #include "auger/units.hpp"
 
 using namespace auger::dem;

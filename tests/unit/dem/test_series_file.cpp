@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "auger/dem/series_file.hpp"
+#include "auger/dem/measure/series_file.hpp"
 #include "validation/dem_test_util.hpp"
 
 using namespace auger::dem;

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "auger/dem/conveyor_case.hpp"
-#include "auger/dem/steady_state.hpp"
+#include "auger/dem/scenario/conveyor_case.hpp"
+#include "auger/dem/measure/steady_state.hpp"
 
 using namespace auger::dem;
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "auger/dem/system.hpp"
+#include "auger/dem/core/system.hpp"
 
 using namespace auger::dem;
 

@@ -7,8 +7,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "auger/dem/particles.hpp"
-#include "auger/dem/velocity_field.hpp"
+#include "auger/dem/core/particles.hpp"
+#include "auger/dem/measure/velocity_field.hpp"
 
 using namespace auger::dem;
 

@@ -3,5 +3,7 @@ auger_add_test(test_table_view SOURCES test_table_view.cpp LIBS auger::estimator
 auger_add_test(test_table_csv SOURCES test_table_csv.cpp LIBS auger::estimator)
 auger_add_test(test_interpolate SOURCES test_interpolate.cpp LIBS auger::estimator)
 auger_add_test(test_effects SOURCES test_effects.cpp LIBS auger::estimator)
+auger_add_test(test_number_text SOURCES test_number_text.cpp LIBS auger::estimator)
 auger_add_test(test_estimator SOURCES test_estimator.cpp LIBS auger::estimator)
 auger_add_test(test_no_allocation SOURCES test_no_allocation.cpp LIBS auger::estimator)
+auger_add_test(test_residual_monitor SOURCES test_residual_monitor.cpp LIBS auger::estimator_core)

@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <string>
 
+#include "auger/estimator/effect_text.hpp"
 #include "auger/estimator/effects.hpp"
 
 using namespace auger;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "auger/logger/frame.hpp"
+#include "auger/logger/can/frame.hpp"
 
 namespace auger::logger::test {
 

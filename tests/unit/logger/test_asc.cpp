@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "auger/logger/asc.hpp"
+#include "auger/logger/can/asc.hpp"
 #include "log_test_writers.hpp"
 #include "logger_test_util.hpp"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "auger/logger/blf.hpp"
+#include "auger/logger/can/blf.hpp"
 #include "log_test_writers.hpp"
 #include "logger_test_util.hpp"
 

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "skip.hpp"
-#include "auger/logger/can_source.hpp"
-#include "auger/logger/replay.hpp"
-#include "auger/logger/store.hpp"
+#include "auger/logger/can/can_source.hpp"
+#include "auger/logger/plant/replay.hpp"
+#include "auger/logger/store/store.hpp"
 #include "logger_test_util.hpp"
 
 using namespace auger::logger;

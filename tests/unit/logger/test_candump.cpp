@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "auger/logger/candump.hpp"
+#include "auger/logger/can/candump.hpp"
 #include "logger_test_util.hpp"
 
 using namespace auger::logger;

@@ -6,7 +6,7 @@
 #include <ctime>
 #include <string>
 
-#include "auger/logger/dbc.hpp"
+#include "auger/logger/can/dbc.hpp"
 
 using namespace auger::logger;
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "auger/logger/decoder.hpp"
+#include "auger/logger/can/decoder.hpp"
 
 using namespace auger::logger;
 

@@ -3,7 +3,7 @@
 #include <linux/can.h>
 #include <linux/can/error.h>
 
-#include "auger/logger/frame.hpp"
+#include "auger/logger/can/frame.hpp"
 
 using namespace auger::logger;
 

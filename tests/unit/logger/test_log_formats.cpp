@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "auger/logger/log_formats.hpp"
-#include "auger/logger/replay.hpp"
-#include "auger/logger/sample.hpp"
+#include "auger/logger/can/log_formats.hpp"
+#include "auger/logger/plant/replay.hpp"
+#include "auger/logger/plant/sample.hpp"
 #include "log_test_writers.hpp"
 #include "logger_test_util.hpp"
 #include "skip.hpp"

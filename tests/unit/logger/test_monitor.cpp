@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "auger/estimator/table.hpp"
-#include "auger/logger/monitor.hpp"
+#include "auger/logger/plant/monitor.hpp"
 #include "auger/units.hpp"
 #include "logger_test_util.hpp"
 
@@ -128,12 +128,16 @@ TEST_CASE("flow residuals vanish when the transport delay is aligned, power show
     ++checked;
   }
   CHECK(checked > 150);
-  // The P offset (0.5 kW, band 0.2 kW) stays out of band: one event, after the hold time.
+  // The P offset (0.5 kW, band 0.2 kW) stays out of band: one event, after the hold time. The
+  // smoothed residual starts from 0 at the first sample, 0.5 (1 - exp(-t/0.5)) kW, leaves the
+  // band at 0.5 ln(0.5/0.3) = 0.255 s, so first outside it at the sample of 0.3 s; the event
+  // comes the hold time (3 s) after that sample (residual_monitor.hpp).
+  const double t_out = std::ceil(0.5 * std::log(0.5 / 0.3) / 0.1) * 0.1;
   int p_events = 0, q_events = 0;
   for (const Event& e : r.events) {
     if (e.kind == "P_out_of_band") {
       ++p_events;
-      CHECK(e.t_s - r.samples.front().t_s == doctest::Approx(3.0).epsilon(0.05));
+      CHECK(e.t_s - r.samples.front().t_s == doctest::Approx(t_out + 3.0).epsilon(1e-9));
     }
     if (e.kind.rfind("Q_", 0) == 0) ++q_events;
   }

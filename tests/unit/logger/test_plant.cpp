@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "auger/logger/plant.hpp"
+#include "auger/logger/plant/plant.hpp"
 #include "auger/units.hpp"
 
 using namespace auger::logger;

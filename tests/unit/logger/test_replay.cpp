@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "auger/logger/replay.hpp"
-#include "auger/logger/sample.hpp"
+#include "auger/logger/plant/replay.hpp"
+#include "auger/logger/plant/sample.hpp"
 #include "auger/units.hpp"
 #include "logger_test_util.hpp"
 

@@ -3,11 +3,11 @@
 
 #include <cmath>
 
-#include "auger/logger/candump.hpp"
-#include "auger/logger/dbc.hpp"
-#include "auger/logger/decoder.hpp"
-#include "auger/logger/sample.hpp"
-#include "auger/logger/plant.hpp"
+#include "auger/logger/can/candump.hpp"
+#include "auger/logger/can/dbc.hpp"
+#include "auger/logger/can/decoder.hpp"
+#include "auger/logger/plant/sample.hpp"
+#include "auger/logger/plant/plant.hpp"
 
 using namespace auger;
 using namespace auger::logger;

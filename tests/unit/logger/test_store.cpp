@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "auger/logger/store.hpp"
+#include "auger/logger/store/store.hpp"
 #include "logger_test_util.hpp"
 
 using namespace auger::logger;

@@ -18,7 +18,7 @@
 #include <boost/asio/post.hpp>
 #include <nlohmann/json.hpp>
 
-#include "auger/logger/store.hpp"
+#include "auger/logger/store/store.hpp"
 #include "auger/logger/web/server.hpp"
 #include "logger_test_util.hpp"
 

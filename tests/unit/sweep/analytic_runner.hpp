@@ -3,7 +3,7 @@
 // c0 5.5 and cement 1050 kg/m3, plus a fill that rises with pitch.
 #include <ostream>
 
-#include "auger/dem/sweep.hpp"
+#include "auger/dem/sweep/sweep.hpp"
 
 namespace auger::test {
 

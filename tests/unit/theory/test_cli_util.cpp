@@ -8,7 +8,6 @@
 
 #include "cli_util.hpp"
 
-using auger::cli::format_value;
 using auger::cli::parse_number;
 using auger::cli::parse_range;
 
@@ -38,8 +37,6 @@ TEST_CASE("bad value lists name the text and the problem") {
   CHECK(parse_number(" 2.5 ", "--axis fill") == 2.5);
   CHECK_THROWS_WITH_AS(parse_number("2.5x", "--axis fill"), doctest::Contains("--axis fill: '2.5x'"),
                        std::invalid_argument);
-  CHECK(format_value(0.359) == "0.359");
-  CHECK(format_value(160) == "160");
 }
 
 TEST_CASE("an output that is an input is refused, by path or by the file it names") {

@@ -1,6 +1,6 @@
 #pragma once
 /// What every contact law sees (ContactState) and gives back (ContactResult).
-#include "auger/dem/vec3.hpp"
+#include "auger/dem/core/vec3.hpp"
 
 namespace auger::dem::contact {
 

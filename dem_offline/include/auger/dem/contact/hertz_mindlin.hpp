@@ -13,8 +13,8 @@
 
 #include "auger/dem/contact/contact_state.hpp"
 #include "auger/dem/contact/rolling.hpp"
-#include "auger/dem/material.hpp"
-#include "auger/dem/vec3.hpp"
+#include "auger/dem/contact/material.hpp"
+#include "auger/dem/core/vec3.hpp"
 
 namespace auger::dem::contact {
 

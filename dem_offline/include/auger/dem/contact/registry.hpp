@@ -12,7 +12,7 @@
 #include "auger/dem/contact/contact_state.hpp"
 #include "auger/dem/contact/hertz_mindlin.hpp"
 #include "auger/dem/contact/rolling.hpp"
-#include "auger/dem/material.hpp"
+#include "auger/dem/contact/material.hpp"
 
 namespace auger::dem::contact {
 
