@@ -58,6 +58,11 @@ foreach(part IN LISTS AUGER_TEST_PARTS)
     add_subdirectory(${part})
   endif()
 endforeach()
+# The regression part is golden/: its golden files, the tests that recompute them and their
+# generator (golden/README.md).
+if("regression" IN_LIST AUGER_TEST_PARTS)
+  add_subdirectory(golden)
+endif()
 
 # The browser test needs the program and the page; it is outside AUGER_TEST_PARTS so that
 # existing build folders pick it up, and skips itself where Chromium is not installed.
