@@ -1,5 +1,6 @@
 # auger::diagnosis: measured records (CSV and the logger's SQLite database), the hidden-effect
-# generator, the effect fits, model selection, the extended model and the report.
+# generator, the table of what the diagnosis knows of each effect, the effect fits, model
+# selection, the extended model and the report.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -8,6 +9,7 @@ add_library(auger_diagnosis
   src/diagnosis/measured.cpp
   src/diagnosis/speed_curve.cpp
   src/diagnosis/generator.cpp
+  src/diagnosis/effect_descriptor.cpp
   src/diagnosis/effects_fit.cpp
   src/diagnosis/selection.cpp
   src/diagnosis/diagnose.cpp

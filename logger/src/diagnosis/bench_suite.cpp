@@ -1,4 +1,5 @@
-// The diagnosis's harder test set (make_suite), run and scored (run_suite, format_suite).
+// The diagnosis's harder test set (make_suite, each effect's draws from its row), run and scored
+// (run_suite, format_suite).
 #include "auger/diagnosis/bench_suite.hpp"
 
 #include <algorithm>
@@ -6,11 +7,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <map>
 #include <random>
 #include <stdexcept>
 #include <sstream>
 #include <thread>
+
+#include "auger/diagnosis/effect_descriptor.hpp"
 
 namespace auger::diagnosis {
 namespace {
@@ -27,7 +31,42 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
   return s.empty() ? "none" : s;
 }
 
+// Whether the suite hides `kind` in a record that already hides `chosen`: not where the record
+// lacks a column it needs, not twice, not beside a kind either row excludes.
+bool clashes(EffectKind kind, const std::vector<EffectKind>& chosen, const GeneratorConfig& g) {
+  const EffectDescriptor& row = effect_descriptor(kind);
+  if ((row.needs & kNeedsHours) != 0 && !g.write_hours) return true;
+  if ((row.needs & kNeedsLevel) != 0 && !g.write_level) return true;
+  auto excludes = [](const EffectDescriptor& a, EffectKind b) {
+    return std::find(std::begin(a.suite_not_with), std::end(a.suite_not_with), b) != std::end(a.suite_not_with);
+  };
+  for (const EffectKind c : chosen)
+    if (c == kind || excludes(row, c) || excludes(effect_descriptor(c), kind)) return true;
+  return false;
+}
+
 }  // namespace
+
+SuiteDraw::SuiteDraw(std::uint64_t rng_seed, GeneratorConfig* target, double n_max, double mean_Q, double mean_P)
+    : rng(rng_seed), config(target), n_max_rpm(n_max), mean_Q_tph(mean_Q), mean_P_kW(mean_P) {}
+
+double SuiteDraw::uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+
+bool SuiteDraw::coin(double p) { return uniform(0.0, 1.0) < p; }
+
+double SuiteDraw::sign() { return coin(0.5) ? 1.0 : -1.0; }
+
+void SuiteDraw::add(const char* format, double a, double b, double c) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, a, b, c);
+  config->effects.add(make_effect(buf));
+}
+
+void SuiteDraw::shape(const char* format, double a, double b, double c) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, a, b, c);
+  config->shapes.push_back(parse_shape(buf));
+}
 
 std::vector<SuiteCase> make_suite(std::size_t count, std::uint64_t seed, const SpeedCurve& model,
                                   const GeneratorConfig& base) {
@@ -40,15 +79,19 @@ std::vector<SuiteCase> make_suite(std::size_t count, std::uint64_t seed, const S
     mean_Q += Q / 8.0;
     mean_P += P / 8.0;
   }
-  const char* kinds[] = {"fill_level", "inlet_limit", "flight_wear", "aeration", "feed_head",
-                         "hopper_shear", "material_change", "drive_losses", "scale_gain", "scale_lag"};
-  const std::size_t n_kinds = sizeof kinds / sizeof kinds[0];
+  // The kinds the suite hides, in kind order.
+  std::vector<EffectKind> kinds;
+  for (std::size_t k = 0; k < effect_descriptor_count(); ++k) {
+    const auto kind = static_cast<EffectKind>(k);
+    if (effect_descriptor(kind).suite_draw != nullptr) kinds.push_back(kind);
+  }
+  const std::size_t n_kinds = kinds.size();
   for (std::size_t r = 0; r < count; ++r) {
-    std::mt19937_64 rng(seed * 1000003u + r);
-    auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-    auto coin = [&](double p) { return U(0.0, 1.0) < p; };
     SuiteCase c;
     GeneratorConfig& g = c.config;
+    SuiteDraw draw(seed * 1000003u + r, &g, n_max, mean_Q, mean_P);
+    auto U = [&](double lo, double hi) { return draw.uniform(lo, hi); };
+    auto coin = [&](double p) { return draw.coin(p); };
     g = base;
     g.seed = seed * 7919u + r + 1;
     g.effects = EffectSet();
@@ -68,95 +111,20 @@ std::vector<SuiteCase> make_suite(std::size_t count, std::uint64_t seed, const S
     if (coin(0.3)) g.dropouts = 2 + static_cast<std::size_t>(U(0.0, 3.0));
     g.write_level = !coin(0.2);
     g.write_hours = !coin(0.2);
-    const double T_end = static_cast<double>(g.sessions - 1) * (g.session_s + g.gap_s) + g.session_s;
+    draw.T_end_s = static_cast<double>(g.sessions - 1) * (g.session_s + g.gap_s) + g.session_s;
+    std::vector<EffectKind> picked;
+    for (int guard = 0; picked.size() < effects && guard < 100; ++guard) {
+      const EffectKind k = kinds[static_cast<std::size_t>(U(0.0, static_cast<double>(n_kinds))) % n_kinds];
+      if (!clashes(k, picked, g)) picked.push_back(k);
+    }
+    // Each effect hidden in its catalogue form or (half of them, where the row has one) in a
+    // shape off it.
     std::vector<std::string> tags;
     std::vector<std::string> chosen;
-    auto clashes = [&](const std::string& k) {
-      auto has = [&](const char* x) { return std::find(chosen.begin(), chosen.end(), x) != chosen.end(); };
-      if (k == "flight_wear" && !g.write_hours) return true;
-      if ((k == "hopper_shear" || k == "feed_head") && !g.write_level) return true;
-      if (k == "aeration" && has("inlet_limit")) return true;
-      if (k == "inlet_limit" && has("aeration")) return true;
-      if (k == "feed_head" && (has("hopper_shear") || has("fill_level"))) return true;
-      if ((k == "hopper_shear" || k == "fill_level") && has("feed_head")) return true;
-      return has(k.c_str());
-    };
-    for (int guard = 0; chosen.size() < effects && guard < 100; ++guard) {
-      const std::string k = kinds[static_cast<std::size_t>(U(0.0, static_cast<double>(n_kinds))) % n_kinds];
-      if (!clashes(k)) chosen.push_back(k);
-    }
-    char buf[256];
-    auto add = [&](const char* fmt, double a, double b = 0.0, double d = 0.0) {
-      std::snprintf(buf, sizeof buf, fmt, a, b, d);
-      g.effects.add(make_effect(buf));
-    };
-    auto shape = [&](const char* fmt, double a, double b, double d = 0.0) {
-      std::snprintf(buf, sizeof buf, fmt, a, b, d);
-      g.shapes.push_back(parse_shape(buf));
-    };
-    auto sgn = [&]() { return coin(0.5) ? 1.0 : -1.0; };
-    for (const std::string& k : chosen) {
+    for (const EffectKind k : picked) {
       const bool off_form = coin(0.5);
-      std::string tag = k;
-      if (k == "fill_level") {
-        add("fill_level f=%.6g", 1.0 + sgn() * U(0.1, 0.25));
-      } else if (k == "inlet_limit") {
-        if (off_form) {
-          shape("smooth_knee n_c_rpm=%.6g beta=%.6g width_rpm=%.6g", U(0.45, 0.7) * n_max, U(0.2, 0.5), U(0.05, 0.08) * n_max);
-          tag += "(smooth)";
-        } else {
-          add("inlet_limit n_c_rpm=%.6g beta=%.6g", U(0.45, 0.7) * n_max, U(0.2, 0.5));
-        }
-      } else if (k == "flight_wear") {
-        const double loss = U(0.08, 0.2);
-        if (off_form) {
-          // A curve from the record's start, or (a third of them) a square root of the hours
-          // since hour zero: the wear before the record is then a constant the record cannot tell.
-          const bool root = coin(0.5);
-          const double e = root ? U(0.5, 0.7) : U(1.5, 2.0);
-          const double h0 = root && coin(0.6) ? 0.0 : g.hours_start;
-          const double x1 = (g.hours_start + g.hours_span - h0) / 1000.0, x0 = (g.hours_start - h0) / 1000.0;
-          const double w = loss / (std::pow(x1, e) - std::pow(x0, e));
-          std::snprintf(buf, sizeof buf, "curved_wear w_per_kh=%.6g exponent=%.6g h0=%.6g", w, e, h0);
-          g.shapes.push_back(parse_shape(buf));
-          tag += root ? (h0 == 0.0 ? "(sqrt since 0 h)" : "(sqrt)") : "(curved)";
-        } else {
-          add("flight_wear w_per_kh=%.6g h0=%.6g", loss / (g.hours_span / 1000.0), g.hours_start);
-        }
-      } else if (k == "aeration") {
-        add("aeration a_per_rpm=%.6g", U(0.12, 0.3) / n_max);
-      } else if (k == "feed_head") {
-        const double hq = U(0.12, 0.3), hp = hq * U(1.6, 2.5);
-        if (off_form) {
-          shape("curved_head h_q=%.6g h_p=%.6g exponent=%.6g", hq, hp, U(0.5, 0.8));
-          tag += "(curved)";
-        } else {
-          add("feed_head h_q=%.6g h_p=%.6g", hq, hp);
-        }
-      } else if (k == "hopper_shear") {
-        const double cc = U(0.15, 0.3) * mean_P;
-        if (off_form) {
-          shape("curved_shear c_kW=%.6g exponent=%.6g", cc, U(1.4, 2.0));
-          tag += "(curved)";
-        } else {
-          add("hopper_shear c_kW=%.6g", cc);
-        }
-      } else if (k == "material_change") {
-        const double t0 = U(0.2, 0.5) * T_end, m = 1.0 + sgn() * U(0.15, 0.3);
-        if (off_form) {
-          shape("ramp_change t0_s=%.6g m=%.6g ramp_s=%.6g", t0, m, 0.1 * T_end);
-          tag += "(ramp)";
-        } else {
-          add("material_change t0_s=%.6g m=%.6g", t0, m);
-        }
-      } else if (k == "drive_losses") {
-        add("drive_losses eta=%.6g P0_kW=%.6g k_kW_per_rpm=0", U(0.8, 0.9), U(0.1, 0.2) * mean_P);
-      } else if (k == "scale_gain") {
-        add("scale_gain g=%.6g b_tph=%.6g", 1.0 + sgn() * U(0.04, 0.08), U(-0.02, 0.02) * mean_Q);
-      } else if (k == "scale_lag") {
-        add("scale_lag tau_s=%.6g T_s=%.6g", std::round(U(4.0, 10.0)), U(2.0, 6.0));
-      }
-      tags.push_back(tag);
+      chosen.push_back(effect_spec(k).name);
+      tags.push_back(chosen.back() + effect_descriptor(k).suite_draw(draw, off_form));
     }
     std::sort(chosen.begin(), chosen.end());
     c.truth = chosen;

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "auger/diagnosis/effect_descriptor.hpp"
 #include "auger/estimator/effect_text.hpp"
 #include "auger/estimator/theory_table.hpp"
 #include "auger/number_text.hpp"
@@ -22,141 +23,6 @@ EffectSet without(const EffectSet& set, EffectKind kind) {
   for (std::size_t i = 0; i < set.count; ++i)
     if (set.items[i].kind != kind) out.add(set.items[i]);
   return out;
-}
-
-double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
-double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
-
-// The measured over the model's flow and power in four speed bands (quartiles of the speed):
-// the smallest and largest band ratio of each channel, straight from the data.
-void band_ratios(const FitData& d, double* q_lo, double* q_hi, double* p_lo, double* p_hi) {
-  std::vector<double> n = d.n_rpm;
-  std::sort(n.begin(), n.end());
-  double edges[5];
-  for (int k = 0; k <= 4; ++k) edges[k] = n[std::min(n.size() - 1, static_cast<std::size_t>(k * (n.size() - 1) / 4))];
-  *q_lo = *p_lo = 1e300;
-  *q_hi = *p_hi = -1e300;
-  for (int b = 0; b < 4; ++b) {
-    double qy = 0.0, qm = 0.0, py = 0.0, pm = 0.0;
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      const bool in = d.n_rpm[i] >= edges[b] && (b == 3 ? d.n_rpm[i] <= edges[4] : d.n_rpm[i] < edges[b + 1]);
-      if (!in) continue;
-      qy += d.Q_y[i];
-      qm += d.Q_m[i];
-      py += d.P_y[i];
-      pm += d.P_m[i];
-    }
-    if (qm <= 0.0 || pm <= 0.0) continue;
-    *q_lo = std::min(*q_lo, qy / qm);
-    *q_hi = std::max(*q_hi, qy / qm);
-    *p_lo = std::min(*p_lo, py / pm);
-    *p_hi = std::max(*p_hi, py / pm);
-  }
-  if (*q_lo > *q_hi) *q_lo = *q_hi = *p_lo = *p_hi = 1.0;
-}
-
-std::string measured_ratios(const FitData& d) {
-  double ql, qh, pl, ph;
-  band_ratios(d, &ql, &qh, &pl, &ph);
-  return format_text(" (measured over model by speed band: flow %.2f-%.2f, power %.2f-%.2f)", ql, qh, pl, ph);
-}
-
-// One sentence per cause, in the terms of the plant, from the fitted forms (evaluated over the
-// record's own speeds, levels and hours) and the measured ratios, never a fixed claim.
-std::string evidence_for(const Effect& e, const FitData& d) {
-  const double* p = e.params;
-  const double n_max = max_of(d.n_rpm);
-  switch (e.kind) {
-    case EffectKind::kFillLevel:
-      return format_text("The fitted fill factor %.2f scales flow and power alike", p[0]) + measured_ratios(d) +
-             ": the trough runs " + (p[0] >= 1.0 ? "fuller" : "emptier") + " than the model assumed.";
-    case EffectKind::kFeedHead: {
-      const double L_lo = d.has_level ? min_of(d.level) : 1.0, L_hi = d.has_level ? max_of(d.level) : 1.0;
-      // The fitted form's own factor at a level (the level to the power 1 + bend when curved).
-      auto head = [&](double L, double h) { return 1.0 + h * (p[2] == 0.0 ? L : std::pow(std::max(L, 0.0), 1.0 + p[2])); };
-      std::string s = d.has_level
-                          ? format_text(
-                                "With the hopper level between %.2f and %.2f the fitted head raises the flow "
-                                "%.2f-%.2f times",
-                                L_lo, L_hi, head(L_lo, p[0]), head(L_hi, p[0])) +
-                                format_text(" and the power %.2f-%.2f times", head(L_lo, p[1]), head(L_hi, p[1]))
-                          : format_text(
-                                "Without a hopper level in the record the fitted head raises the flow %.2f times "
-                                "and the power %.2f times at every speed",
-                                1.0 + p[0], 1.0 + p[1]);
-      s += measured_ratios(d);
-      s += p[1] > p[0] ? ": the head of material over the inlet presses more material into the flights, "
-                         "for more power than flow."
-                       : ": flow and power rise with the feed, the power not more than the flow (unlike a head "
-                         "over the inlet, which costs more power than flow).";
-      return s;
-    }
-    case EffectKind::kInletLimit:
-      return format_text(
-          "Above %.0f rpm the weighed flow gains only %.0f %% of what the model adds with "
-          "speed, while below it flow and model agree: the inlet cannot feed the screw faster.",
-          p[0], 100.0 * p[1]);
-    case EffectKind::kFlightWear: {
-      // Judged from the hours within the record: nil at its first hours h0.
-      const double h_hi = max_of(d.hours);
-      Effect at_end = e;
-      EffectSet one;
-      one.add(at_end);
-      EffectInputs in;
-      in.hours = h_hi;
-      double Q = 1.0, P = 1.0;
-      apply_effects(one, d.curve->base_model(), in, 1.0, 1.0, &Q, &P);
-      return format_text(
-                 "Over the record's %.0f operating hours (%.0f to %.0f h) the flow falls short of the model by "
-                 "a growing amount, %.1f %% at the end",
-                 h_hi - p[1], p[1], h_hi, 100.0 * (1.0 - Q)) +
-             (p[2] == 0.0 ? format_text(" (%.1f %% per 1000 h)", 100.0 * p[0])
-                          : format_text(" (a curve of exponent %.2f)", 1.0 + p[2])) +
-             ", while the power does not follow: worn flights let material leak back.";
-    }
-    case EffectKind::kAeration:
-      return format_text(
-          "Flow and power fall behind the model more the faster the screw turns, by %.1f %% "
-          "at %.0f rpm: the powder aerates and loses bulk density.",
-          100.0 * p[0] * n_max, n_max);
-    case EffectKind::kHopperShear: {
-      // The fitted form over the record's own levels (the level to the power 1 + bend when curved).
-      auto shear = [&](double L) { return p[0] * (p[1] == 0.0 ? L : std::pow(std::max(L, 0.0), 1.0 + p[1])); };
-      const double L_lo = min_of(d.level), L_hi = max_of(d.level);
-      return format_text("With the hopper level between %.2f and %.2f the power rises by %.3g kW", L_lo, L_hi,
-                         shear(L_hi) - shear(L_lo)) +
-             (p[1] == 0.0 ? format_text(" (%.3g kW at a full hopper)", p[0])
-                          : format_text(" (a curve of exponent %.2f)", 1.0 + p[1])) +
-             " while the flow does not change: the shear layer under the hopper takes power.";
-    }
-    case EffectKind::kMaterialChange:
-      return format_text(
-          "From t = %.0f s (%.2f h into the record) the power is %+.1f %% off the model, "
-          "before that it agrees: the material changed.",
-          p[0], (p[0] - d.t_s.front()) / 3600.0, 100.0 * (p[1] - 1.0));
-    case EffectKind::kDriveLosses: {
-      double Qm = 0.0, Pm = 0.0;
-      d.curve->predict(n_max, &Qm, &Pm);
-      const double extra = Pm / p[0] + p[1] + p[2] * n_max - Pm;
-      return format_text(
-          "The drive draws %.3g kW more than the model at %.0f rpm (efficiency %.2f, "
-          "%.3g kW at no load) while the flow agrees: motor, gearbox, bearings and seals "
-          "take power the material never sees.",
-          extra, n_max, p[0], p[1] + p[2] * n_max);
-    }
-    case EffectKind::kScaleGain:
-      return format_text(
-          "The weighed flow is %.3f times the model's %+.3g t/h at every speed while the "
-          "power agrees: the weighing unit is mis-calibrated.",
-          p[0], p[1]);
-    case EffectKind::kScaleLag:
-      return format_text(
-          "After each speed step the weighed flow follows %.1f s late and settles over "
-          "%.1f s while the power follows at once: transport time and the scale's filter.",
-          p[0], p[1]);
-    case EffectKind::kCount: break;
-  }
-  return "";
 }
 
 double rmse(const std::vector<double>& a, const std::vector<double>& b, std::size_t lo, std::size_t hi) {
@@ -172,7 +38,7 @@ NamedEffect named_effect(const FitResult& fit, const Term& t, const FitData& fd,
   for (const ParamEstimate& p : fit.params)
     if (p.kind == t.kind) ne.params.push_back({spec.params[p.index], p.value, p.lo, p.hi});
   const Effect* e = fit.effects.find(t.kind);
-  ne.evidence = evidence_for(*e, fd);
+  ne.evidence = effect_descriptor(t.kind).evidence(*e, fd);
   ne.effect_size = effect_size(fd, fit.effects, without(fit.effects, t.kind), active);
   return ne;
 }
@@ -202,36 +68,24 @@ std::string separating_test(const std::vector<std::string>& a, const std::vector
   for (const std::string& x : b)
     if (!has(a, x.c_str())) only.push_back(x);
   if (only.empty()) return "";
-  auto pair = [&](const char* x, const char* y) { return has(only, x) && has(only, y); };
-  auto any = [&](const char* x) { return has(only, x); };
-  if (pair("drive_losses", "fill_level") || pair("drive_losses", "feed_head"))
-    return "a no-load run (the screw empty) at two speeds: drive losses draw power with no material in the "
-           "trough, a fuller trough or a feed head does not.";
-  if (any("flight_wear"))
-    return "a record across more operating hours (runs weeks apart): wear grows with the hours, a constant "
-           "offset does not.";
-  if (pair("scale_lag", "inlet_limit"))
-    return "a speed step up and back down, each held a few minutes: a lag delays the flow after every step and "
-           "then reaches the model, a feed limit caps the flow at high speed however long it is held.";
-  if (any("hopper_shear") || (any("feed_head") && !pair("feed_head", "fill_level")))
-    return "a run at one speed while the hopper is filled from low to full: the hopper's effects grow with its "
-           "level, the others do not.";
-  if (pair("feed_head", "fill_level"))
-    return "runs at one speed with the hopper nearly empty and nearly full: a feed head raises flow and power "
-           "with the level, a fuller trough does not.";
-  if (any("scale_gain"))
-    return "a calibration check of the weigher (a known test mass, or a catch sample weighed off-line): a "
-           "mis-calibrated weigher changes the weighed flow only, the process changes the power too.";
-  if (any("drive_losses"))
-    return "a no-load run (the screw empty) at two speeds: drive losses draw power with no material in the trough.";
-  if (any("material_change"))
-    return "a sample of the material from before and after the change (moisture, bulk density): a material "
-           "change is a step in time, the others are not.";
-  if (any("aeration") || any("inlet_limit"))
-    return "runs at the top speed with the hopper kept full and the powder settled: aeration lowers flow and "
-           "power together, a feed limit the flow more than the power.";
-  if (any("scale_lag"))
-    return "a speed step held a few minutes: a lag shows only in the first tens of seconds after the step.";
+  // The lowest-ranked of the tests (the rows' own) that apply to the effects in `only`.
+  bool in[static_cast<std::size_t>(EffectKind::kCount)] = {};
+  for (const std::string& x : only) {
+    EffectKind kind;
+    if (effect_kind_from_name(x.data(), x.size(), &kind)) in[static_cast<std::size_t>(kind)] = true;
+  }
+  auto holds = [&](EffectKind kind) { return kind < EffectKind::kCount && in[static_cast<std::size_t>(kind)]; };
+  const SeparatingTest* best = nullptr;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(EffectKind::kCount); ++k) {
+    if (!in[k]) continue;
+    for (const SeparatingTest& t : effect_descriptor(static_cast<EffectKind>(k)).separating) {
+      if (t.text == nullptr) break;
+      if (t.with != EffectKind::kCount && !holds(t.with)) continue;
+      if (holds(t.unless)) continue;
+      if (best == nullptr || t.rank < best->rank) best = &t;
+    }
+  }
+  if (best != nullptr) return best->text;
   return "runs at the speeds and levels where the alternatives' predictions differ most.";
 }
 

@@ -1,7 +1,7 @@
-// Fitting effects to a record (effects_fit.hpp): the fit data, each parameter's box, the
-// Levenberg-Marquardt fit (Eigen's module, or our own on the same residuals) with t0_s and tau_s
-// profiled on a grid, the 95 % intervals over clusters in time, and the ranges a plant's
-// parameters can plausibly have.
+// Fitting effects to a record (effects_fit.hpp): the fit data, the Levenberg-Marquardt fit
+// (Eigen's module, or our own on the same residuals) with a step time and a delay profiled on a
+// grid, the 95 % intervals over clusters in time, and the implausibility of a fitted effect. What
+// each effect needs (boxes, starts, variants, plausible ranges) is its row (effect_descriptor.hpp).
 #include "auger/diagnosis/effects_fit.hpp"
 
 #include <Eigen/Dense>
@@ -12,6 +12,8 @@
 #include <cmath>
 #include <limits>
 
+#include "auger/diagnosis/effect_descriptor.hpp"
+
 namespace auger::diagnosis {
 namespace {
 
@@ -20,7 +22,7 @@ using Values = std::vector<std::array<double, kMaxEffectParams>>;
 constexpr double kHuge = std::numeric_limits<double>::max();
 
 bool is_grid(EffectKind kind, std::size_t index) {
-  return index == 0 && (kind == EffectKind::kMaterialChange || kind == EffectKind::kScaleLag);
+  return index == 0 && effect_descriptor(kind).grid != GridParam::kNone;
 }
 
 struct Slot {
@@ -28,9 +30,7 @@ struct Slot {
   std::size_t index;
 };
 
-struct Ranges {
-  double n_min = 0.0, n_max = 1.0, h_max = 0.0, t_min = 0.0, t_max = 0.0;
-};
+using Ranges = RecordRanges;
 
 Ranges ranges_of(const FitData& d) {
   Ranges r;
@@ -42,58 +42,18 @@ Ranges ranges_of(const FitData& d) {
   return r;
 }
 
-// Box of a parameter and its typical size (for finite differences).
+// Box of a parameter and its typical size (for finite differences): the row's, in a box that
+// is unbounded where the row leaves it.
 void bounds(const FitData& d, const Ranges& r, EffectKind kind, std::size_t i, double* lo, double* hi,
             double* typical) {
-  const double P = std::max(d.mean_P_kW, 1e-9), Q = std::max(d.mean_Q_tph, 1e-9);
-  const double wear_max = r.h_max > 0.0 ? 1000.0 / r.h_max : 0.0;
-  *lo = -kHuge;
-  *hi = kHuge;
-  *typical = 1.0;
-  switch (kind) {
-    case EffectKind::kFillLevel: *lo = 0.02; *hi = 50.0; break;
-    case EffectKind::kInletLimit:
-      if (i == 0) { *lo = r.n_min; *hi = r.n_max; *typical = r.n_max; }
-      else { *lo = 0.0; *hi = 1.5; }
-      break;
-    case EffectKind::kFlightWear:
-      // Judged from how the hours change within the record (h0 = its first hours): the loss
-      // over the record's span stays within -50 .. 95 %.
-      if (i == 0) { *lo = -0.5 * wear_max; *hi = 0.95 * wear_max; *typical = std::max(wear_max, 1e-9); }
-      else if (i == 1) { *lo = d.h_first - 5.0 * r.h_max; *hi = d.h_first; *typical = std::max(r.h_max, 1.0); }
-      else if (i == 2) { *lo = -0.7; *hi = 2.0; }
-      break;
-    case EffectKind::kFeedHead:
-      if (i < 2) { *lo = -0.5; *hi = 3.0; *typical = 0.1; }
-      else { *lo = -0.7; *hi = 2.0; }
-      break;
-    case EffectKind::kAeration: *lo = -0.5 / r.n_max; *hi = 0.95 / r.n_max; *typical = 1.0 / r.n_max; break;
-    case EffectKind::kHopperShear:
-      if (i == 0) { *lo = -10.0 * P; *hi = 10.0 * P; *typical = P; }
-      else { *lo = -0.7; *hi = 2.0; }
-      break;
-    case EffectKind::kMaterialChange:
-      if (i == 0) { *lo = r.t_min; *hi = r.t_max; *typical = r.t_max - r.t_min; }
-      else { *lo = 0.05; *hi = 20.0; }
-      break;
-    case EffectKind::kDriveLosses:
-      // Losses: an efficiency above 1 or a negative loss would be a drive that makes power.
-      if (i == 0) { *lo = 0.05; *hi = 1.0; }
-      else if (i == 1) { *lo = 0.0; *hi = 10.0 * P; *typical = P; }
-      else { *lo = 0.0; *hi = 10.0 * P / r.n_max; *typical = P / r.n_max; }
-      break;
-    case EffectKind::kScaleGain:
-      // A weighing unit off by more than about 20 % is noticed at commissioning; larger gains
-      // are the process (fill, density), which scales the power too.
-      if (i == 0) { *lo = 0.8; *hi = 1.25; }
-      else { *lo = -10.0 * Q; *hi = 10.0 * Q; *typical = Q; }
-      break;
-    case EffectKind::kScaleLag:
-      if (i == 0) { *lo = 0.0; *hi = std::min(60.0, 250.0 * d.dt_s); *typical = 10.0; }
-      else { *lo = 0.0; *hi = 600.0; *typical = 10.0; }
-      break;
-    case EffectKind::kCount: break;
-  }
+  ParamBox box;
+  box.lo = -kHuge;
+  box.hi = kHuge;
+  box.typical = 1.0;
+  if (kind < EffectKind::kCount) effect_descriptor(kind).bounds(d, r, i, &box);
+  *lo = box.lo;
+  *hi = box.hi;
+  *typical = box.typical;
 }
 
 EffectSet build_set(const FitData& d, const Candidate& c, const Values& v) {
@@ -301,8 +261,9 @@ class Problem {
     *v = f.values_at(x);
   }
 
-  // material_change t0: P is affine in m for a given t0, so every split point is scored at once
-  // from suffix sums. Returns the profile (excess cost, normalised by sp^2) per active sample.
+  // A step time (material_change t0): P is affine in m for a given t0, so every split point is
+  // scored at once from suffix sums. Returns the profile (excess cost, normalised by sp^2) per
+  // active sample.
   std::vector<double> profile_t0(Values* v, const Slot& slot, double sp) const {
     Values v1 = *v, v2 = *v;
     v1[slot.term][1] = 1.0;
@@ -321,7 +282,7 @@ class Problem {
       s_dd[k] = s_dd[k + 1] + w2 * dd * dd;
     }
     double m_lo, m_hi, typ;
-    bounds(d_, r_, EffectKind::kMaterialChange, 1, &m_lo, &m_hi, &typ);
+    bounds(d_, r_, c_.terms[slot.term].kind, 1, &m_lo, &m_hi, &typ);
     const std::size_t margin = std::max<std::size_t>(5, n / 50);
     std::vector<double> red(n, -kHuge);
     std::size_t best = n;
@@ -342,7 +303,7 @@ class Problem {
     return excess;
   }
 
-  // scale_lag tau: the delay lives on the sample grid, so it is scanned; returns the excess
+  // A delay (scale_lag tau): it lives on the sample grid, so it is scanned; returns the excess
   // cost (normalised by sq^2) per grid step j (tau = j dt).
   std::vector<double> profile_tau(Values* v, const Slot& slot, double sq, bool refine_T, bool local = false) const {
     Values v0 = *v;
@@ -385,7 +346,7 @@ class Problem {
       if (sse[j] < sse[best]) best = j;
     }
     double T_lo_box, T_hi_box, T_typ;
-    bounds(d_, r_, EffectKind::kScaleLag, 1, &T_lo_box, &T_hi_box, &T_typ);
+    bounds(d_, r_, c_.terms[slot.term].kind, 1, &T_lo_box, &T_hi_box, &T_typ);
     const double T_hi = std::min(T_hi_box, std::max(120.0, 4.0 * T_best));
     const std::size_t reach = refine_T ? 3 : 0;
     const std::size_t j_lo = best >= reach ? best - reach : 0, j_hi = std::min(steps, best + reach);
@@ -525,21 +486,11 @@ std::string Candidate::label() const {
 double FitResult::score() const { return 0.5 * (std::log(mse_Q) + std::log(mse_P)); }
 
 std::vector<Term> terms_of(EffectKind kind) {
-  switch (kind) {
-    case EffectKind::kDriveLosses: return {{kind, 0x1u}, {kind, 0x3u}, {kind, 0x7u}};
-    case EffectKind::kScaleGain: return {{kind, 0x1u}, {kind, 0x3u}};
-    // h0 starts at the record's first hours and stays there in the catalogue's form.
-    // The flexible variant (a curve from an earlier start) takes up a wear that is not a line.
-    case EffectKind::kFlightWear: return {{kind, 0x1u}, {kind, 0x7u}};
-    // The level to a power: the flexible variant for a head that is not a line in the level.
-    case EffectKind::kFeedHead: return {{kind, 0x3u}, {kind, 0x7u}};
-    case EffectKind::kHopperShear: return {{kind, 0x1u}, {kind, 0x3u}};
-    case EffectKind::kCount: return {};
-    default: {
-      const unsigned all = (1u << effect_spec(kind).param_count) - 1u;
-      return {{kind, all}};
-    }
-  }
+  std::vector<Term> out;
+  if (kind >= EffectKind::kCount) return out;
+  for (const unsigned mask : effect_descriptor(kind).variants)
+    if (mask != 0) out.push_back({kind, mask});
+  return out;
 }
 
 void predict_all(const FitData& d, const EffectSet& effects, std::vector<double>* Q_out,
@@ -603,12 +554,9 @@ FitResult fit_candidate(const FitData& d, const Candidate& c, const std::vector<
       for (std::size_t i = 0; i < kMaxEffectParams; ++i) v_init[j][i] = e->params[i];
       continue;
     }
-    switch (c.terms[j].kind) {
-      case EffectKind::kInletLimit: knees.push_back(j); v_init[j][1] = 0.5; break;
-      case EffectKind::kScaleLag: v_init[j][1] = 2.0 * d.dt_s; break;
-      case EffectKind::kFlightWear: v_init[j][1] = d.h_first; break;
-      default: break;
-    }
+    const EffectDescriptor& row = effect_descriptor(c.terms[j].kind);
+    if (row.start != nullptr) row.start(d, v_init[j].data());
+    if (row.speed_starts) knees.push_back(j);
   }
   if (knees.empty()) {
     starts.push_back(v_init);
@@ -621,29 +569,19 @@ FitResult fit_candidate(const FitData& d, const Candidate& c, const std::vector<
       starts.push_back(s);
     }
   }
-  // A wear curve with its start free is also tried from a curve since hour zero (a square root,
-  // the same loss over the record): from the record's own first hours the fit cannot reach the
-  // wear the record began with.
+  // A row's further start (a wear curve since hour zero) is made from each of the starts so far.
   const Ranges r = ranges_of(d);
   for (std::size_t j = 0; j < c.terms.size(); ++j) {
-    if (c.terms[j].kind != EffectKind::kFlightWear || c.terms[j].free_mask != 0x7u || r.h_max <= 0.0) continue;
-    double h0_lo, h0_hi, typical;
-    bounds(d, r, EffectKind::kFlightWear, 1, &h0_lo, &h0_hi, &typical);
-    const double h0 = std::max(h0_lo, 0.0);
-    const double x0 = (d.h_first - h0) / 1000.0, x1 = (d.h_first + r.h_max - h0) / 1000.0;
-    if (!(x1 > x0)) continue;
+    const EffectDescriptor& row = effect_descriptor(c.terms[j].kind);
+    if (row.extra_start == nullptr) continue;
     const std::size_t before = starts.size();
     for (std::size_t k = 0; k < before; ++k) {
       Values v = starts[k];
-      const double loss = v[j][2] == 0.0 ? v[j][0] * r.h_max / 1000.0 : 0.1;
-      v[j][0] = loss / (std::sqrt(x1) - std::sqrt(x0));
-      v[j][1] = h0;
-      v[j][2] = -0.5;
+      if (!row.extra_start(d, r, c.terms[j].free_mask, v[j].data())) break;
       starts.push_back(v);
     }
   }
   const bool warm = quick;
-  const bool lag_known = start != nullptr && start->find(EffectKind::kScaleLag) != nullptr;
   const bool has_grid = !pb.grid().empty();
   const int rounds = warm ? 2 : (has_grid ? 4 : 3);
   const int max_iter = warm ? 8 : 30;
@@ -653,8 +591,11 @@ FitResult fit_candidate(const FitData& d, const Candidate& c, const std::vector<
     pb.mse(v, &mq, &mp);
     for (int round = 0; round < rounds; ++round) {
       for (const Slot& g : pb.grid()) {
-        if (c.terms[g.term].kind == EffectKind::kMaterialChange) pb.profile_t0(&v, g, std::sqrt(mp));
-        else pb.profile_tau(&v, g, std::sqrt(mq), !warm && !lag_known, lag_known);
+        // A delay already known from the start is scanned near it only.
+        const EffectKind kind = c.terms[g.term].kind;
+        const bool known = start != nullptr && start->find(kind) != nullptr;
+        if (effect_descriptor(kind).grid == GridParam::kStepTime) pb.profile_t0(&v, g, std::sqrt(mp));
+        else pb.profile_tau(&v, g, std::sqrt(mq), !warm && !known, known);
       }
       if (solver == Solver::kEigen) pb.eigen_levenberg_marquardt(&v, std::sqrt(mq), std::sqrt(mp), max_iter);
       else pb.levenberg_marquardt(&v, std::sqrt(mq), std::sqrt(mp), max_iter);
@@ -801,7 +742,7 @@ void compute_intervals(const FitData& d, const std::vector<std::uint8_t>& active
   for (const Slot& g : pb.grid()) {
     ParamEstimate* pe = find(c.terms[g.term].kind, g.index);
     Values w = v;
-    if (c.terms[g.term].kind == EffectKind::kMaterialChange) {
+    if (effect_descriptor(c.terms[g.term].kind).grid == GridParam::kStepTime) {
       const std::vector<double> excess = pb.profile_t0(&w, g, sp);
       double lo = pe->value, hi = pe->value;
       for (std::size_t k = 0; k < excess.size(); ++k) {
@@ -828,54 +769,17 @@ void compute_intervals(const FitData& d, const std::vector<std::uint8_t>& active
 }
 
 bool applicable(const FitData& d, EffectKind kind) {
-  switch (kind) {
-    case EffectKind::kFlightWear: return d.has_hours && d.h_span > 0.0;
-    case EffectKind::kHopperShear: return d.has_level;
-    // Without a level, feed_head is a constant factor on flow and on power: fill_level and a
-    // weigher gain say the same with names a plant can check.
-    case EffectKind::kFeedHead: return d.has_level;
-    case EffectKind::kCount: return false;
-    default: return true;
-  }
+  if (kind >= EffectKind::kCount) return false;
+  const unsigned needs = effect_descriptor(kind).needs;
+  if ((needs & kNeedsLevel) != 0 && !d.has_level) return false;
+  if ((needs & kNeedsHours) != 0 && !(d.has_hours && d.h_span > 0.0)) return false;
+  return true;
 }
 
 bool plausible_range(const FitData& d, EffectKind kind, std::size_t i, double* lo, double* hi) {
-  const double P = std::max(d.mean_P_kW, 1e-9), Q = std::max(d.mean_Q_tph, 1e-9);
-  const double n_max = std::max(*std::max_element(d.n_rpm.begin(), d.n_rpm.end()), 1e-6);
-  switch (kind) {
-    // A model's fill can be off by a factor (the paper's psi 0.25 against a full trough), not more.
-    case EffectKind::kFillLevel: *lo = 0.25; *hi = 4.0; return true;
-    case EffectKind::kInletLimit: if (i != 1) return false; *lo = 0.0; *hi = 1.0; return true;
-    // Worn flights lose at most about 10 % of the flow per 1000 operating hours.
-    case EffectKind::kFlightWear:
-      if (i == 0) { *lo = 0.0; *hi = 0.1; return true; }
-      if (i == 2) { *lo = -0.7; *hi = 2.0; return true; }
-      return false;
-    // Density loss at the top speed: up to 30 %.
-    case EffectKind::kAeration: *lo = 0.0; *hi = 0.3 / n_max; return true;
-    // The head raises the flow by up to a half and the power by up to twice (more than the flow).
-    case EffectKind::kFeedHead:
-      if (i == 0) { *lo = 0.0; *hi = 0.5; } else if (i == 1) { *lo = 0.0; *hi = 1.0; } else { *lo = -0.7; *hi = 2.0; }
-      return true;
-    case EffectKind::kHopperShear:
-      if (i == 0) { *lo = 0.0; *hi = 1.0 * P; } else { *lo = -0.7; *hi = 2.0; }
-      return true;
-    case EffectKind::kMaterialChange: if (i != 1) return false; *lo = 0.5; *hi = 2.0; return true;
-    // A drive's efficiency lies between 0.5 (a worm gear) and 1; its no-load power below the load.
-    case EffectKind::kDriveLosses:
-      if (i == 0) { *lo = 0.5; *hi = 1.0; }
-      else if (i == 1) { *lo = 0.0; *hi = P; }
-      else { *lo = 0.0; *hi = P / n_max; }
-      return true;
-    case EffectKind::kScaleGain:
-      if (i == 0) { *lo = 0.85; *hi = 1.15; } else { *lo = -0.1 * Q; *hi = 0.1 * Q; }
-      return true;
-    case EffectKind::kScaleLag:
-      if (i == 0) { *lo = 0.0; *hi = 60.0; } else { *lo = 0.0; *hi = 120.0; }
-      return true;
-    case EffectKind::kCount: return false;
-  }
-  return false;
+  if (kind >= EffectKind::kCount) return false;
+  const EffectDescriptor& row = effect_descriptor(kind);
+  return row.plausible != nullptr && row.plausible(d, i, lo, hi);
 }
 
 double implausibility(const FitData& d, const Effect& e) {
@@ -888,8 +792,8 @@ double implausibility(const FitData& d, const Effect& e) {
     if (x < lo) out += (lo - x) / width;
     if (x > hi) out += (x - hi) / width;
   }
-  // feed_head: the head presses material into the flights, which costs more power than flow.
-  if (e.kind == EffectKind::kFeedHead && e.params[1] < e.params[0]) out += (e.params[0] - e.params[1]) / 0.5;
+  const EffectDescriptor& row = effect_descriptor(e.kind);
+  if (row.extra_implausibility != nullptr) out += row.extra_implausibility(e);
   return out;
 }
 

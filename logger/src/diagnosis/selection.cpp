@@ -8,6 +8,8 @@
 #include <limits>
 #include <numeric>
 
+#include "auger/diagnosis/effect_descriptor.hpp"
+
 namespace auger::diagnosis {
 
 double effect_size(const FitData& d, const EffectSet& a, const EffectSet& b,
@@ -164,12 +166,9 @@ double size_of(const FitData& d, const FitResult& fit, const FitResult& current,
   return std::isfinite(smallest) ? smallest : effect_size(d, fit.effects, current.effects, active);
 }
 
-// The curved variant of an effect that is a line in the hours or the level (bend, its last
-// parameter, free).
-bool is_bend_variant(const Term& t) {
-  if (t.kind == EffectKind::kHopperShear) return (t.free_mask & 0x2u) != 0;
-  return (t.kind == EffectKind::kFlightWear || t.kind == EffectKind::kFeedHead) && (t.free_mask & 0x4u) != 0;
-}
+// The curved variant of an effect that is a line in the hours or the level (its row's bend
+// parameter free).
+bool is_bend_variant(const Term& t) { return (t.free_mask & effect_descriptor(t.kind).bend_mask) != 0; }
 
 // A richer variant of an existing term: the same kind with more free parameters.
 bool is_upgrade(const Term& from, const Term& to) {
@@ -205,10 +204,13 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
     auto try_candidate = [&](const Candidate& c, bool pair) {
       Trial t;
       t.pair = pair;
-      // A lag's delay is scanned on the grid: its quick fit is too rough to rank it.
-      bool lag = false;
-      for (const Term& term : c.terms) lag = lag || (term.kind == EffectKind::kScaleLag && current_fit.effects.find(term.kind) == nullptr);
-      t.fit = fit_candidate(d, c, active, &current_fit.effects, !lag);
+      // A new term whose quick fit is too rough to rank it (a lag: its delay is scanned on the
+      // grid) is screened with a full fit.
+      bool screen_full = false;
+      for (const Term& term : c.terms)
+        screen_full = screen_full ||
+                      (effect_descriptor(term.kind).screen_in_full && current_fit.effects.find(term.kind) == nullptr);
+      t.fit = fit_candidate(d, c, active, &current_fit.effects, !screen_full);
       if (!t.fit.ok) return;
       t.size = size_of(d, t.fit, current_fit, active, t.pair);
       CandidateScore cs;
@@ -236,15 +238,15 @@ Selection select_effects(const FitData& d, const std::vector<std::uint8_t>& acti
       }
     }
     // Two effects that cancel over the record, or together mimic a third, cannot be found one
-    // at a time: while at most one is chosen, pairs are tried in its place. A lag is left out of
-    // the pairs: it shows in the dynamics, which no static effect mimics, so it is found alone.
+    // at a time: while at most one is chosen, pairs are tried in its place. An effect found alone
+    // (a lag: it shows in the dynamics, which no static effect mimics) is left out of the pairs.
     if (current.terms.size() <= 1 && o.max_effects >= 2) {
       // The pairs are made of the kinds whose single addition fitted best: a member of a pair
       // that explains the record shows alone too, if less clearly.
       std::vector<std::pair<double, EffectKind>> ranked;
       for (const Trial& t : trials) {
         const EffectKind kind = t.fit.candidate.terms.back().kind;
-        if (kind == EffectKind::kScaleLag) continue;
+        if (!effect_descriptor(kind).in_pairs) continue;
         const double score = t.fit.score() + o.penalty_per_param * static_cast<double>(t.fit.candidate.param_count());
         auto it = std::find_if(ranked.begin(), ranked.end(), [&](const auto& r) { return r.second == kind; });
         if (it == ranked.end()) ranked.emplace_back(score, kind);

@@ -1,6 +1,8 @@
-# The diagnosis: measured records, generator, fits, selection, hidden-effect rates, the CLI.
+# The diagnosis: measured records, the table of effects, generator, fits, selection, hidden-effect
+# rates, the CLI.
 if(TARGET auger_diagnosis)
   auger_add_test(test_diag_measured SOURCES test_measured.cpp LIBS auger::diagnosis)
+  auger_add_test(test_diag_descriptor SOURCES test_effect_descriptor.cpp LIBS auger::diagnosis)
   auger_add_test(test_diag_fit SOURCES test_fit.cpp LIBS auger::diagnosis)
   auger_add_test(test_diag_solvers SOURCES test_solvers.cpp LIBS auger::diagnosis)
   auger_add_test(test_diag_selection SOURCES test_selection.cpp LIBS auger::diagnosis)

@@ -7,6 +7,7 @@
 /// set counts as exact), the false-alarm rate on clean records and the rate of ambiguity said.
 #include <cstddef>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,28 @@ struct SuiteCase {
   std::string label;               ///< "seed 17: flight_wear(curved) + scale_gain; no level"
   std::vector<std::string> truth;  ///< catalogue names hidden in the record (sorted)
   GeneratorConfig config;
+};
+
+/// The draws of one suite record: its random stream, the scales of its model, and the config
+/// the effects are hidden in. make_suite draws the record's settings from it, and each effect's
+/// row (EffectDescriptor::suite_draw) its parameters.
+struct SuiteDraw {
+  /// A stream seeded with `rng_seed` that hides effects in `*target`, over a model whose top
+  /// speed (rpm) and mean flow (t/h) and power (kW) over the speeds are given.
+  SuiteDraw(std::uint64_t rng_seed, GeneratorConfig* target, double n_max, double mean_Q, double mean_P);
+  double uniform(double lo, double hi);  ///< uniform in [lo, hi)
+  bool coin(double p);                   ///< true with probability p
+  double sign();                         ///< +1 or -1, even odds
+  /// Hides an effect in the catalogue's form: `format` ("fill_level f=%.6g") filled with the
+  /// values, parsed by parse_effect. Throws std::invalid_argument when it does not parse.
+  void add(const char* format, double a, double b = 0.0, double c = 0.0);
+  /// Hides an effect of another shape: `format` filled, parsed by parse_shape.
+  void shape(const char* format, double a, double b, double c = 0.0);
+
+  std::mt19937_64 rng;
+  GeneratorConfig* config;
+  double n_max_rpm, mean_Q_tph, mean_P_kW;
+  double T_end_s = 0.0;  ///< end of the record's last run, set once its runs are drawn
 };
 
 /// `count` cases, deterministic for `seed`, over a model of the geometry in `model_config`

@@ -106,20 +106,22 @@ FitResult fit_candidate(const FitData& data, const Candidate& candidate,
 /// Fills the 95 % intervals of a fit made on the same active samples.
 void compute_intervals(const FitData& data, const std::vector<std::uint8_t>& active, FitResult* fit);
 
-/// The candidate terms of one effect kind (e.g. drive_losses: eta; eta and P0; all three).
+/// The candidate terms of one effect kind (e.g. drive_losses: eta; eta and P0; all three): its
+/// row's variants (effect_descriptor.hpp); none for kCount.
 std::vector<Term> terms_of(EffectKind kind);
 
-/// Whether the record can show an effect at all: flight_wear needs operating hours that change
-/// within the record, hopper_shear a measured hopper level.
+/// Whether the record can show an effect at all (the columns its row needs): flight_wear needs
+/// operating hours that change within the record, hopper_shear a measured hopper level.
 bool applicable(const FitData& data, EffectKind kind);
 
 /// How far a fitted effect lies outside what a plant can have (0: inside; the sum over its
-/// parameters of the distance beyond the plausible range, relative to the range). The ranges
-/// (plausible_range) are the catalogue's: wear per 1000 h, drive efficiency, fill factor, ...
+/// parameters of the distance beyond the plausible range, relative to the range, plus the row's
+/// rule between parameters). The ranges (plausible_range) are the rows': wear per 1000 h, drive
+/// efficiency, fill factor, ...
 double implausibility(const FitData& data, const Effect& effect);
 
-/// The plausible range of parameter `index` of `kind` in this record's units; false when the
-/// parameter has none (a time, a knee speed inside the record's speeds).
+/// The plausible range of parameter `index` of `kind` in this record's units (its row's); false
+/// when the parameter has none (a time, a knee speed inside the record's speeds).
 bool plausible_range(const FitData& data, EffectKind kind, std::size_t index, double* lo, double* hi);
 
 }  // namespace auger::diagnosis
