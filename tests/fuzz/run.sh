@@ -31,7 +31,7 @@ for t in ${3:-candump asc blf dbc measured augtab checkpoint}; do
   echo "== fuzz_$t: building"
   len=4096
   case $t in
-    measured) sources="$root/logger/src/diagnosis/measured.cpp"; extra="-lsqlite3" ;;
+    measured) sources="$root/logger/src/diagnosis/measured.cpp $root/estimator/host/src/number_text.cpp"; extra="-lsqlite3" ;;
     augtab) sources=$estimator; extra="" ;;
     asc) sources="$root/logger/src/can/frame.cpp $root/logger/src/can/asc.cpp"; extra="" ;;
     blf) sources="$root/logger/src/can/frame.cpp $root/logger/src/can/blf.cpp"; extra="-lz" ;;

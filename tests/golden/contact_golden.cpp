@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
+#include <variant>
 
 #include "auger/units.hpp"
 
@@ -127,7 +129,7 @@ struct StepOutput {
 };
 
 ContactResult dispatch(const Variant& v, const ContactState& s, const PairCoefficients& c, Vec3& shear, Vec3& roll) {
-  if (v.epsd)
+  if (v.full_rolling)
     return v.cohesion ? contact::evaluate<true, true>(s, c, shear, roll)
                       : contact::evaluate<true, false>(s, c, shear, roll);
   return v.cohesion ? contact::evaluate<false, true>(s, c, shear, roll)
@@ -141,7 +143,7 @@ StepOutput run_step(const StepInput& in, const PairCoefficients& c, const Varian
   StepOutput out;
   if (!(in.s.overlap > 0.0)) return out;
   ContactState s = in.s;
-  if (!v.epsd) s.I_star = 0.0;  // the engine fills it only in the loop compiled for EPSD
+  if (!v.full_rolling) s.I_star = 0.0;  // the engine fills it only in the full rolling loop (EPSD)
   out.shear = in.shear;
   out.roll = in.roll;
   out.r = dispatch(v, s, c, out.shear, out.roll);
@@ -223,6 +225,21 @@ std::string material_text(const Material& m) {
          " Pa, nu " + format_number(m.poisson) + ")";
 }
 
+// The coefficients of the first laws, as every golden file holds them (PairCoefficients kept
+// them in fields of their own then): the CDT coefficient (cdt, cdt_elastic; 0 for another rolling
+// law) and the parameters of EPSD and SJKR (0 when not chosen).
+double cdt_mu_r(const PairCoefficients& c) {
+  if (const auto* l = std::get_if<contact::CdtRolling>(&c.rolling)) return l->mu_r;
+  if (const auto* l = std::get_if<contact::CdtElasticRolling>(&c.rolling)) return l->mu_r;
+  return 0.0;
+}
+
+template <class L, class List>
+L chosen_or_zero(const List& law) {
+  const L* l = std::get_if<L>(&law);
+  return l != nullptr ? *l : L{};
+}
+
 std::vector<std::string> provenance(const LawGolden& g, const PairCoefficients& c, const Variant& v,
                                     const std::string& commit) {
   const contact::LawEntry& e = contact::find_law(g.slot, g.law);
@@ -249,15 +266,19 @@ std::vector<std::string> provenance(const LawGolden& g, const PairCoefficients& 
       "coefficient G_star = " + format_number(c.G_star),
       "coefficient beta = " + format_number(c.beta),
       "coefficient friction = " + format_number(c.friction),
-      "coefficient rolling_friction = " + format_number(c.rolling_friction),
-      "coefficient epsd.mu_r = " + format_number(c.epsd.mu_r),
-      "coefficient epsd.damping = " + format_number(c.epsd.damping),
-      "coefficient sjkr.energy_density_J_m3 = " + format_number(c.sjkr.energy_density_J_m3),
-      "coefficient history_doubles = " + std::to_string(c.history_doubles[0]) + " " +
-          std::to_string(c.history_doubles[1]) + " " + std::to_string(c.history_doubles[2]),
-      "state: a 3 mm sphere on a wall (core/forces.cpp wall contact: R* = R, m* = m, I* = 1.4 m R^2; I* is passed "
-      "only to the EPSD loop), every step",
+      "coefficient rolling_friction = " + format_number(cdt_mu_r(c)),
+      "coefficient epsd.mu_r = " + format_number(chosen_or_zero<contact::EpsdRolling>(c.rolling).mu_r),
+      "coefficient epsd.damping = " + format_number(chosen_or_zero<contact::EpsdRolling>(c.rolling).damping),
+      "coefficient sjkr.energy_density_J_m3 = " +
+          format_number(chosen_or_zero<contact::SjkrCohesion>(c.cohesion).energy_density_J_m3),
   };
+  if (g.coefficients != nullptr)
+    for (std::string& line : g.coefficients(c)) lines.push_back(std::move(line));
+  lines.push_back("coefficient history_doubles = " + std::to_string(c.history_doubles[0]) + " " +
+                  std::to_string(c.history_doubles[1]) + " " + std::to_string(c.history_doubles[2]));
+  lines.push_back(
+      "state: a 3 mm sphere on a wall (core/forces.cpp wall contact: R* = R, m* = m, I* = 1.4 m R^2; I* is passed "
+      "only to the EPSD loop), every step");
   const ContactState s = base_state();
   lines.push_back("state R_star = " + format_number(s.R_star));
   lines.push_back("state m_star = " + format_number(s.m_star));
@@ -278,7 +299,7 @@ std::vector<std::string> provenance(const LawGolden& g, const PairCoefficients& 
 }  // namespace
 
 std::string variant_name(const Variant& v) {
-  return std::string("evaluate<") + (v.epsd ? "true" : "false") + ", " + (v.cohesion ? "true" : "false") + ">";
+  return std::string("evaluate<") + (v.full_rolling ? "true" : "false") + ", " + (v.cohesion ? "true" : "false") + ">";
 }
 
 std::vector<LawGolden> contact_goldens() {
@@ -291,6 +312,12 @@ std::vector<LawGolden> contact_goldens() {
       {"cdt_elastic", LawSlot::kRolling, pair_of("cdt_elastic", 0.1, 0.0, "none", 0.0), rolling_cases},
       {"epsd", LawSlot::kRolling, pair_of("epsd", 0.1, 0.3, "none", 0.0), rolling_cases},
       {"sjkr", LawSlot::kCohesion, pair_of("cdt", 0.0, 0.0, "sjkr", 1.0e5), cohesion_cases},
+      // mu_r 2 s/m: at 20 rad/s on a 3 mm sphere the viscous torque is 1.2 times CDT's at mu_r 0.1.
+      {"viscous", LawSlot::kRolling, pair_of("viscous", 2.0, 0.0, "none", 0.0), rolling_cases,
+       [](const PairCoefficients& c) {
+         return std::vector<std::string>{"coefficient viscous.mu_r = " +
+                                         format_number(std::get<contact::ViscousRolling>(c.rolling).mu_r)};
+       }},
   };
   for (const contact::LawEntry& e : contact::laws()) {
     if (e.slot == LawSlot::kCohesion && std::string(e.name) == "none") continue;
@@ -313,14 +340,14 @@ PairCoefficients golden_coefficients(const LawGolden& g) {
 }
 
 std::vector<Variant> engine_variants(const PairCoefficients& c) {
-  const bool epsd = c.rolling_model == contact::RollingModel::kEpsd;
-  const bool cohesion = c.cohesion_model != contact::CohesionModel::kNone;
+  const bool full = contact::needs_full_loop(c.rolling);
+  const bool cohesion = contact::is_cohesive(c.cohesion);
   std::vector<Variant> out;
-  for (bool ce : {epsd, true})
+  for (bool ce : {full, true})
     for (bool cc : {cohesion, true}) {
       const Variant v{ce, cc};
       bool seen = false;
-      for (const Variant& o : out) seen |= o.epsd == v.epsd && o.cohesion == v.cohesion;
+      for (const Variant& o : out) seen |= o.full_rolling == v.full_rolling && o.cohesion == v.cohesion;
       if (!seen) out.push_back(v);
     }
   return out;

@@ -1,7 +1,7 @@
 #pragma once
 // The golden contact histories of the DEM contact laws (README.md): for each law of the registry,
 // a pair that chooses it and a set of scripted contact histories, evaluated step by step through
-// contact::evaluate<kEpsd, kCohesion>, the entry point of the engine's force loop.
+// contact::evaluate<kFullRolling, kCohesion>, the entry point of the engine's force loop.
 #include <string>
 #include <vector>
 
@@ -35,12 +35,15 @@ struct LawGolden {
   dem::contact::LawSlot slot;
   dem::PairProperties pair;
   std::vector<History> histories;
+  /// The law's own coefficients as provenance lines ("coefficient <law>.<name> = <value>"),
+  /// written after those of the first laws (which every file holds); none when null.
+  std::vector<std::string> (*coefficients)(const dem::PairCoefficients& c) = nullptr;
 };
 
-/// One instantiation of contact::evaluate<kEpsd, kCohesion> (registry.hpp): the engine compiles
-/// its contact loop for each and runs one per system (core/forces.cpp).
+/// One instantiation of contact::evaluate<kFullRolling, kCohesion> (registry.hpp): the engine
+/// compiles its contact loop for each and runs one per system (core/forces.cpp).
 struct Variant {
-  bool epsd = false;
+  bool full_rolling = false;  ///< the loop of the rolling laws with history or I* (EPSD)
   bool cohesion = false;
 };
 /// "evaluate<true, false>" and the like.

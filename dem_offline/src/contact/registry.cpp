@@ -1,71 +1,77 @@
-// The rows of the contact-law registry (contact/registry.hpp) and each law's factory, which checks
-// the pair properties it reads; a property that none of a pair's chosen laws reads is refused.
+// The rows of the contact-law registry (contact/registry.hpp): the contact law's, written here,
+// and the rolling and cohesion laws', built from their lists (contact/laws.hpp); the lookup by
+// name, and the check that every non-zero property is read by one of a pair's chosen laws.
 #include "auger/dem/contact/registry.hpp"
 #include "auger/dem/errors.hpp"
 
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 namespace auger::dem::contact {
 
 namespace {
 
-void check_nonnegative(const char* what, double v) {
-  if (!(v >= 0.0))
-    throw BadInput<std::invalid_argument>(std::string("pair ") + what + " must be >= 0, got " + std::to_string(v));
-}
-
 void configure_hertz_mindlin(const PairProperties& p, PairCoefficients& c) {
-  check_nonnegative("friction", p.friction);
+  require_nonnegative("friction", p.friction);
   c.beta = damping_ratio_from_restitution(p.restitution);
   c.friction = p.friction;
 }
 
-void configure_cdt(const PairProperties& p, PairCoefficients& c) {
-  check_nonnegative("rolling_friction", p.rolling_friction);
-  c.rolling_model = RollingModel::kCdt;
-  c.rolling_friction = p.rolling_friction;
+template <class L>
+void configure_rolling(const PairProperties& p, PairCoefficients& c) {
+  c.rolling = L::configure(p);
 }
 
-void configure_cdt_elastic(const PairProperties& p, PairCoefficients& c) {
-  configure_cdt(p, c);
-  c.rolling_model = RollingModel::kCdtElastic;
+template <class L>
+void configure_cohesion(const PairProperties& p, PairCoefficients& c) {
+  c.cohesion = L::configure(p);
 }
 
-void configure_epsd(const PairProperties& p, PairCoefficients& c) {
-  check_nonnegative("rolling_friction", p.rolling_friction);
-  check_nonnegative("rolling_damping", p.rolling_damping);
-  c.rolling_model = RollingModel::kEpsd;
-  c.rolling_friction = 0.0;  // the CDT torque stays off
-  c.epsd = EpsdRolling{p.rolling_friction, p.rolling_damping};
+template <class L>
+LawEntry row_of(LawSlot slot, void (*configure)(const PairProperties&, PairCoefficients&)) {
+  return {slot, L::kInfo.name, configure, L::kInfo.properties, L::kInfo.history_doubles, L::kInfo.summary};
 }
 
-void configure_no_cohesion(const PairProperties&, PairCoefficients& c) { c.cohesion_model = CohesionModel::kNone; }
+template <std::size_t... I>
+void add_rolling_rows(std::vector<LawEntry>& t, std::index_sequence<I...>) {
+  (t.push_back(row_of<std::variant_alternative_t<I, RollingLaw>>(
+       LawSlot::kRolling, configure_rolling<std::variant_alternative_t<I, RollingLaw>>)),
+   ...);
+}
 
-void configure_sjkr(const PairProperties& p, PairCoefficients& c) {
-  if (!(p.cohesion_energy_density_J_m3 > 0.0))
-    throw BadInput<std::invalid_argument>("cohesion 'sjkr' needs cohesion_energy_density_J_m3 > 0, got " +
-                                          std::to_string(p.cohesion_energy_density_J_m3));
-  c.cohesion_model = CohesionModel::kSjkr;
-  c.sjkr = SjkrCohesion{p.cohesion_energy_density_J_m3};
+template <std::size_t... I>
+void add_cohesion_rows(std::vector<LawEntry>& t, std::index_sequence<I...>) {
+  (t.push_back(row_of<std::variant_alternative_t<I, CohesionLaw>>(
+       LawSlot::kCohesion, configure_cohesion<std::variant_alternative_t<I, CohesionLaw>>)),
+   ...);
+}
+
+std::vector<LawEntry> make_table() {
+  std::vector<LawEntry> t = {
+      {LawSlot::kContact, "hertz_mindlin", configure_hertz_mindlin, "restitution, friction", 3,
+       "Hertz normal, Mindlin no-slip tangential spring with Coulomb cap, dashpots from restitution"},
+  };
+  add_rolling_rows(t, std::make_index_sequence<std::variant_size_v<RollingLaw>>{});
+  add_cohesion_rows(t, std::make_index_sequence<std::variant_size_v<CohesionLaw>>{});
+  return t;
+}
+
+// Whether `name` is one of the ", " separated names of `list`.
+bool lists(const char* list, const char* name) {
+  const std::size_t n = std::strlen(name);
+  for (const char* p = list; (p = std::strstr(p, name)) != nullptr; p += n) {
+    const bool starts = p == list || p[-1] == ' ' || p[-1] == ',';
+    const bool ends = p[n] == '\0' || p[n] == ',';
+    if (starts && ends) return true;
+  }
+  return false;
 }
 
 }  // namespace
 
 const std::vector<LawEntry>& laws() {
-  static const std::vector<LawEntry> table = {
-      {LawSlot::kContact, "hertz_mindlin", configure_hertz_mindlin, "restitution, friction", 3,
-       "Hertz normal, Mindlin no-slip tangential spring with Coulomb cap, dashpots from restitution"},
-      {LawSlot::kRolling, "cdt", configure_cdt, "rolling_friction", 0,
-       "constant directional torque mu_r R* F_n (Ai et al. 2011 model A)"},
-      {LawSlot::kRolling, "cdt_elastic", configure_cdt_elastic, "rolling_friction", 0,
-       "CDT on the elastic normal force, twist left free (LIGGGHTS 3.8 rolling_friction cdt)"},
-      {LawSlot::kRolling, "epsd", configure_epsd, "rolling_friction, rolling_damping", 3,
-       "elastic-plastic spring-dashpot, k_r = 2.25 k_n mu_r^2 R*^2 (Ai et al. 2011 model C)"},
-      {LawSlot::kCohesion, "none", configure_no_cohesion, "", 0, "no cohesion"},
-      {LawSlot::kCohesion, "sjkr", configure_sjkr, "cohesion_energy_density_J_m3", 0,
-       "simplified JKR, F = k 2 pi R* d while overlapping"},
-  };
+  static const std::vector<LawEntry> table = make_table();
   return table;
 }
 
@@ -102,12 +108,13 @@ void configure_laws(const PairProperties& p, PairCoefficients& c) {
   const struct {
     const char* name;
     double value;
-  } optional[] = {{"rolling_damping", p.rolling_damping},
+  } optional[] = {{"rolling_friction", p.rolling_friction},
+                  {"rolling_damping", p.rolling_damping},
                   {"cohesion_energy_density_J_m3", p.cohesion_energy_density_J_m3}};
   for (const auto& o : optional) {
     if (o.value == 0.0) continue;
     bool read = false;
-    for (const LawEntry* e : chosen) read |= std::strstr(e->properties, o.name) != nullptr;
+    for (const LawEntry* e : chosen) read |= lists(e->properties, o.name);
     if (!read)
       throw BadInput<std::invalid_argument>(std::string("pair property ") + o.name + " = " + std::to_string(o.value) +
                                             " is read by none of the chosen laws (" + p.contact_model + ", " + p.rolling_model +

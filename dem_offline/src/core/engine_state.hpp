@@ -134,8 +134,8 @@ struct EngineState {
   std::vector<WallLoad> loads;
   std::vector<PairCoefficients> pair;  // nmat x nmat
   std::size_t nmat = 0;
-  bool any_epsd = false;      // some pair that can meet rolls with EPSD
-  bool any_cohesion = false;  // some pair that can meet is cohesive
+  bool any_full_rolling = false;  // some pair that can meet has a rolling law of the full loop (EPSD)
+  bool any_cohesion = false;      // some pair that can meet is cohesive
   std::vector<double> cylinder_start;  // per cylinder: axial start of its active part, m
 
   // Neighbour list (half, CSR) with tangential history.

@@ -45,9 +45,11 @@ struct ForceFrame {
 #define AUGER_DEM_AVX2_CLONE
 #endif
 
-// The compiled-in laws that keep extra history (HistoryStore); without them the store is empty.
-template <bool kEpsd>
-constexpr bool kHistory = kEpsd;
+// kFullRolling: the loop compiled for the rolling laws that keep history or read I*
+// (contact::needs_full_loop, EPSD among them); only it hands a law the history store
+// (HistoryStore), which is empty without such a law.
+template <bool kFullRolling>
+constexpr bool kHistory = kFullRolling;
 
 void begin_thread(ThreadAcc& acc, std::size_t nwalls) {
   acc.loads.assign(nwalls, WallLoad{});
@@ -74,7 +76,7 @@ using Touch = engine::PairTouch;
 
 // The screen of entries [k0, k1) of a particle at xi with radius Ri: fills touch, returns how many
 // touch. The periodic axis is a template argument (-1: none), so the loop has no switch.
-template <bool kEpsd, int kAxis>
+template <bool kFullRolling, int kAxis>
 inline std::uint32_t screen(EngineState& m, const Particles& p, const engine::PeriodicFrame& pf, const Vec3& xi,
                             double Ri, std::uint32_t k0, std::uint32_t k1, Touch* touch) {
   std::uint32_t nt = 0;
@@ -87,7 +89,7 @@ inline std::uint32_t screen(EngineState& m, const Particles& p, const engine::Pe
     touch[nt] = Touch{k, r2, d, m.shear[k]};
     m.shear[k] = Vec3{};
     const bool hit = !(r2 >= sum * sum);
-    if constexpr (kHistory<kEpsd>)
+    if constexpr (kHistory<kFullRolling>)
       if (!hit) m.pair_hist.clear_row(k);
     nt += hit;
   }
@@ -96,7 +98,7 @@ inline std::uint32_t screen(EngineState& m, const Particles& p, const engine::Pe
 
 // The pair forces of the half list, split over the threads by particle; thread 0 writes the
 // particle arrays (F, T), the others their own buffers. Runs inside the parallel region.
-template <bool kEpsd, bool kCohesion, bool kEnergy>
+template <bool kFullRolling, bool kCohesion, bool kEnergy>
 AUGER_DEM_AVX2_CLONE void pair_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& acc, Vec3* F,
                                       Vec3* T) {
   const long long nn = static_cast<long long>(p.size());
@@ -104,6 +106,8 @@ AUGER_DEM_AVX2_CLONE void pair_forces(EngineState& m, Particles& p, const ForceF
   const double dt = ff.dt;
   const std::size_t nmat = ff.nmat;
   const std::uint32_t roll_at = m.hist.rolling;
+  // A law of the full loop may keep no history (one that reads I* only): no block to hand it then.
+  const bool roll_kept = m.hist.rolling_blocks > 0;
   std::vector<Touch>& touch_buf = acc.touch;  // grown to the longest row, kept between steps
   if (touch_buf.size() < 64) touch_buf.resize(64);
   Touch* touch = touch_buf.data();
@@ -126,10 +130,10 @@ AUGER_DEM_AVX2_CLONE void pair_forces(EngineState& m, Particles& p, const ForceF
       }
       std::uint32_t nt;
       switch (pa) {
-        case 0: nt = screen<kEpsd, 0>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
-        case 1: nt = screen<kEpsd, 1>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
-        case 2: nt = screen<kEpsd, 2>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
-        default: nt = screen<kEpsd, -1>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
+        case 0: nt = screen<kFullRolling, 0>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
+        case 1: nt = screen<kFullRolling, 1>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
+        case 2: nt = screen<kFullRolling, 2>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
+        default: nt = screen<kFullRolling, -1>(m, p, ff.pf, xi, Ri, k0, k1, touch); break;
       }
       contacts += nt;
       for (std::uint32_t q = 0; q < nt; ++q) {
@@ -151,13 +155,14 @@ AUGER_DEM_AVX2_CLONE void pair_forces(EngineState& m, Particles& p, const ForceF
         s.m_star = mi * mj / (mi + mj);
         s.dt = dt;
         Vec3 no_roll;
-        Vec3& roll = kHistory<kEpsd> ? m.pair_hist.row(k)[roll_at] : no_roll;
-        if constexpr (kEpsd) {
+        Vec3& roll = kHistory<kFullRolling> && roll_kept ? m.pair_hist.row(k)[roll_at] : no_roll;
+        if constexpr (kFullRolling) {
           const double Ii = 1.4 * mi * Ri * Ri, Ij = 1.4 * mj * Rj * Rj;  // I + m R^2 of a sphere
           s.I_star = Ii * Ij / (Ii + Ij);
         }
         Vec3 shear = tc.shear;
-        const contact::ContactResult res = contact::evaluate<kEpsd, kCohesion>(s, prow[p.material[j]], shear, roll);
+        const contact::ContactResult res =
+            contact::evaluate<kFullRolling, kCohesion>(s, prow[p.material[j]], shear, roll);
         m.shear[k] = shear;
         fi += res.force;
         F[j] -= res.force;
@@ -219,10 +224,10 @@ inline void add_wall_load(WallLoad& ld, const WallContact& k, const contact::Con
 
 // The forces of particle i's wall contacts wc[0..nwc): each takes the history of the last
 // step's slot it matches; the slots are then rewritten with the contacts of this step.
-template <bool kEpsd, bool kCohesion, bool kEnergy>
+template <bool kFullRolling, bool kCohesion, bool kEnergy>
 void wall_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& acc, std::size_t i,
                  const WallContact* wc, int nwc) {
-  constexpr bool kHist = kHistory<kEpsd>;
+  constexpr bool kHist = kHistory<kFullRolling>;
   constexpr std::size_t kMaxBlocks = kHist ? engine::kMaxHistoryBlocks : 1;
   // Most particles touch no wall and had none: leave their empty slots untouched.
   WallSlot* sl = &m.slots[i * kWallSlots];
@@ -259,9 +264,9 @@ void wall_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& 
     s.R_star = Ri;
     s.m_star = mi;
     s.dt = dt;
-    if constexpr (kEpsd) s.I_star = 1.4 * mi * Ri * Ri;
+    if constexpr (kFullRolling) s.I_star = 1.4 * mi * Ri * Ri;
     const contact::ContactResult res =
-        contact::evaluate<kEpsd, kCohesion>(s, prow[m.walls[k.wall].material], shear, hist[roll_at]);
+        contact::evaluate<kFullRolling, kCohesion>(s, prow[m.walls[k.wall].material], shear, hist[roll_at]);
     fi += res.force;
     ti += cross(s.n * arm, res.tangential) + res.rolling_torque;
     add_wall_load(acc.loads[k.wall], k, res);
@@ -293,7 +298,7 @@ void wall_forces(EngineState& m, Particles& p, const ForceFrame& ff, ThreadAcc& 
 // evaluated. Runs inside the parallel region. Flattened (the detection and the contact laws
 // inlined whatever the inliner's size limits, which this small file reaches sooner than the
 // one-file engine did): about 1 % fewer instructions on REF-160 than without (callgrind).
-template <bool kEpsd, bool kCohesion, bool kEnergy>
+template <bool kFullRolling, bool kCohesion, bool kEnergy>
 [[gnu::noinline, gnu::flatten]] AUGER_DEM_AVX2_CLONE void wall_pass(EngineState& m, Particles& p, const ForceFrame& ff,
                                                                     ThreadAcc& acc) {
   const long long nn = static_cast<long long>(p.size());
@@ -306,7 +311,7 @@ template <bool kEpsd, bool kCohesion, bool kEnergy>
     sum_thread_buffers(m, p, i);
     if (!walls) continue;
     const int nwc = engine::detect_wall_contacts(m, i, p.x[i], p.radius[i], ff.pf, wc, hits);
-    wall_forces<kEpsd, kCohesion, kEnergy>(m, p, ff, acc, i, wc, nwc);
+    wall_forces<kFullRolling, kCohesion, kEnergy>(m, p, ff, acc, i, wc, nwc);
   }
 }
 
@@ -354,7 +359,7 @@ void System::compute_forces() {
   // Energy bookkeeping is a compile-time choice too: without it the contact laws' energy terms
   // (a square root in a sliding contact among them) are dropped as unused.
   const bool e = cfg_.track_energy;
-  if (m.any_epsd) {
+  if (m.any_full_rolling) {
     if (m.any_cohesion) e ? compute_forces_with<true, true, true>() : compute_forces_with<true, true, false>();
     else e ? compute_forces_with<true, false, true>() : compute_forces_with<true, false, false>();
   } else {
@@ -363,7 +368,7 @@ void System::compute_forces() {
   }
 }
 
-template <bool kEpsd, bool kCohesion, bool kEnergy>
+template <bool kFullRolling, bool kCohesion, bool kEnergy>
 void System::compute_forces_with() {
   Impl& m = *impl_;
   const long long nn = static_cast<long long>(p_.size());
@@ -389,9 +394,9 @@ void System::compute_forces_with() {
       p_.f[ii] = p_.mass[ii] * g;
       p_.t[ii] = Vec3{};
     }
-    pair_forces<kEpsd, kCohesion, kEnergy>(m, p_, ff, acc, F, T);
+    pair_forces<kFullRolling, kCohesion, kEnergy>(m, p_, ff, acc, F, T);
     // Sum the buffers in thread order (deterministic), then the walls, particle by particle.
-    wall_pass<kEpsd, kCohesion, kEnergy>(m, p_, ff, acc);
+    wall_pass<kFullRolling, kCohesion, kEnergy>(m, p_, ff, acc);
   }
   const ForceTotals tot = reduce_threads(m);
   contacts_ = tot.contacts;

@@ -175,8 +175,8 @@ void System::setup() {
         m.pair[a * m.nmat + b] = c;
         if (needed) {
           met.push_back(&m.pair[a * m.nmat + b]);
-          m.any_epsd |= c.rolling_model == contact::RollingModel::kEpsd;
-          m.any_cohesion |= c.cohesion_model != contact::CohesionModel::kNone;
+          m.any_full_rolling |= contact::needs_full_loop(c.rolling);
+          m.any_cohesion |= contact::is_cohesive(c.cohesion);
         }
       } else if (needed)
         throw BadInput<std::runtime_error>("material pair '" + materials_.material(static_cast<MaterialIndex>(a)).name + "' / '" +
@@ -222,9 +222,6 @@ void System::setup() {
     throw BadInput<std::runtime_error>("the contact laws in use keep " + std::to_string(3 * m.hist.width) +
                                        " doubles of history per contact; the engine holds at most " +
                                        std::to_string(3 * engine::kMaxHistoryBlocks));
-  // The contact loop compiled for EPSD hands it the rolling slot's history (core/forces.cpp).
-  if (m.any_epsd && m.hist.rolling_blocks == 0)
-    throw std::logic_error("the registry row of the EPSD rolling law keeps no history");
   m.pair_hist.set_width(m.hist.width);
   m.wall_hist.set_width(m.hist.width);
   m.slots.assign(p_.size() * kWallSlots, engine::WallSlot{});

@@ -133,6 +133,13 @@ TEST_CASE("export liggghts: auger-dem's own CDT is named as a difference; what L
     CHECK_THROWS_WITH_AS(write_liggghts_deck(*b.sys, o), doctest::Contains("EPSD"), std::invalid_argument);
   }
   {
+    // A rolling law that LIGGGHTS 3.8 has no model for is refused by its name, not exported as cdt.
+    Built b = build("viscous");
+    LiggghtsDeckOptions o{std::string(AUGER_BINARY_DIR) + "/liggghts_deck_x", b.screw, 0.1, 0.01, 10, "t"};
+    CHECK_THROWS_WITH_AS(write_liggghts_deck(*b.sys, o), doctest::Contains("rolling law 'viscous'"),
+                         std::invalid_argument);
+  }
+  {
     Built b = build();
     b.sys->add_outlet({Region::box({-1, -1, -1}, {1, 1, -0.5}), 1, false, "drain"});
     LiggghtsDeckOptions o{std::string(AUGER_BINARY_DIR) + "/liggghts_deck_x", b.screw, 0.1, 0.01, 10, "t"};

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <variant>
 
 #include "auger/dem/contact/material.hpp"
 
@@ -19,7 +20,7 @@ TEST_CASE("effective moduli of a pair") {
   CHECK(c.E_star == doctest::Approx(1.0 / ((1 - 0.0625) / Ea + (1 - 0.09) / Eb)));
   CHECK(c.G_star == doctest::Approx(1.0 / ((2 - 0.25) / 1e7 + (2 - 0.3) / 8e10)));
   CHECK(c.friction == 0.4);
-  CHECK(c.rolling_friction == 0.1);
+  CHECK(std::get<contact::CdtRolling>(c.rolling).mu_r == 0.1);
   CHECK_THROWS_AS(t.pair(a, a), std::logic_error);
 }
 

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <variant>
 
 #include "auger/dem/contact/registry.hpp"
 
@@ -27,11 +28,13 @@ std::string error_of(const PairProperties& p) {
 
 TEST_CASE("registry: every slot's laws by name, with history sizes") {
   CHECK(law_names(LawSlot::kContact) == "hertz_mindlin");
-  CHECK(law_names(LawSlot::kRolling) == "cdt, cdt_elastic, epsd");
+  CHECK(law_names(LawSlot::kRolling) == "cdt, cdt_elastic, epsd, viscous");
   CHECK(law_names(LawSlot::kCohesion) == "none, sjkr");
   CHECK(find_law(LawSlot::kRolling, "epsd").history_doubles == 3);
   CHECK(find_law(LawSlot::kRolling, "cdt").history_doubles == 0);
   CHECK(find_law(LawSlot::kRolling, "cdt_elastic").history_doubles == 0);
+  CHECK(find_law(LawSlot::kRolling, "viscous").history_doubles == 0);
+  CHECK(std::string(find_law(LawSlot::kRolling, "viscous").properties) == "rolling_friction");
   CHECK(find_law(LawSlot::kContact, "hertz_mindlin").history_doubles == 3);
   CHECK(std::string(find_law(LawSlot::kCohesion, "sjkr").properties) == "cohesion_energy_density_J_m3");
 }
@@ -39,7 +42,7 @@ TEST_CASE("registry: every slot's laws by name, with history sizes") {
 TEST_CASE("registry: an unknown law name is refused with the list of known names") {
   PairProperties p;
   p.rolling_model = "epsd9";
-  CHECK(error_of(p) == "unknown rolling law 'epsd9' (known: cdt, cdt_elastic, epsd)");
+  CHECK(error_of(p) == "unknown rolling law 'epsd9' (known: cdt, cdt_elastic, epsd, viscous)");
   p = PairProperties{};
   p.cohesion_model = "jkr";
   CHECK(error_of(p) == "unknown cohesion law 'jkr' (known: none, sjkr)");
@@ -72,8 +75,10 @@ TEST_CASE("registry: the default pair is Hertz-Mindlin with CDT and no cohesion,
   t.add({"m", 1675, 1e7, 0.25});
   t.set_pair(0, 0, {0.5, 0.3, 0.1});
   const PairCoefficients& c = t.pair(0, 0);
-  CHECK(c.rolling_model == RollingModel::kCdt);
-  CHECK(c.cohesion_model == CohesionModel::kNone);
+  CHECK(std::holds_alternative<CdtRolling>(c.rolling));
+  CHECK(std::get<CdtRolling>(c.rolling).mu_r == 0.1);
+  CHECK(std::holds_alternative<NoCohesion>(c.cohesion));
+  CHECK(!needs_full_loop(c.rolling));
   ContactState s;
   s.overlap = 2e-5;
   s.n = {0, 0, 1};

@@ -7,12 +7,13 @@
 /// (Mindlin 1949; Tsuji et al. 1992 for the d^{1/4} damping; EDEM Theory Reference Guide 2011,
 /// eqs. 1-8; LIGGGHTS normal_model_hertz / tangential_model_history). When the spring force
 /// exceeds mu F_n the history is scaled back to the cap and the tangential dashpot is dropped.
-/// hertz_mindlin() adds the default rolling resistance (CDT, rolling.hpp); the other rolling
-/// and cohesion laws are composed with hertz_mindlin_sliding() by contact::evaluate() (registry.hpp).
+/// hertz_mindlin() adds the pair's rolling law as the engine's default contact loop does; the
+/// laws of the full loop and cohesion are composed with hertz_mindlin_sliding() by
+/// contact::evaluate() (registry.hpp).
 #include <cmath>
 
 #include "auger/dem/contact/contact_state.hpp"
-#include "auger/dem/contact/rolling.hpp"
+#include "auger/dem/contact/laws.hpp"
 #include "auger/dem/contact/material.hpp"
 #include "auger/dem/core/vec3.hpp"
 
@@ -82,17 +83,14 @@ inline ContactResult hertz_mindlin_sliding(const ContactState& s, const PairCoef
   return r;
 }
 
-/// Hertz-Mindlin with the CDT rolling torque of c.rolling_friction (CDT or its LIGGGHTS form,
-/// c.rolling_model): the default law of the engine. Updates `shear` as hertz_mindlin_sliding(). O(1).
+/// Hertz-Mindlin with the pair's rolling law when it is one of the default contact loop's
+/// (contact::kDefaultLoop: CDT, its LIGGGHTS form; no torque for another): the default law of the
+/// engine, what contact::evaluate<false, false> computes. Updates `shear` as
+/// hertz_mindlin_sliding(). O(1).
 inline ContactResult hertz_mindlin(const ContactState& s, const PairCoefficients& c, Vec3& shear) {
   ContactResult r = hertz_mindlin_sliding(s, c, shear);
-  if (c.rolling_friction > 0.0) {
-    const RollingResult rr = c.rolling_model == RollingModel::kCdtElastic
-                                 ? CdtElasticRolling{c.rolling_friction}.evaluate(s, r.kn * s.overlap)
-                                 : CdtRolling{c.rolling_friction}.evaluate(s, r.fn);
-    r.rolling_torque = rr.torque;
-    r.dissipated_J += rr.dissipated_J;
-  }
+  Vec3 no_history;
+  add_rolling<false>(c.rolling, s, r, no_history);
   return r;
 }
 

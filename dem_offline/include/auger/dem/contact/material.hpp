@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "auger/dem/contact/cohesion.hpp"
-#include "auger/dem/contact/rolling.hpp"
+#include "auger/dem/contact/laws.hpp"
+#include "auger/dem/contact/pair_properties.hpp"
 
 namespace auger::dem {
 
@@ -22,31 +22,16 @@ struct Material {
   double youngs_modulus() const { return 2.0 * shear_modulus * (1.0 + poisson); }
 };
 
-/// What is set for a pair of materials. The law names are those of contact/registry.hpp; a
-/// value that the chosen laws do not read (rolling_damping without "epsd", a cohesion energy
-/// density without "sjkr") is refused by MaterialTable::set_pair.
-struct PairProperties {
-  double restitution = 0.5;        ///< normal coefficient of restitution e in (0, 1]
-  double friction = 0.5;           ///< Coulomb sliding friction mu >= 0
-  double rolling_friction = 0.0;   ///< rolling resistance coefficient mu_r >= 0
-  std::string contact_model = "hertz_mindlin";  ///< normal and tangential law
-  std::string rolling_model = "cdt";            ///< "cdt", "cdt_elastic" (LIGGGHTS 3.8's form) or "epsd"
-  double rolling_damping = 0.0;    ///< epsd: viscous rolling damping ratio eta_r >= 0
-  std::string cohesion_model = "none";          ///< "none" or "sjkr"
-  double cohesion_energy_density_J_m3 = 0.0;    ///< sjkr: k in F = k A, >= 0
-};
-
 /// Coefficients used by the contact laws for one pair of materials.
 struct PairCoefficients {
   double E_star = 0.0;    ///< effective Young's modulus, 1/E* = sum (1 - nu_i^2) / E_i, Pa
   double G_star = 0.0;    ///< effective shear modulus, 1/G* = sum (2 - nu_i) / G_i, Pa
   double beta = 0.0;      ///< damping ratio -ln e / sqrt(ln^2 e + pi^2), >= 0
   double friction = 0.0;  ///< mu
-  double rolling_friction = 0.0;  ///< mu_r of the CDT law; 0 when another rolling law is chosen
-  contact::RollingModel rolling_model = contact::RollingModel::kCdt;
-  contact::CohesionModel cohesion_model = contact::CohesionModel::kNone;
-  contact::EpsdRolling epsd;      ///< parameters when rolling_model is kEpsd
-  contact::SjkrCohesion sjkr;     ///< parameters when cohesion_model is kSjkr
+  /// The rolling law and its parameters (contact/laws.hpp; the index is the law, registry order).
+  contact::RollingLaw rolling;
+  /// The cohesion law and its parameters; index 0 is none.
+  contact::CohesionLaw cohesion;
   /// History each chosen law keeps per contact, in doubles, indexed by contact::LawSlot: its
   /// registry row's history_doubles. The engine sizes its contact-history store from these.
   std::uint8_t history_doubles[3] = {0, 0, 0};

@@ -1,17 +1,17 @@
 #pragma once
 /// The contact-law registry (STYLE.md, extension points): each law is a parameter struct with a
-/// pure evaluate(), registered by one row in src/contact/registry.cpp (name, factory, the pair
-/// properties it reads, history size). A pair chooses one law per slot by name
+/// pure evaluate() (contact/law.hpp), registered by one row: the contact law in
+/// src/contact/registry.cpp, a rolling or cohesion law in its slot's list (contact/laws.hpp),
+/// from which its registry row here is built. A pair chooses one law per slot by name
 /// (PairProperties::contact_model, rolling_model, cohesion_model); MaterialTable::set_pair
 /// looks them up here. evaluate() composes the chosen laws of a pair.
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "auger/dem/contact/cohesion.hpp"
 #include "auger/dem/contact/contact_state.hpp"
 #include "auger/dem/contact/hertz_mindlin.hpp"
-#include "auger/dem/contact/rolling.hpp"
+#include "auger/dem/contact/laws.hpp"
 #include "auger/dem/contact/material.hpp"
 
 namespace auger::dem::contact {
@@ -23,8 +23,8 @@ enum class LawSlot : std::uint8_t { kContact, kRolling, kCohesion };
 struct LawEntry {
   LawSlot slot;
   const char* name;
-  /// Factory: checks the properties the law reads and fills its part of the pair coefficients.
-  /// Throws std::invalid_argument naming the property and value.
+  /// Factory: checks the properties the law reads and fills its part of the pair coefficients
+  /// (for a listed law: its configure()). Throws std::invalid_argument naming the property and value.
   void (*configure)(const PairProperties& p, PairCoefficients& c);
   const char* properties;  ///< the PairProperties fields it reads, comma separated
   /// History it keeps per contact (pairs and walls), in doubles: the engine's history store is
@@ -49,38 +49,19 @@ const LawEntry& find_law(LawSlot slot, const std::string& name);
 /// non-zero property that none of the chosen laws reads.
 void configure_laws(const PairProperties& p, PairCoefficients& c);
 
-/// The chosen laws of a pair composed: Hertz-Mindlin, then the rolling law (CDT, its LIGGGHTS form, or EPSD), then
-/// cohesion. The flags say whether the system has any EPSD or cohesive pair at all, so that the
+/// The chosen laws of a pair composed: Hertz-Mindlin, then the rolling law, then cohesion. The
+/// flags say whether the system has any pair at all whose rolling law runs only in the full loop
+/// (keeps history or reads I*, as EPSD: contact::needs_full_loop) or that is cohesive, so that the
 /// contact loop is compiled once per combination and dispatched once per system;
-/// evaluate<false, false> is exactly hertz_mindlin(). Updates `shear` and (EPSD) `roll`. O(1).
-/// Cohesion does not lower the Coulomb or rolling caps (LIGGGHTS `tangential_reduce on`).
-template <bool kEpsd, bool kCohesion>
+/// evaluate<false, false> is exactly hertz_mindlin(). Updates `shear` and the rolling law's
+/// history `roll`. O(1). Cohesion does not lower the Coulomb or rolling caps (LIGGGHTS
+/// `tangential_reduce on`).
+template <bool kFullRolling, bool kCohesion>
 inline ContactResult evaluate(const ContactState& s, const PairCoefficients& c, Vec3& shear, Vec3& roll) {
-  if constexpr (!kEpsd && !kCohesion) {
-    (void)roll;
-    return hertz_mindlin(s, c, shear);
-  } else {
-    ContactResult r = hertz_mindlin_sliding(s, c, shear);
-    RollingResult rr;
-    if (kEpsd && c.rolling_model == RollingModel::kEpsd)
-      rr = c.epsd.evaluate(s, r.fn, r.kn, roll);
-    else if (c.rolling_friction > 0.0 && c.rolling_model == RollingModel::kCdtElastic)
-      rr = CdtElasticRolling{c.rolling_friction}.evaluate(s, r.kn * s.overlap);
-    else if (c.rolling_friction > 0.0)
-      rr = CdtRolling{c.rolling_friction}.evaluate(s, r.fn);
-    r.rolling_torque = rr.torque;
-    r.dissipated_J += rr.dissipated_J;
-    r.elastic_J += rr.elastic_J;
-    if constexpr (kCohesion) {
-      if (c.cohesion_model == CohesionModel::kSjkr) {
-        const CohesionResult cr = c.sjkr.evaluate(s);
-        r.force += cr.force_N * s.n;
-        r.fn -= cr.force_N;
-        r.elastic_J += cr.energy_J;
-      }
-    }
-    return r;
-  }
+  ContactResult r = hertz_mindlin_sliding(s, c, shear);
+  add_rolling<kFullRolling>(c.rolling, s, r, roll);
+  if constexpr (kCohesion) add_cohesion(c.cohesion, s, r);
+  return r;
 }
 
 }  // namespace auger::dem::contact

@@ -1,35 +1,37 @@
 #pragma once
-/// Rolling-resistance laws: constant directional torque (CDT) and elastic-plastic spring-dashpot
-/// (EPSD). Parameter struct + evaluate(); the registry (registry.hpp) maps names to them.
+/// Rolling-resistance laws: constant directional torque (CDT), its LIGGGHTS form, and
+/// elastic-plastic spring-dashpot (EPSD). Each is a law of contact/law.hpp (parameters, kInfo,
+/// configure(), evaluate()) listed in contact/laws.hpp.
 #include <cmath>
-#include <cstdint>
 
-#include "auger/dem/contact/contact_state.hpp"
+#include "auger/dem/contact/law.hpp"
 
 namespace auger::dem::contact {
-
-enum class RollingModel : std::uint8_t { kCdt = 0, kEpsd = 1, kCdtElastic = 2 };
-
-/// The torque a rolling law gives the particle (the other body gets minus it).
-struct RollingResult {
-  Vec3 torque;                ///< N m
-  double dissipated_J = 0.0;  ///< during this step, J
-  double elastic_J = 0.0;     ///< stored in the rolling spring now, J
-};
 
 /// Constant directional torque, Ai et al., Powder Technol. 206 (2011) 269, sect. 2.1 (model A):
 ///   M_r = -mu_r R* F_n w_rel / |w_rel|   (F_n clipped at 0; the full w_rel, twist included).
 /// No history. O(1).
 struct CdtRolling {
+  static constexpr LawInfo kInfo{"cdt", "rolling_friction", 0, false,
+                                 "constant directional torque mu_r R* F_n (Ai et al. 2011 model A)"};
   double mu_r = 0.0;  ///< rolling resistance coefficient, >= 0
 
-  RollingResult evaluate(const ContactState& s, double fn) const {
+  static CdtRolling configure(const PairProperties& p) {
+    require_nonnegative("rolling_friction", p.rolling_friction);
+    return {p.rolling_friction};
+  }
+
+  /// F_n is load.fn; mu_r = 0 gives no torque (nothing evaluated).
+  RollingResult evaluate(const ContactState& s, const NormalLoad& load, Vec3& /*history*/) const {
     RollingResult r;
-    const double w = norm(s.w_rel);
-    if (w > 1e-12) {
-      const double mr = mu_r * s.R_star * (fn > 0.0 ? fn : 0.0);
-      r.torque = s.w_rel * (-mr / w);
-      r.dissipated_J = mr * w * s.dt;
+    if (mu_r > 0.0) {
+      const double fn = load.fn;
+      const double w = norm(s.w_rel);
+      if (w > 1e-12) {
+        const double mr = mu_r * s.R_star * (fn > 0.0 ? fn : 0.0);
+        r.torque = s.w_rel * (-mr / w);
+        r.dissipated_J = mr * w * s.dt;
+      }
     }
     return r;
   }
@@ -43,16 +45,25 @@ struct CdtRolling {
 /// The engine passes the relative spin for walls too (LIGGGHTS takes the particle's own spin
 /// against a wall, moving or not). No history. O(1).
 struct CdtElasticRolling {
+  static constexpr LawInfo kInfo{
+      "cdt_elastic", "rolling_friction", 0, false,
+      "CDT on the elastic normal force, twist left free (LIGGGHTS 3.8 rolling_friction cdt)"};
   double mu_r = 0.0;  ///< rolling resistance coefficient, >= 0
 
-  RollingResult evaluate(const ContactState& s, double fn_elastic) const {
+  static CdtElasticRolling configure(const PairProperties& p) { return {CdtRolling::configure(p).mu_r}; }
+
+  /// F_n,el is load.kn d (the contact law's secant stiffness); mu_r = 0 gives no torque.
+  RollingResult evaluate(const ContactState& s, const NormalLoad& load, Vec3& /*history*/) const {
     RollingResult r;
-    const double w = norm(s.w_rel);
-    if (w > 1e-12) {
-      const double mr = mu_r * s.R_star * (fn_elastic > 0.0 ? fn_elastic : 0.0);
-      const Vec3 w_roll = s.w_rel - dot(s.w_rel, s.n) * s.n;
-      r.torque = w_roll * (-mr / w);
-      r.dissipated_J = mr * norm2(w_roll) / w * s.dt;
+    if (mu_r > 0.0) {
+      const double fn_elastic = load.kn * s.overlap;
+      const double w = norm(s.w_rel);
+      if (w > 1e-12) {
+        const double mr = mu_r * s.R_star * (fn_elastic > 0.0 ? fn_elastic : 0.0);
+        const Vec3 w_roll = s.w_rel - dot(s.w_rel, s.n) * s.n;
+        r.torque = w_roll * (-mr / w);
+        r.dissipated_J = mr * norm2(w_roll) / w * s.dt;
+      }
     }
     return r;
   }
@@ -68,10 +79,20 @@ struct CdtElasticRolling {
 /// `history` is M_k (N m, in the tangent plane; turned with the contact frame and kept at its
 /// length, like the tangential spring). Pure apart from `history`. O(1).
 struct EpsdRolling {
+  static constexpr LawInfo kInfo{"epsd", "rolling_friction, rolling_damping", 3, true,
+                                 "elastic-plastic spring-dashpot, k_r = 2.25 k_n mu_r^2 R*^2 (Ai et al. 2011 model C)"};
   double mu_r = 0.0;     ///< rolling resistance coefficient, >= 0
   double damping = 0.0;  ///< viscous rolling damping ratio eta_r, >= 0 (LIGGGHTS epsd: 0 to 1)
 
-  RollingResult evaluate(const ContactState& s, double fn, double kn, Vec3& history) const {
+  static EpsdRolling configure(const PairProperties& p) {
+    require_nonnegative("rolling_friction", p.rolling_friction);
+    require_nonnegative("rolling_damping", p.rolling_damping);
+    return {p.rolling_friction, p.rolling_damping};
+  }
+
+  /// F_n is load.fn, k_n is load.kn.
+  RollingResult evaluate(const ContactState& s, const NormalLoad& load, Vec3& history) const {
+    const double fn = load.fn, kn = load.kn;
     RollingResult r;
     const double kr = 2.25 * kn * mu_r * mu_r * s.R_star * s.R_star;
     const double cap = mu_r * s.R_star * (fn > 0.0 ? fn : 0.0);

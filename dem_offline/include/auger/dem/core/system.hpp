@@ -208,7 +208,7 @@ class System {
   void compute_forces();
   // The contact loop, compiled once per combination of non-default laws in use and of energy
   // bookkeeping on or off.
-  template <bool kEpsd, bool kCohesion, bool kEnergy>
+  template <bool kFullRolling, bool kCohesion, bool kEnergy>
   void compute_forces_with();
   // Set-up of initialize() without the first list build and force evaluation.
   void setup();
