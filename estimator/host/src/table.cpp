@@ -203,10 +203,8 @@ void check_table_values(const Table& t, const std::string& source) {
   }
   // The conveyor length the power is for: a number in a range that a conveyor can have.
   for (const auto& kv : t.metadata) {
-    if (kv.first != "L_m") continue;
-    char* end = nullptr;
-    const double L = std::strtod(kv.second.c_str(), &end);
-    if (kv.second.empty() || end != kv.second.c_str() + kv.second.size() || !(L >= kMinTableLength_m && L <= kMaxTableLength_m))
+    double L = 0.0;
+    if (kv.first == "L_m" && !parse_table_length_m(kv.second.data(), kv.second.size(), &L))
       fail(source, 0, "L_m: '" + kv.second + "' must be a length in m within " + format_number(kMinTableLength_m) + " .. " +
                           format_number(kMaxTableLength_m));
   }
@@ -676,18 +674,22 @@ std::string format_c_header(const std::vector<std::uint8_t>& blob, const std::st
   return out.str();
 }
 
+bool parse_table_length_m(const char* text, std::size_t length, double* length_m) {
+  if (length == 0 || length > 60) return false;
+  char buf[64];
+  std::memcpy(buf, text, length);
+  buf[length] = '\0';
+  char* end = nullptr;
+  const double v = std::strtod(buf, &end);
+  if (end != buf + length || !(v >= kMinTableLength_m && v <= kMaxTableLength_m)) return false;
+  *length_m = v;
+  return true;
+}
+
 bool table_length_m(const TableView& table, double* length_m) {
   const char* value = nullptr;
   std::size_t len = 0;
-  if (!table.metadata_value("L_m", &value, &len) || len == 0 || len > 60) return false;
-  char buf[64];
-  std::memcpy(buf, value, len);
-  buf[len] = '\0';
-  char* end = nullptr;
-  const double v = std::strtod(buf, &end);
-  if (end == buf || !(v > 0.0) || !std::isfinite(v)) return false;
-  *length_m = v;
-  return true;
+  return table.metadata_value("L_m", &value, &len) && parse_table_length_m(value, len, length_m);
 }
 
 }  // namespace auger

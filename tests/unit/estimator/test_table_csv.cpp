@@ -92,8 +92,8 @@ TEST_CASE("table_length_m reads the L_m the power is for, and nothing that is no
   double L = -1.0;
   CHECK(length("4.5", &L));
   CHECK(L == 4.5);
-  CHECK(length("1e-300", &L));  // a positive number: check_table_values refuses it on load
-  for (const char* bad : {"abc", "0", "-4", "inf", "nan", ""}) {
+  // One rule with check_table_values: a length within the range, the whole text a number.
+  for (const char* bad : {"abc", "0", "-4", "inf", "nan", "", "1e-300", "4.5m", "1e9"}) {
     CAPTURE(bad);
     L = -1.0;
     CHECK_FALSE(length(bad, &L));

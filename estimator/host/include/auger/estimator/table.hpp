@@ -127,8 +127,11 @@ void validate_table(const Table& table, const std::string& source);
 /// must refuse.
 void check_table_values(const Table& table, const std::string& source);
 
-/// The conveyor length the table's power is for (its "L_m" metadata, m): false when the table
-/// has none or it is not a positive finite number (check_table_values refuses those on load).
+/// The one reading of an "L_m" metadata value: true when the whole text is a number within
+/// kMinTableLength_m .. kMaxTableLength_m (m). check_table_values refuses any other on load.
+bool parse_table_length_m(const char* text, std::size_t length, double* length_m);
+/// The conveyor length the table's power is for (its "L_m" metadata, m, read by
+/// parse_table_length_m): false when the table has none or it is not such a length.
 bool table_length_m(const TableView& table, double* length_m);
 
 }  // namespace auger
