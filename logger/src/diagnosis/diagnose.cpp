@@ -261,7 +261,7 @@ Diagnosis diagnose(const Table& model, const MeasuredRecord& all, const Diagnose
     std::string others;
     for (const NamedAlternative& a : out.alternatives) others += (others.empty() ? "" : "; ") + describe(a.effects);
     out.evidence += " Another explanation fits the record as well, within the selection's noise (" +
-                    format_text("%.3f", out.selection.noise) + " in the held-out score): " + others +
+                    format_fixed(out.selection.noise, 3) + " in the held-out score): " + others +
                     "; named: " + describe(out.effects) +
                     (out.selection.chosen_by_plausibility
                          ? ", because the other's parameters lie outside what a plant can have (wear per 1000 h, "

@@ -92,7 +92,7 @@ bool write_report(const std::string& dir, const Table& model, const MeasuredReco
       const double n = curve.min_rpm() + (curve.max_rpm() - curve.min_rpm()) * static_cast<double>(k) / 200.0;
       double Q = 0.0, P = 0.0;
       curve.predict(n, &Q, &P);
-      dat += format_text("%.6g", n) + " " + format_text("%.6g", Q) + " " + format_text("%.6g", P) + "\n";
+      dat += format_significant(n, 6) + " " + format_significant(Q, 6) + " " + format_significant(P, 6) + "\n";
     }
     write_text(root / "model_curve.dat", dat);
   }
@@ -117,8 +117,8 @@ bool write_report(const std::string& dir, const Table& model, const MeasuredReco
   gp << "set output 'side_by_side_time.png'\n"
      << "set multiplot layout 2,1 title 'Measured, model and extended model in time (hold-out shaded)'\n"
      << "set xlabel 'time of operation [s] (gaps between runs removed)'\nset ylabel 'Q [t/h]'\n"
-     << "set object 1 rect from " << format_text("%.8g", holdout_op_s) << ", graph 0 to "
-     << format_text("%.8g", end_op_s) << ", graph 1 fc rgb '#eeeeee' behind\n"
+     << "set object 1 rect from " << format_significant(holdout_op_s, 8) << ", graph 0 to "
+     << format_significant(end_op_s, 8) << ", graph 1 fc rgb '#eeeeee' behind\n"
      << "plot 'samples.dat' using 12:5 with points pt 7 ps 0.25 lc rgb '#7f7f7f' title 'measured', "
      << "'' using 12:7 with points pt 7 ps 0.25 lc rgb '#d62728' title 'model', "
      << "'' using 12:9 with points pt 7 ps 0.25 lc rgb '#1f77b4' title 'extended model'\n"
@@ -135,11 +135,11 @@ bool write_report(const std::string& dir, const Table& model, const MeasuredReco
   md << "# Diagnosis report\n\n"
      << "- model: `" << info.model_name << "`\n"
      << "- measured: `" << info.measured_name << "` (" << rec.size() << " samples, "
-     << format_text("%.2f", (rec.t_s.back() - rec.t_s.front()) / 3600.0) << " h of record)\n"
+     << format_fixed((rec.t_s.back() - rec.t_s.front()) / 3600.0, 2) << " h of record)\n"
      << "- geometry: D " << format_significant(D, 4) << " mm, d " << format_significant(dd, 4) << " mm, s "
      << format_significant(s, 4) << " mm\n"
      << "- fit part: first " << dg.fit_samples << " samples (every " << dg.stride << ". sample fitted); hold-out: last "
-     << dg.holdout_samples << " samples (" << format_text("%.0f", 100.0 * dg.holdout_fraction)
+     << dg.holdout_samples << " samples (" << format_fixed(100.0 * dg.holdout_fraction, 0)
      << " % of the record in time), never fitted\n\n"
      << "## Cause: `" << dg.cause << "`\n\n"
      << dg.evidence << "\n\n";
@@ -196,7 +196,7 @@ bool write_report(const std::string& dir, const Table& model, const MeasuredReco
   for (const CandidateScore& c : dg.selection.tried)
     md << "| " << c.step << " | " << c.label << " | " << c.params << " | " << format_significant(c.fit_score, 4)
        << " | " << (std::isnan(c.cv_score) ? std::string("-") : format_significant(c.cv_score, 4)) << " | "
-       << format_text("%.2f", 100.0 * c.effect_size) << " % | " << (c.accepted ? "yes" : "") << " |\n";
+       << format_fixed(100.0 * c.effect_size, 2) << " % | " << (c.accepted ? "yes" : "") << " |\n";
   md << "\n## Plots\n\n";
   if (!plots_ok) md << "gnuplot could not make the plots (see gnuplot.log); the data are in samples.dat.\n\n";
   md << "Measured data, the model and the extended model side by side:\n\n"
