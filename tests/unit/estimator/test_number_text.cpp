@@ -57,6 +57,6 @@ TEST_CASE("format_text writes lines longer than any fixed buffer") {
   const std::string word(700, 'x');
   const std::string t = format_text("%s %.2f %d", word.c_str(), 1.005, 42);
   CHECK(t.size() == 700 + 1 + 4 + 1 + 2);
-  CHECK(t.substr(700) == " 1.00 42");  // 1.005 is below 1.005 in binary
+  CHECK(t.substr(700) == " 1.00 42");  // the double nearest 1.005 lies just below it
   CHECK(format_text("%s", "").empty());
 }
